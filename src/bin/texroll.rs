@@ -1,0 +1,171 @@
+//! The native command-line façade of texroll: parses arguments, calls the
+//! core, prints a table or JSON. No computation lives here.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use texroll::profile::{GridChoice, LengthUnit};
+use texroll::texture::EnvelopeOptions;
+use texroll::{analyse_file, AnalysisRequest, MetricsReport};
+
+#[derive(Parser)]
+#[command(
+    name = "texroll",
+    version,
+    about = "Road texture metrics and texture rolling resistance"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Units {
+    Mm,
+    M,
+    Um,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Texture metrics of a profile file (ISO 13473-1, -2, -4).
+    Metrics {
+        file: PathBuf,
+        /// Units of x and z in the file (default: detected).
+        #[arg(long, value_enum)]
+        units: Option<Units>,
+        /// Sample spacing of a one-column file, mm.
+        #[arg(long)]
+        spacing_mm: Option<f64>,
+        /// Resample the profile to this spacing, mm (default: native).
+        #[arg(long)]
+        grid_mm: Option<f64>,
+        /// Spike criterion constant α of ISO 13473-1:2019 §7.5.
+        #[arg(long, default_value_t = 3.0)]
+        spike_alpha: f64,
+        /// Envelope the profile (von Meier et al.) before the metrics.
+        #[arg(long)]
+        envelope: bool,
+        /// Curvature limit of the envelope, 1/m.
+        #[arg(long, default_value_t = EnvelopeOptions::default().max_curvature_per_m)]
+        envelope_curvature_per_m: f64,
+        /// Print one JSON object instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn fmt_opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("—".into(), |v| format!("{v:.digits$}"))
+}
+
+fn print_table(file: &std::path::Path, r: &MetricsReport) {
+    println!("texroll metrics — {}", file.display());
+    println!(
+        "  read: {} ({} delimited{}), units {} ({}), {} rows",
+        r.read.format,
+        r.read.delimiter,
+        if r.read.decimal_comma {
+            ", decimal comma"
+        } else {
+            ""
+        },
+        serde_json::to_string(&r.read.units)
+            .unwrap_or_default()
+            .trim_matches('"'),
+        r.read.units_source,
+        r.read.rows
+    );
+    println!(
+        "  grid: {} samples at {:.4} mm, {:.3} m; {} points interpolated ({} drop-outs, {} in gaps){}",
+        r.samples,
+        r.spacing_mm,
+        r.length_m,
+        r.interpolated_points,
+        r.read.dropout_points,
+        r.read.gap_points,
+        if r.read.resampled { ", resampled" } else { "" }
+    );
+    if r.enveloped {
+        println!("  profile enveloped before the metrics");
+    }
+    println!();
+    println!(
+        "  MPD   {:>9} mm   (±{} mm, {} of {} segments valid, spike α = {}, {} spike points)",
+        fmt_opt(r.mpd_mm, 3),
+        fmt_opt(r.mpd_stdev_mm, 3),
+        r.valid_segments,
+        r.total_segments,
+        r.spike_alpha,
+        r.spike_points
+    );
+    println!("  ETD   {:>9} mm", fmt_opt(r.etd_mm, 3));
+    println!("  RMS   {:>9.3} mm", r.rms_mm);
+    println!("  Ra    {:>9.3} mm", r.ra_mm);
+    println!("  Rsk   {:>9.3}", r.rsk);
+    println!("  Rku   {:>9.3}", r.rku);
+    println!("  Lmi   {:>9} dB re 1 µm", fmt_opt(r.lmi_db, 1));
+    println!("  Lma   {:>9} dB re 1 µm", fmt_opt(r.lma_db, 1));
+    println!("  Lme   {:>9} dB re 1 µm", fmt_opt(r.lme_db, 1));
+    println!();
+    println!("  1/3-octave texture spectrum (ISO 13473-4):");
+    for (l, d) in r
+        .spectrum
+        .centre_wavelength_mm
+        .iter()
+        .zip(&r.spectrum.level_db)
+    {
+        println!("    {l:>7} mm  {d:>6.1} dB");
+    }
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Metrics {
+            file,
+            units,
+            spacing_mm,
+            grid_mm,
+            spike_alpha,
+            envelope,
+            envelope_curvature_per_m,
+            json,
+        } => {
+            let bytes = std::fs::read(&file).map_err(|e| format!("{}: {e}", file.display()))?;
+            let mut request = AnalysisRequest::default();
+            request.read.units = units.map(|u| match u {
+                Units::Mm => LengthUnit::Mm,
+                Units::M => LengthUnit::M,
+                Units::Um => LengthUnit::Um,
+            });
+            request.read.spacing_mm = spacing_mm;
+            request.read.grid = grid_mm.map_or(GridChoice::Native, GridChoice::SpacingMm);
+            request.texture.mpd.spike_alpha = spike_alpha;
+            request.texture.envelope = envelope.then_some(EnvelopeOptions {
+                max_curvature_per_m: envelope_curvature_per_m,
+            });
+            let report =
+                analyse_file(&bytes, &request).map_err(|e| format!("{}: {e}", file.display()))?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
+                );
+            } else {
+                print_table(&file, &report);
+            }
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("texroll: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,229 @@
+//! Stage 1 of the pipeline: bytes → [`Profile`].
+//!
+//! A profile is a height line z(x) along the road on a uniform grid, with the
+//! drop-outs of the instrument filled by interpolation and flagged, as
+//! ISO 13473-1:2019 section 7.3 asks. The reader (`reader`) turns text into
+//! raw samples; the grid stage (`grid`) puts them on a uniform grid.
+
+mod grid;
+pub(crate) use grid::fill_dropouts;
+mod reader;
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+pub use reader::MAX_FILE_BYTES;
+
+/// Largest number of samples a profile may hold (documented limit; 25 m at
+/// 0.01 mm, far beyond any stationary profilometer).
+pub const MAX_SAMPLES: usize = 2_500_000;
+
+/// Shortest usable profile: one ISO 13473-1 baseline of 100 mm.
+pub const MIN_LENGTH_MM: f64 = 100.0;
+
+/// Length unit of the numbers in a file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LengthUnit {
+    Mm,
+    M,
+    Um,
+}
+
+impl LengthUnit {
+    /// How many of this unit make a metre; values are converted by dividing
+    /// by it, which rounds correctly (10 µm → exactly the double nearest 1e-5 m).
+    pub fn per_m(self) -> f64 {
+        match self {
+            LengthUnit::Mm => 1e3,
+            LengthUnit::M => 1.0,
+            LengthUnit::Um => 1e6,
+        }
+    }
+
+    pub fn parse(text: &str) -> Option<LengthUnit> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "mm" => Some(LengthUnit::Mm),
+            "m" => Some(LengthUnit::M),
+            "um" | "µm" | "μm" | "micron" | "microns" => Some(LengthUnit::Um),
+            _ => None,
+        }
+    }
+}
+
+/// How the grid of the profile is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum GridChoice {
+    /// Keep the instrument's own spacing (resample only if it is non-uniform).
+    #[default]
+    Native,
+    /// Resample to this spacing in mm (ISO 13473-1 uses 0.5 or 1.0 mm).
+    SpacingMm(f64),
+}
+
+/// Options of the reader. Every field has a default that suits the common
+/// profilometer files; see the README, "Profile files".
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ReadOptions {
+    /// Units of x and z; `None` detects them (header first, then magnitudes).
+    pub units: Option<LengthUnit>,
+    /// Sample spacing for one-column files, in mm.
+    pub spacing_mm: Option<f64>,
+    /// Height values that mark a drop-out (compared exactly).
+    pub sentinels: Vec<f64>,
+    /// Grid of the resulting profile.
+    pub grid: GridChoice,
+    /// Cut the reference plates off a CAPTIF reading (heights above 30 mm at
+    /// the ends, as captif-slp's `detect_plates` does); other formats have none.
+    pub trim_plates: bool,
+}
+
+impl Default for ReadOptions {
+    fn default() -> Self {
+        ReadOptions {
+            units: None,
+            spacing_mm: None,
+            sentinels: vec![-9999.0, 9999.0, -99999.0, 99999.0, -999999.0],
+            grid: GridChoice::Native,
+            trim_plates: true,
+        }
+    }
+}
+
+/// What the reader found and did: shown to the user next to the metrics.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReadReport {
+    /// `"captif-slp"`, `"two-column"` or `"one-column"`.
+    pub format: String,
+    pub delimiter: String,
+    pub decimal_comma: bool,
+    pub header_lines: usize,
+    pub units: LengthUnit,
+    /// How the units were decided, in words.
+    pub units_source: String,
+    /// Number of data rows read.
+    pub rows: usize,
+    /// Grid points that were drop-outs in the file and were interpolated.
+    pub dropout_points: usize,
+    /// Grid points inside gaps of the x column (missing rows), interpolated.
+    pub gap_points: usize,
+    /// Native mean spacing of the file, mm.
+    pub native_spacing_mm: f64,
+    /// Whether the samples were moved onto a new uniform grid.
+    pub resampled: bool,
+    /// Part of the file kept after cutting off reference plates, in mm of
+    /// the file's x (start, end); `None` when nothing was cut.
+    pub plates_trimmed_mm: Option<(f64, f64)>,
+    /// Metadata of instrument headers (key, value).
+    pub metadata: Vec<(String, String)>,
+}
+
+impl ReadReport {
+    /// All points whose height is an interpolation, not a reading.
+    pub fn interpolated_points(&self) -> usize {
+        self.dropout_points + self.gap_points
+    }
+}
+
+/// A texture profile on a uniform grid. Heights are in metres, drop-outs are
+/// already interpolated and marked in `dropout`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Profile {
+    /// Position of the first sample along the file's x axis. ISO 13473-1
+    /// baselines are laid from x = 0 of the file, so that cutting plates off
+    /// a reading does not move them.
+    pub start_m: f64,
+    pub spacing_m: f64,
+    pub heights_m: Vec<f64>,
+    /// `true` where the height is interpolated over a drop-out or a gap.
+    pub dropout: Vec<bool>,
+    pub report: ReadReport,
+}
+
+impl Profile {
+    /// Builds a profile from heights already on a uniform grid, with no
+    /// drop-outs (synthesized or test profiles).
+    pub fn from_heights(spacing_m: f64, heights_m: Vec<f64>, label: &str) -> Profile {
+        let n = heights_m.len();
+        Profile {
+            start_m: 0.0,
+            spacing_m,
+            dropout: vec![false; n],
+            heights_m,
+            report: ReadReport {
+                format: label.to_string(),
+                delimiter: String::new(),
+                decimal_comma: false,
+                header_lines: 0,
+                units: LengthUnit::M,
+                units_source: "given".into(),
+                rows: n,
+                dropout_points: 0,
+                gap_points: 0,
+                native_spacing_mm: spacing_m * 1e3,
+                resampled: false,
+                plates_trimmed_mm: None,
+                metadata: Vec::new(),
+            },
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.heights_m.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.heights_m.is_empty()
+    }
+
+    pub fn length_m(&self) -> f64 {
+        self.spacing_m * self.len().saturating_sub(1) as f64
+    }
+}
+
+/// Why a file could not be read. Lines are counted from 1, as an editor shows them.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ReadError {
+    #[error("the file is {size} bytes; the limit is {limit} bytes (64 MiB)")]
+    TooLarge { size: usize, limit: usize },
+    #[error("the file is empty")]
+    Empty,
+    #[error("this does not look like a text profile (binary byte at offset {offset})")]
+    Binary { offset: usize },
+    #[error("no numeric data found: expected columns (x, z) or (z), one sample per line")]
+    NoData,
+    #[error("line {line}: {message}")]
+    Line { line: usize, message: String },
+    #[error("a one-column file needs the sample spacing: give `spacing_mm` (CLI: --spacing-mm)")]
+    SpacingNeeded,
+    #[error("parameter `{name}` = {value}: {reason}")]
+    Option {
+        name: &'static str,
+        value: String,
+        reason: String,
+    },
+    #[error(
+        "the profile is {length_mm:.1} mm long; at least {min_mm} mm (one MPD baseline) are needed"
+    )]
+    TooShort { length_mm: f64, min_mm: f64 },
+    #[error("the profile has {samples} samples on its grid; the limit is {limit}")]
+    TooManySamples { samples: usize, limit: usize },
+    #[error("every height is a drop-out: there is nothing to measure")]
+    AllDropouts,
+}
+
+/// Reads a profile from the bytes of a file.
+pub fn read_profile(bytes: &[u8], options: &ReadOptions) -> Result<Profile, ReadError> {
+    let raw = reader::parse(bytes, options)?;
+    grid::to_uniform_grid(raw, options)
+}
+
+/// Samples as they stand in the file, in metres, NaN for drop-outs.
+#[derive(Debug, Clone)]
+pub(crate) struct RawSamples {
+    pub x_m: Vec<f64>,
+    pub z_m: Vec<f64>,
+    pub report: ReadReport,
+}
