@@ -174,7 +174,12 @@ fn segment_of(pos_mm: f64, length_mm: f64) -> usize {
 pub fn mean_profile_depth(profile: &Profile, options: &MpdOptions) -> Result<MpdResult, Error> {
     options.validate()?;
     let native_mm = profile.spacing_m * 1e3;
-    let start_mm = profile.start_m * 1e3;
+    // Baselines lie at multiples of their length along the file's x; counting
+    // from the last multiple before the first sample keeps them there for any
+    // start (negative, or far along a road) without empty baselines before it.
+    let seg_len = options.segment_length_mm;
+    let absolute_mm = profile.start_m * 1e3;
+    let start_mm = absolute_mm - (absolute_mm / seg_len).floor() * seg_len;
     let heights_mm: Vec<f64> = profile.heights_m.iter().map(|z| z * 1e3).collect();
     let (pos, mut z) = if native_mm < options.resample_spacing_mm * 0.999 {
         resample_by_averaging(
@@ -199,7 +204,6 @@ pub fn mean_profile_depth(profile: &Profile, options: &MpdOptions) -> Result<Mpd
         z = Biquad::butterworth_lowpass(cutoff, spacing_mm).filtfilt(&z);
     }
 
-    let seg_len = options.segment_length_mm;
     let n_seg = segment_of(*pos.last().unwrap_or(&0.0), seg_len) + 1;
     let mut members: Vec<Vec<usize>> = vec![Vec::new(); n_seg];
     for (i, &p) in pos.iter().enumerate() {
@@ -224,7 +228,7 @@ pub fn mean_profile_depth(profile: &Profile, options: &MpdOptions) -> Result<Mpd
         let spike_fraction = idx.iter().filter(|&&i| spike[i]).count() as f64 / idx.len() as f64;
         let msd_mm = msd(&zs);
         segments.push(Segment {
-            start_mm: s as f64 * seg_len,
+            start_mm: (absolute_mm / seg_len).floor() * seg_len + s as f64 * seg_len,
             msd_mm,
             dropout_fraction,
             spike_fraction,

@@ -1,0 +1,52 @@
+//! Helpers shared by the native and the wasm tests.
+#![allow(dead_code)]
+
+use serde_json::Value;
+
+/// Compares two JSON documents number by number: every number within
+/// `rel` relative (or 1e-300 absolute, for exact zeros), everything else equal.
+/// Returns the path of the first difference.
+pub fn json_close(a: &Value, b: &Value, rel: f64, path: &str) -> Result<(), String> {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            let tol = rel * x.abs().max(y.abs());
+            if (x - y).abs() <= tol.max(1e-300) {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{path}: {x} vs {y} (relative {:.3e})",
+                    (x - y).abs() / x.abs().max(y.abs())
+                ))
+            }
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            if x.len() != y.len() {
+                return Err(format!("{path}: length {} vs {}", x.len(), y.len()));
+            }
+            for (i, (p, q)) in x.iter().zip(y).enumerate() {
+                json_close(p, q, rel, &format!("{path}[{i}]"))?;
+            }
+            Ok(())
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            for (k, v) in x {
+                let w = y.get(k).ok_or(format!("{path}.{k}: missing"))?;
+                json_close(v, w, rel, &format!("{path}.{k}"))?;
+            }
+            if let Some(k) = y.keys().find(|k| !x.contains_key(*k)) {
+                return Err(format!("{path}.{k}: unexpected"));
+            }
+            Ok(())
+        }
+        _ if a == b => Ok(()),
+        _ => Err(format!("{path}: {a} vs {b}")),
+    }
+}
+
+/// The shared real profile (../shared/data), as bytes compiled into the test.
+pub const CAPTIF_STATION1: &[u8] =
+    include_bytes!("../../../shared/data/captif_slp_chipseal_station1.dat");
+
+/// Native texture metrics of it, committed; see tests/reference_profile.rs.
+pub const CAPTIF_STATION1_GOLDEN: &str = include_str!("../golden/captif_station1_metrics.json");

@@ -1,0 +1,172 @@
+//! Property tests of the reader: no bytes make it panic, and every format it
+//! claims to read gives back the numbers that were written.
+
+use proptest::prelude::*;
+use texroll::profile::{read_profile, LengthUnit, ReadOptions};
+use texroll::{analyse_file, AnalysisRequest};
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn any_bytes_give_a_result_or_an_error(bytes in proptest::collection::vec(any::<u8>(), 0..4096)) {
+        let _ = analyse_file(&bytes, &AnalysisRequest::default());
+    }
+
+    #[test]
+    fn any_numeric_looking_text_gives_a_result_or_an_error(
+        lines in proptest::collection::vec(
+            proptest::collection::vec(
+                prop_oneof![
+                    Just("NaN".to_string()), Just("".to_string()), Just("-9999".to_string()),
+                    Just("x (mm)".to_string()), Just("*****DATA*****".to_string()),
+                    (-1e4f64..1e4).prop_map(|v| format!("{v}")),
+                    (0u32..100000).prop_map(|v| format!("{v}")),
+                    (-100f64..100.0).prop_map(|v| format!("{v:.3}").replace('.', ",")),
+                ],
+                0..4,
+            ),
+            0..300,
+        ),
+        sep in prop_oneof![Just("\t"), Just(";"), Just(","), Just(" ")],
+        spacing in prop_oneof![Just(None), (0.0f64..2.0).prop_map(Some)],
+    ) {
+        let text: String = lines.iter().map(|f| f.join(sep) + "\n").collect();
+        let mut request = AnalysisRequest::default();
+        request.read.spacing_mm = spacing;
+        if let Ok(report) = analyse_file(text.as_bytes(), &request) {
+            // Whatever is reported is a number, never NaN.
+            prop_assert!(report.rms_mm.is_finite() && report.rsk.is_finite() && report.rku.is_finite());
+            prop_assert!(report.mpd_mm.is_none_or(f64::is_finite));
+            prop_assert!(report.spectrum.level_db.iter().all(|l| l.is_finite()));
+        }
+    }
+
+    #[test]
+    fn written_profiles_read_back(
+        heights_um in proptest::collection::vec(-5000i32..5000, 700..1200),
+        spacing_index in 0usize..3,
+        format in 0usize..5,
+        unit in 0usize..3,
+        header in any::<bool>(),
+    ) {
+        let spacing_mm = [0.2, 0.25, 0.5][spacing_index];
+        let (unit, per_mm, name) = [(LengthUnit::Mm, 1.0, "mm"), (LengthUnit::M, 1e-3, "m"), (LengthUnit::Um, 1e3, "µm")][unit];
+        let (sep, decimal_comma) = [("\t", false), (";", true), (",", false), (" ", false), (" ", true)][format];
+        let mut text = String::new();
+        if header {
+            text += &format!("distance ({name}){sep}height ({name})\n");
+        }
+        for (i, h) in heights_um.iter().enumerate() {
+            let x = i as f64 * spacing_mm * per_mm;
+            let z = *h as f64 * 1e-3 * per_mm;
+            let (x, z) = (format!("{x:.9}"), format!("{z:.9}"));
+            let (x, z) = if decimal_comma { (x.replace('.', ","), z.replace('.', ",")) } else { (x, z) };
+            text += &format!("{x}{sep}{z}\n");
+        }
+        let options = ReadOptions { units: (!header).then_some(unit), ..ReadOptions::default() };
+        let p = read_profile(text.as_bytes(), &options).unwrap();
+        prop_assert_eq!(p.report.units, unit);
+        prop_assert_eq!(p.report.decimal_comma, decimal_comma);
+        prop_assert_eq!(p.len(), heights_um.len());
+        prop_assert!((p.spacing_m * 1e3 - spacing_mm).abs() < 1e-9);
+        for (z, h) in p.heights_m.iter().zip(&heights_um) {
+            prop_assert!((z - *h as f64 * 1e-6).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn units_are_detected_from_magnitudes() {
+    let write = |per_mm: f64| -> String {
+        (0..600)
+            .map(|i| {
+                format!(
+                    "{} {}\n",
+                    i as f64 * 0.5 * per_mm,
+                    (i as f64 * 0.3).sin() * 2.0 * per_mm
+                )
+            })
+            .collect()
+    };
+    for (per_mm, unit) in [
+        (1.0, LengthUnit::Mm),
+        (1e-3, LengthUnit::M),
+        (1e3, LengthUnit::Um),
+    ] {
+        let p = read_profile(write(per_mm).as_bytes(), &ReadOptions::default()).unwrap();
+        assert_eq!(p.report.units, unit);
+        assert!(p.report.units_source.starts_with("detected"));
+        assert!((p.spacing_m - 0.5e-3).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn errors_name_the_problem() {
+    let msg = |text: &str| {
+        analyse_file(text.as_bytes(), &AnalysisRequest::default())
+            .unwrap_err()
+            .to_string()
+    };
+    assert_eq!(msg(""), "the file is empty");
+    assert!(msg("hello\nworld\n").starts_with("no numeric data"));
+    assert!(msg("0 1\n0.5 2\n").starts_with("the profile is 0.5 mm long; at least 100 mm"));
+    let short_then_bad = "0 1\n0.5 2\n1.0 x\n";
+    assert_eq!(msg(short_then_bad), "line 3: column 2: `x` is not a number");
+    let too_many_columns = "0 1 2 3\n";
+    assert!(msg(too_many_columns).starts_with("line 1: 4 columns"));
+    let all_nan: String = (0..400)
+        .map(|i| format!("{} NaN\n", i as f64 * 0.5))
+        .collect();
+    assert_eq!(
+        msg(&all_nan),
+        "every height is a drop-out: there is nothing to measure"
+    );
+    let big = vec![b' '; texroll::profile::MAX_FILE_BYTES + 1];
+    assert!(analyse_file(&big, &AnalysisRequest::default())
+        .unwrap_err()
+        .to_string()
+        .contains("limit"));
+}
+
+#[test]
+fn gaps_and_non_uniform_spacing_are_resampled() {
+    // 0.5 mm steps with rows 100..120 missing: a gap of 10.5 mm.
+    let text: String = (0..600)
+        .filter(|i| !(100..120).contains(i))
+        .map(|i| format!("{} {}\n", i as f64 * 0.5, (i as f64 * 0.1).sin()))
+        .collect();
+    let p = read_profile(text.as_bytes(), &ReadOptions::default()).unwrap();
+    assert!(p.report.resampled);
+    assert_eq!(p.len(), 600);
+    assert_eq!(p.report.gap_points, 20);
+    assert_eq!(p.report.interpolated_points(), 20);
+    // Inside the gap, the heights lie on the straight line across it.
+    let (a, b) = (p.heights_m[99], p.heights_m[120]);
+    assert!((p.heights_m[110] - (a + (b - a) * 11.0 / 21.0)).abs() < 1e-12);
+}
+
+#[test]
+fn baselines_follow_the_file_x_wherever_it_starts() {
+    let rows = |x0: f64| -> String {
+        (0..1000)
+            .map(|i| {
+                format!(
+                    "{} {}\n",
+                    x0 + i as f64 * 0.5,
+                    (i as f64 * 0.7).sin() + (i as f64 * 0.05).cos()
+                )
+            })
+            .collect()
+    };
+    let base = analyse_file(rows(0.0).as_bytes(), &AnalysisRequest::default()).unwrap();
+    for x0 in [1e8, -3000.0, 5e5] {
+        let r = analyse_file(rows(x0).as_bytes(), &AnalysisRequest::default()).unwrap();
+        assert_eq!(r.total_segments, base.total_segments);
+        assert!(
+            (r.mpd_mm.unwrap() - base.mpd_mm.unwrap()).abs() < 1e-9,
+            "start {x0}"
+        );
+        assert_eq!(r.segments[0].start_mm, x0);
+    }
+}
