@@ -11,7 +11,7 @@ pub mod report;
 pub mod texture;
 
 #[cfg(target_arch = "wasm32")]
-mod wasm;
+pub mod wasm;
 
 pub use error::Error;
 pub use report::{analyse_file, AnalysisRequest, MetricsReport};

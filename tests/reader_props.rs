@@ -1,5 +1,6 @@
 //! Property tests of the reader: no bytes make it panic, and every format it
 //! claims to read gives back the numbers that were written.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use texroll::profile::{read_profile, LengthUnit, ReadOptions};

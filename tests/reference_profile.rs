@@ -1,6 +1,7 @@
 //! The real CAPTIF chip-seal profile of ../shared/data against the values
 //! captif-slp 0.22 gives for it (../shared/data/README.md), and the golden
 //! file the wasm test compares with.
+#![cfg(not(target_arch = "wasm32"))]
 
 mod common;
 

@@ -1,4 +1,5 @@
 //! Texture metrics of profiles whose metrics follow in closed form.
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::f64::consts::PI;
 

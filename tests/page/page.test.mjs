@@ -1,0 +1,134 @@
+// The calculator page in real headless Chromium (Debian's), driven by
+// playwright-core: it loads, computes in WebAssembly, and shows the same
+// numbers as the native CLI. Screenshots go to test-artifacts/ (not committed).
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { startServer } from '../../scripts/serve.mjs';
+
+const root = fileURLToPath(new URL('../..', import.meta.url));
+const artifacts = join(root, 'test-artifacts');
+const sharedProfile = join(root, '..', 'shared', 'data', 'captif_slp_chipseal_station1.dat');
+const bundledProfile = join(root, 'www', 'samples', 'captif_chipseal_station1.dat');
+
+const chromiumPath = () => {
+  for (const p of [process.env.CHROMIUM, '/usr/bin/chromium', '/usr/bin/chromium-browser']) {
+    if (p && existsSync(p)) return p;
+  }
+  throw new Error('Debian chromium not found: run scripts/setup.sh');
+};
+
+/** `texroll metrics FILE --json` of the native core. */
+function cli(file, ...args) {
+  const out = execFileSync('cargo', ['run', '--release', '--quiet', '--bin', 'texroll', '--', 'metrics', file, '--json', ...args], {
+    cwd: root,
+    encoding: 'utf8',
+  });
+  return JSON.parse(out);
+}
+
+const shown = (v, digits) => (v === null ? '—' : v.toFixed(digits));
+const DIGITS = { mpd_mm: 3, etd_mm: 3, rms_mm: 3, ra_mm: 3, rsk: 3, rku: 3, lmi_db: 1, lma_db: 1, lme_db: 1 };
+
+let server, browser, base;
+before(async () => {
+  mkdirSync(artifacts, { recursive: true });
+  server = await startServer({ port: 0 });
+  base = `http://127.0.0.1:${server.address().port}`;
+  browser = await chromium.launch({
+    executablePath: chromiumPath(),
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+});
+after(async () => {
+  await browser?.close();
+  server?.close();
+});
+
+async function openPage() {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 900 } });
+  const problems = [];
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.goto(`${base}/`);
+  await page.waitForFunction(() => document.body.dataset.state === 'done', null, { timeout: 60000 });
+  return { page, problems };
+}
+
+async function metricsOnPage(page) {
+  return page.evaluate(() =>
+    Object.fromEntries([...document.querySelectorAll('td[data-metric]')].map((td) => [td.dataset.metric, td.textContent])),
+  );
+}
+
+function assertSameAsCli(onPage, native) {
+  for (const [key, digits] of Object.entries(DIGITS)) {
+    assert.equal(onPage[key], shown(native[key], digits), `${key} on the page vs the CLI`);
+  }
+}
+
+test('first load shows the computed default sample with no console errors', async () => {
+  const { page, problems } = await openPage();
+  assertSameAsCli(await metricsOnPage(page), cli(bundledProfile));
+  assert.match(await page.textContent('#status'), /captif_chipseal_station1\.dat: computed in \d+ ms/);
+  assert.equal(await page.locator('#plot-profile .main-svg').count() > 0, true, 'profile plot drawn');
+  assert.equal(await page.locator('#plot-spectrum .main-svg').count() > 0, true, 'spectrum plot drawn');
+  await page.screenshot({ path: join(artifacts, 'first-load.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('uploading the shared real profile shows the MPD of the CLI, at both spike constants', async () => {
+  const { page, problems } = await openPage();
+  await page.setInputFiles('#file', sharedProfile);
+  await page.waitForFunction(() => /captif_slp_chipseal_station1\.dat: computed/.test(document.getElementById('status').textContent));
+  const native = cli(sharedProfile);
+  const onPage = await metricsOnPage(page);
+  assertSameAsCli(onPage, native);
+  // The reference of ../shared/data/README.md: captif-slp gives 2.822 mm.
+  assert.ok(Math.abs(Number(onPage.mpd_mm) / 2.822 - 1) < 0.02, onPage.mpd_mm);
+
+  await page.fill('#alpha', '6');
+  await page.click('#compute');
+  await page.waitForFunction(() => document.querySelector('[data-metric="mpd_note"]').textContent.includes('α = 6'));
+  const at6 = await metricsOnPage(page);
+  assert.equal(at6.mpd_mm, shown(cli(sharedProfile, '--spike-alpha', '6').mpd_mm, 3));
+  assert.match(at6.mpd_note, /^15 of 17 baselines valid/);
+  await page.screenshot({ path: join(artifacts, 'shared-profile-alpha6.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('a malformed file and an out-of-range parameter show clear messages and break nothing', async () => {
+  const { page, problems } = await openPage();
+  const before = await metricsOnPage(page);
+  const bad = join(artifacts, 'malformed.txt');
+  writeFileSync(bad, 'distance (mm)\theight (mm)\n0\t1.0\n0.5\t1.2\n1.0\toops\n');
+  await page.setInputFiles('#file', bad);
+  await page.waitForSelector('#error:not([hidden])');
+  assert.equal(await page.textContent('#error'), 'malformed.txt: line 4: column 2: `oops` is not a number');
+  assert.deepEqual(await metricsOnPage(page), before, 'the previous result stays');
+  await page.screenshot({ path: join(artifacts, 'malformed-file.png'), fullPage: true });
+
+  // A sample still computes after the error.
+  await page.click('[data-sample="generated_sine_10mm.csv"]');
+  await page.waitForFunction(() => /generated_sine_10mm\.csv: computed/.test(document.getElementById('status').textContent));
+  assert.equal((await metricsOnPage(page)).rms_mm, '0.707');
+  assert.equal(await page.isHidden('#error'), true);
+
+  await page.fill('#alpha', '0.1');
+  await page.click('#compute');
+  assert.equal(await page.textContent('#alpha-msg'), 'Spike constant α must be a number from 0.5 to 100.');
+  assert.equal(await page.getAttribute('#alpha', 'aria-invalid'), 'true');
+  assert.match(await page.textContent('#error'), /out of range/);
+  assert.equal((await metricsOnPage(page)).rms_mm, '0.707', 'nothing else changed');
+  await page.screenshot({ path: join(artifacts, 'bad-parameter.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await page.close();
+});

@@ -1,0 +1,41 @@
+//! The core compiled to WebAssembly and run in headless Chromium
+//! (`wasm-pack test --headless --chrome`): it must give the native numbers.
+#![cfg(target_arch = "wasm32")]
+
+mod common;
+
+use common::{json_close, CAPTIF_STATION1, CAPTIF_STATION1_GOLDEN};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn golden() -> serde_json::Value {
+    serde_json::from_str(CAPTIF_STATION1_GOLDEN).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn core_metrics_in_wasm_equal_native_to_1e_12() {
+    let report = texroll::analyse_file(CAPTIF_STATION1, &Default::default()).unwrap();
+    let actual = serde_json::to_value(&report).unwrap();
+    json_close(&actual, &golden(), 1e-12, "").unwrap();
+}
+
+#[wasm_bindgen_test]
+fn facade_gives_the_same_numbers_to_javascript() {
+    let value = texroll::wasm::analyse(CAPTIF_STATION1, JsValue::UNDEFINED).unwrap();
+    let actual: serde_json::Value = serde_wasm_bindgen::from_value(value).unwrap();
+    json_close(&actual, &golden(), 1e-12, "").unwrap();
+}
+
+#[wasm_bindgen_test]
+fn facade_reports_errors_as_messages() {
+    let err = texroll::wasm::analyse(b"0 1\n1 2\n2 abc\n", JsValue::UNDEFINED).unwrap_err();
+    assert_eq!(err.as_string().unwrap(), "line 3: column 2: `abc` is not a number");
+    let options = js_sys::JSON::parse(r#"{"texture":{"mpd":{"spike_alpha":-1}}}"#).unwrap();
+    let err = texroll::wasm::analyse(CAPTIF_STATION1, options).unwrap_err();
+    assert_eq!(
+        err.as_string().unwrap(),
+        "parameter `spike_alpha` = -1: must lie between 0.5 and 100"
+    );
+}

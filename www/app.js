@@ -1,0 +1,246 @@
+// The calculator page: reads the inputs, sends the file to the worker,
+// shows the metrics and plots. No texture computation happens here: every
+// number comes from the Rust core (pkg/, WebAssembly).
+
+const $ = (id) => document.getElementById(id);
+
+/** Documented limits of the inputs (README, "Limits"); the core checks them too. */
+const LIMITS = {
+  alpha: { min: 0.5, max: 100, label: 'Spike constant α' },
+  kappa: { min: 1, max: 1e6, label: 'Curvature limit κ' },
+  spacing: { min: 0.001, max: 100, label: 'Spacing', optional: true },
+};
+const MAX_FILE_BYTES = 64 * 1024 * 1024;
+
+let worker = null;
+let nextId = 1;
+let pending = null; // {id, resolve, reject}
+let current = null; // {name, bytes}
+
+function startWorker() {
+  worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  worker.onmessage = ({ data }) => {
+    if (!pending || data.id !== pending.id) return;
+    const p = pending;
+    pending = null;
+    if (data.version) $('version').textContent = data.version;
+    data.ok ? p.resolve(data) : p.reject(new Error(data.error));
+  };
+  worker.onerror = (e) => {
+    if (pending) {
+      pending.reject(new Error(`the computation stopped: ${e.message ?? 'worker error'}`));
+      pending = null;
+    }
+    worker.terminate();
+    startWorker();
+  };
+}
+
+function runInWorker(bytes, options) {
+  return new Promise((resolve, reject) => {
+    const id = nextId++;
+    pending = { id, resolve, reject };
+    // Copy: the transferred buffer leaves this thread, the file stays loaded.
+    const copy = bytes.slice().buffer;
+    worker.postMessage({ id, bytes: copy, options }, [copy]);
+  });
+}
+
+function cancel() {
+  if (!pending) return;
+  pending.reject(new Error('cancelled'));
+  pending = null;
+  worker.terminate();
+  startWorker();
+}
+
+/** Reads and checks a numeric field; shows the problem next to it. */
+function numberField(id) {
+  const input = $(id);
+  const msg = $(`${id}-msg`);
+  const lim = LIMITS[id];
+  const raw = input.value.trim();
+  msg.textContent = '';
+  input.removeAttribute('aria-invalid');
+  if (raw === '' && lim.optional) return { ok: true, value: null };
+  const v = Number(raw);
+  if (raw === '' || !Number.isFinite(v) || v < lim.min || v > lim.max) {
+    msg.textContent = `${lim.label} must be a number from ${lim.min} to ${lim.max}.`;
+    input.setAttribute('aria-invalid', 'true');
+    return { ok: false };
+  }
+  return { ok: true, value: v };
+}
+
+function readOptions() {
+  const alpha = numberField('alpha');
+  const kappa = numberField('kappa');
+  const spacing = numberField('spacing');
+  if (!alpha.ok || !kappa.ok || !spacing.ok) return null;
+  return {
+    read: {
+      units: $('units').value || null,
+      spacing_mm: spacing.value,
+      trim_plates: $('trim-plates').checked,
+    },
+    texture: {
+      mpd: { spike_alpha: alpha.value },
+      envelope: $('envelope').checked ? { max_curvature_per_m: kappa.value } : null,
+    },
+    preview_points: 4000,
+  };
+}
+
+const fmt = (v, digits) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits));
+
+function showError(message) {
+  const el = $('error');
+  el.textContent = message;
+  el.hidden = !message;
+}
+
+function renderMetrics(name, r) {
+  $('source-name').textContent = `— ${name}`;
+  const set = (key, text) => {
+    document.querySelector(`[data-metric="${key}"]`).textContent = text;
+  };
+  set('mpd_mm', fmt(r.mpd_mm, 3));
+  set(
+    'mpd_note',
+    `${r.valid_segments} of ${r.total_segments} baselines valid` +
+      (r.mpd_stdev_mm != null ? `, s = ${fmt(r.mpd_stdev_mm, 3)} mm` : '') +
+      `, α = ${r.spike_alpha}`,
+  );
+  set('etd_mm', fmt(r.etd_mm, 3));
+  set('rms_mm', fmt(r.rms_mm, 3));
+  set('ra_mm', fmt(r.ra_mm, 3));
+  set('rsk', fmt(r.rsk, 3));
+  set('rku', fmt(r.rku, 3));
+  set('lmi_db', fmt(r.lmi_db, 1));
+  set('lma_db', fmt(r.lma_db, 1));
+  set('lme_db', fmt(r.lme_db, 1));
+  const rd = r.read;
+  const units = { mm: 'mm', m: 'm', um: 'µm' }[rd.units];
+  const parts = [
+    `${rd.format} file, ${rd.delimiter} separated${rd.decimal_comma ? ', decimal commas' : ''}`,
+    `units ${units} (${rd.units_source})`,
+    `${r.samples.toLocaleString('en')} samples at ${fmt(r.spacing_mm, 4)} mm over ${fmt(r.length_m, 3)} m`,
+    `${r.interpolated_points.toLocaleString('en')} points interpolated (drop-outs and gaps)`,
+  ];
+  if (rd.plates_trimmed_mm) {
+    parts.push(`reference plates cut: kept ${fmt(rd.plates_trimmed_mm[0], 1)}–${fmt(rd.plates_trimmed_mm[1], 1)} mm`);
+  }
+  if (r.enveloped) parts.push('profile enveloped');
+  $('read-summary').textContent = parts.join(' · ') + '.';
+}
+
+const plotLayout = (title, xaxis, yaxis) => ({
+  title: { text: title, font: { size: 15 } },
+  margin: { l: 60, r: 15, t: 40, b: 50 },
+  xaxis,
+  yaxis,
+  hovermode: 'closest',
+});
+
+function renderPlots(r) {
+  if (!window.Plotly) return;
+  const cfg = { responsive: true, displaylogo: false };
+  Plotly.react(
+    'plot-profile',
+    [{ x: r.preview.x_m, y: r.preview.z_mm, type: 'scatter', mode: 'lines', line: { width: 1 }, name: 'profile',
+       hovertemplate: 'x = %{x:.4f} m<br>z = %{y:.3f} mm<extra></extra>' }],
+    plotLayout('Profile', { title: { text: 'distance x [m]' } }, { title: { text: 'height z [mm]' } }),
+    cfg,
+  );
+  const s = r.spectrum;
+  Plotly.react(
+    'plot-spectrum',
+    [{ x: s.centre_wavelength_mm, y: s.level_db, type: 'scatter', mode: 'lines+markers', name: 'L_tx',
+       hovertemplate: 'λ = %{x} mm<br>L = %{y:.1f} dB<extra></extra>' }],
+    plotLayout(
+      '1/3-octave texture spectrum (ISO 13473-4)',
+      { title: { text: 'centre wavelength λ [mm]' }, type: 'log', autorange: 'reversed',
+        tickvals: [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500] },
+      { title: { text: 'L_tx [dB re 1 µm]' } },
+    ),
+    cfg,
+  );
+}
+
+async function compute() {
+  if (!current) return;
+  const options = readOptions();
+  if (!options) {
+    showError('Some parameters are out of range: see the messages beside them.');
+    return;
+  }
+  showError('');
+  $('status').textContent = `Computing ${current.name}…`;
+  $('compute').disabled = true;
+  $('cancel').hidden = false;
+  try {
+    const { report, ms } = await runInWorker(current.bytes, options);
+    renderMetrics(current.name, report);
+    renderPlots(report);
+    $('status').textContent = `${current.name}: computed in ${ms.toFixed(0)} ms.`;
+    document.body.dataset.state = 'done';
+  } catch (e) {
+    const message = e.message === 'cancelled' ? 'Cancelled.' : `${current.name}: ${e.message}`;
+    if (e.message !== 'cancelled') showError(message);
+    $('status').textContent = e.message === 'cancelled' ? message : 'The file could not be analysed.';
+    document.body.dataset.state = 'error';
+  } finally {
+    $('compute').disabled = false;
+    $('cancel').hidden = true;
+  }
+}
+
+async function loadFile(file) {
+  if (file.size > MAX_FILE_BYTES) {
+    showError(`${file.name}: the file is ${file.size} bytes; the limit is ${MAX_FILE_BYTES} bytes (64 MiB).`);
+    return;
+  }
+  current = { name: file.name, bytes: new Uint8Array(await file.arrayBuffer()) };
+  await compute();
+}
+
+async function loadSample(name) {
+  const response = await fetch(`samples/${name}`);
+  if (!response.ok) {
+    showError(`sample ${name} could not be loaded (${response.status}).`);
+    return;
+  }
+  current = { name, bytes: new Uint8Array(await response.arrayBuffer()) };
+  await compute();
+}
+
+function wire() {
+  $('file').addEventListener('change', (e) => e.target.files[0] && loadFile(e.target.files[0]));
+  const drop = $('drop');
+  drop.addEventListener('dragover', (e) => {
+    e.preventDefault();
+    drop.classList.add('over');
+  });
+  drop.addEventListener('dragleave', () => drop.classList.remove('over'));
+  drop.addEventListener('drop', (e) => {
+    e.preventDefault();
+    drop.classList.remove('over');
+    if (e.dataTransfer.files[0]) loadFile(e.dataTransfer.files[0]);
+  });
+  drop.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' || e.key === ' ') {
+      e.preventDefault();
+      $('file').click();
+    }
+  });
+  for (const b of document.querySelectorAll('[data-sample]')) {
+    b.addEventListener('click', () => loadSample(b.dataset.sample));
+  }
+  $('compute').addEventListener('click', compute);
+  $('cancel').addEventListener('click', cancel);
+  for (const id of ['alpha', 'kappa', 'spacing']) $(id).addEventListener('input', () => numberField(id));
+}
+
+startWorker();
+wire();
+loadSample('captif_chipseal_station1.dat');
