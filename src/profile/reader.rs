@@ -75,7 +75,11 @@ fn decode(bytes: &[u8]) -> Result<String, ReadError> {
         Ok(s) => s.to_string(),
         Err(_) => bytes.iter().map(|&b| b as char).collect(),
     };
-    Ok(text.replace("\r\n", "\n").replace('\r', "\n"))
+    Ok(if text.contains('\r') {
+        text.replace("\r\n", "\n").replace('\r', "\n")
+    } else {
+        text
+    })
 }
 
 fn is_comment(line: &str) -> bool {
@@ -85,25 +89,24 @@ fn is_comment(line: &str) -> bool {
 
 fn parse_field(token: &str, decimal_comma: bool) -> Option<Field> {
     let t = token.trim();
+    // Numbers first: they are nearly every field of a file.
+    if t.starts_with(|c: char| c.is_ascii_digit() || matches!(c, '-' | '+' | '.')) {
+        let parsed = if decimal_comma && t.contains(',') {
+            t.replace(',', ".").parse::<f64>()
+        } else {
+            t.parse::<f64>()
+        };
+        // Rust accepts "inf" and "infinity"; no instrument writes them as heights.
+        if let Some(v) = parsed.ok().filter(|v| v.is_finite()) {
+            return Some(Field::Number(v));
+        }
+    }
     let lower = t.to_ascii_lowercase();
-    if matches!(
+    matches!(
         lower.as_str(),
         "" | "nan" | "-nan" | "na" | "n/a" | "-" | "--" | "null" | "none" | "?"
-    ) {
-        return Some(Field::Missing);
-    }
-    // Rust would accept "inf" and "infinity": no instrument writes them as heights.
-    if lower.contains("inf") {
-        return None;
-    }
-    let normalised;
-    let t = if decimal_comma {
-        normalised = t.replace(',', ".");
-        normalised.as_str()
-    } else {
-        t
-    };
-    t.parse::<f64>().ok().map(Field::Number)
+    )
+    .then_some(Field::Missing)
 }
 
 /// True when every field of the line parses as a number or a drop-out token

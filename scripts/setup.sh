@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Installs what texroll needs and is missing, then builds the CLI and the wasm
+# package (pkg/). Safe to run again: every step skips what is already there.
+# Sources: ../shared/TOOLCHAIN.md, with two corrections found on this machine
+# (see README, "Toolchain notes").
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
+
+log() { printf '[setup] %s\n' "$*"; }
+as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+
+# wasm-bindgen CLI must equal the crate pinned in Cargo.toml.
+WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)
+
+missing_apt=()
+command -v chromium >/dev/null || missing_apt+=(chromium)
+command -v chromedriver >/dev/null || missing_apt+=(chromium-driver)
+if [ ${#missing_apt[@]} -gt 0 ]; then
+  log "installing ${missing_apt[*]} (Debian packages)"
+  as_root apt-get update -qq
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing_apt[@]}" >/dev/null
+fi
+
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  log "adding the wasm32-unknown-unknown target"
+  rustup target add wasm32-unknown-unknown
+fi
+
+if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WASM_BINDGEN_VERSION" ]; then
+  log "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION"
+  # Its lock file names webpki-roots 1.0.11, which the registry here lacks:
+  # fall back to a fresh resolution of the same version.
+  cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --locked --force 2>/dev/null \
+    || cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
+fi
+
+if ! command -v wasm-pack >/dev/null; then
+  log "installing wasm-pack"
+  cargo install wasm-pack --locked 2>/dev/null || cargo install wasm-pack
+fi
+
+# npm packages: Plotly for the page, playwright-core for its tests, binaryen
+# for wasm-opt (Debian 12's binaryen 108 breaks wasm-bindgen's externref table).
+if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+  log "installing npm packages"
+  npm ci --no-audit --no-fund --loglevel=error
+fi
+
+log "building the CLI"
+cargo build --release --bin texroll --quiet
+log "building the wasm package (pkg/)"
+wasm-pack --quiet build --target web --release --out-dir pkg --no-typescript -- --no-default-features
+log "wasm size: $(stat -c %s pkg/texroll_bg.wasm) bytes"

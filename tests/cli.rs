@@ -1,0 +1,120 @@
+//! The `texroll` command as a user runs it.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::process::Command;
+
+const SHARED: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../shared/data/captif_slp_chipseal_station1.dat"
+);
+
+fn texroll(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_texroll"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn metrics_json_has_the_documented_fields() {
+    let out = texroll(&["metrics", SHARED, "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in [
+        "mpd_mm",
+        "etd_mm",
+        "rms_mm",
+        "ra_mm",
+        "rsk",
+        "rku",
+        "lmi_db",
+        "lma_db",
+        "lme_db",
+        "valid_segments",
+        "total_segments",
+        "samples",
+        "spacing_mm",
+        "length_m",
+        "interpolated_points",
+    ] {
+        assert!(v[key].is_number(), "{key}: {}", v[key]);
+    }
+    let s = &v["spectrum"];
+    assert_eq!(
+        s["centre_wavelength_mm"].as_array().unwrap().len(),
+        s["level_db"].as_array().unwrap().len()
+    );
+    assert!((v["mpd_mm"].as_f64().unwrap() - 2.8225).abs() < 1e-3);
+    assert!(
+        (v["etd_mm"].as_f64().unwrap() - (0.2 + 0.8 * v["mpd_mm"].as_f64().unwrap())).abs() < 1e-12
+    );
+}
+
+#[test]
+fn options_reach_the_core() {
+    let out = texroll(&[
+        "metrics",
+        SHARED,
+        "--json",
+        "--spike-alpha",
+        "6",
+        "--envelope",
+        "--envelope-curvature-per-m",
+        "800",
+    ]);
+    let cli: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut request = texroll::AnalysisRequest::default();
+    request.texture.mpd.spike_alpha = 6.0;
+    request.texture.envelope = Some(texroll::texture::EnvelopeOptions {
+        max_curvature_per_m: 800.0,
+    });
+    let bytes = std::fs::read(SHARED).unwrap();
+    let core = serde_json::to_value(texroll::analyse_file(&bytes, &request).unwrap()).unwrap();
+    assert_eq!(cli, core);
+    let plain =
+        serde_json::to_value(texroll::analyse_file(&bytes, &Default::default()).unwrap()).unwrap();
+    assert_ne!(cli["mpd_mm"], plain["mpd_mm"]);
+}
+
+#[test]
+fn table_output_is_readable() {
+    let out = texroll(&["metrics", SHARED]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("MPD       2.823 mm"), "{text}");
+    assert!(text.contains("4 of 17 segments valid"));
+    assert!(text.contains("reference plates") || text.contains("captif-slp"));
+}
+
+#[test]
+fn errors_go_to_stderr_with_a_failure_code() {
+    let dir = std::env::temp_dir().join(format!("texroll-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "x,z\n0,1\n0.5,abc\n").unwrap();
+    let out = texroll(&["metrics", bad.to_str().unwrap(), "--json"]);
+    assert!(!out.status.success());
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.ends_with("bad.csv: line 3: column 2: `abc` is not a number\n"),
+        "{err}"
+    );
+    let out = texroll(&["metrics", "/no/such/file"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("/no/such/file"));
+    let out = texroll(&["metrics", SHARED, "--spike-alpha", "0"]);
+    assert_eq!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .lines()
+            .last()
+            .unwrap(),
+        format!("texroll: {SHARED}: parameter `spike_alpha` = 0: must lie between 0.5 and 100")
+    );
+}
