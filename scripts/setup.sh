@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what texroll needs and is missing, then builds the CLI and the wasm
-# package (pkg/). Safe to run again: every step skips what is already there.
+# Installs what texroll needs and is missing, then builds the wasm
+# package (pkg/); the native CLI is built by the test command (cargo test).
+# Safe to run again: every step skips what is already there.
 # Sources: ../shared/TOOLCHAIN.md, with two corrections found on this machine
 # (see README, "Toolchain notes").
 set -euo pipefail
@@ -47,8 +48,6 @@ if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modu
   npm ci --no-audit --no-fund --loglevel=error
 fi
 
-log "building the CLI"
-cargo build --release --bin texroll --quiet
 log "building the wasm package (pkg/)"
 wasm-pack --quiet build --target web --release --out-dir pkg --no-typescript -- --no-default-features
 log "wasm size: $(stat -c %s pkg/texroll_bg.wasm) bytes"

@@ -7,7 +7,10 @@ bash scripts/setup.sh
 export PATH="$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
 
 echo "== native tests (cargo test)"
-cargo test --release
+# Profile "ci" (Cargo.toml): release optimisation without LTO. It also builds
+# target/ci/texroll, the native CLI the page tests compare against.
+cargo test --profile ci
+export TEXROLL_BIN="$PWD/target/ci/texroll"
 
 echo "== the core as WebAssembly in headless Chromium"
 CHROMEDRIVER=$(command -v chromedriver) wasm-pack test --headless --chrome -- --test wasm

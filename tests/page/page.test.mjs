@@ -23,13 +23,11 @@ const chromiumPath = () => {
   throw new Error('Debian chromium not found: run scripts/setup.sh');
 };
 
-/** `texroll metrics FILE --json` of the native core. */
+/** `texroll metrics FILE --json` of the native core, as scripts/test.sh built it. */
 function cli(file, ...args) {
-  const out = execFileSync('cargo', ['run', '--release', '--quiet', '--bin', 'texroll', '--', 'metrics', file, '--json', ...args], {
-    cwd: root,
-    encoding: 'utf8',
-  });
-  return JSON.parse(out);
+  const bin = process.env.TEXROLL_BIN ?? join(root, 'target', 'ci', 'texroll');
+  if (!existsSync(bin)) throw new Error(`${bin} is missing: run scripts/test.sh (cargo test --profile ci builds it)`);
+  return JSON.parse(execFileSync(bin, ['metrics', file, '--json', ...args], { encoding: 'utf8' }));
 }
 
 const shown = (v, digits) => (v === null ? '—' : v.toFixed(digits));
