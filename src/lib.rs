@@ -9,6 +9,7 @@ pub mod error;
 pub mod profile;
 pub mod report;
 pub mod texture;
+pub mod tyre;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

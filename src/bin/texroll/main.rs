@@ -1,6 +1,8 @@
 //! The native command-line façade of texroll: parses arguments, calls the
 //! core, prints a table or JSON. No computation lives here.
 
+mod tyre_cmd;
+
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -54,6 +56,9 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Build the reduced tyre model: natural frequencies, contact grid,
+    /// Green's functions; optionally write it as a binary asset.
+    Tyre(tyre_cmd::TyreArgs),
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
@@ -157,6 +162,7 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             Ok(())
         }
+        Command::Tyre(args) => tyre_cmd::run(args),
     }
 }
 

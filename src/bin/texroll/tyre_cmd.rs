@@ -1,0 +1,158 @@
+//! `texroll tyre`: build the tyre model, print its summary, write its asset.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use texroll::tyre::summary::{modal_convergence, summarise, TyreSummary};
+use texroll::tyre::{asset, build_tyre, TyreSpec};
+
+#[derive(Args)]
+pub struct TyreArgs {
+    /// Vehicle speed, km/h.
+    #[arg(long, default_value_t = 80.0)]
+    speed_kmh: f64,
+    /// Wheel load, N.
+    #[arg(long, default_value_t = 4100.0)]
+    load_n: f64,
+    /// Road elements moved per time step, n_t.
+    #[arg(long, default_value_t = 1)]
+    nt: usize,
+    /// Highest circumferential order kept.
+    #[arg(long)]
+    max_circ_order: Option<usize>,
+    /// Highest lateral order kept.
+    #[arg(long)]
+    max_lat_order: Option<usize>,
+    /// Print the modal convergence study of the point response.
+    #[arg(long)]
+    convergence: bool,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Write the model as a binary asset (the format of src/tyre/asset.rs).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+pub fn run(args: TyreArgs) -> Result<(), String> {
+    let mut spec = TyreSpec::default();
+    spec.operating_point.speed_kmh = args.speed_kmh;
+    spec.operating_point.load_n = args.load_n;
+    spec.grid.nt = args.nt;
+    if let Some(n) = args.max_circ_order {
+        spec.grid.max_circ_order = n;
+    }
+    if let Some(q) = args.max_lat_order {
+        spec.grid.max_lat_order = q;
+    }
+    let model = build_tyre(&spec).map_err(|e| e.to_string())?;
+    let summary = summarise(&model);
+    let convergence = args.convergence.then(|| {
+        let truncations = [
+            (20, 3),
+            (40, 5),
+            (80, 9),
+            (120, 12),
+            (160, 15),
+            (240, 21),
+            (400, 31),
+        ];
+        modal_convergence(&spec, &truncations)
+    });
+    if let Some(path) = &args.out {
+        std::fs::write(path, asset::encode(&model))
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    if args.json {
+        let mut value = serde_json::to_value(&summary).map_err(|e| e.to_string())?;
+        if let Some(c) = &convergence {
+            value["convergence"] = serde_json::to_value(c).map_err(|e| e.to_string())?;
+        }
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?
+        );
+    } else {
+        print_summary(&summary);
+        if let Some(rows) = convergence {
+            println!("\n  modal convergence of the point response (centre of the belt):");
+            println!("    n_max q_max   C_static [m/N]      Δ    g(δt) [m/Ns]      Δ   |H| 100 Hz    Δ   |H| 500 Hz    Δ   |H| 2 kHz     Δ");
+            for r in rows {
+                print!(
+                    "    {:>5} {:>5}   {:>14.4e} {:>+6.2}%   {:>12.4e} {:>+6.2}%",
+                    r.max_circ_order,
+                    r.max_lat_order,
+                    r.point_static_compliance_m_per_n,
+                    100.0 * r.compliance_change,
+                    r.point_peak_m_per_ns,
+                    100.0 * r.peak_change
+                );
+                for k in 0..3 {
+                    print!(
+                        "   {:>9.3e} {:>+6.2}%",
+                        r.point_receptance_m_per_n[k],
+                        100.0 * r.receptance_change[k]
+                    );
+                }
+                println!();
+            }
+        }
+        if let Some(path) = &args.out {
+            println!("\n  wrote {}", path.display());
+        }
+    }
+    Ok(())
+}
+
+fn print_summary(s: &TyreSummary) {
+    let op = &s.spec.operating_point;
+    println!(
+        "texroll tyre — plate on elastic foundation, R = {} m, {} bar, {} N, {} km/h",
+        s.spec.tyre.radius_m,
+        s.spec.tyre.inflation_pa / 1e5,
+        op.load_n,
+        op.speed_kmh
+    );
+    println!(
+        "  belt: T_x = {:.1} kN/m, T_y = {:.1} kN/m, s = {:.3e} N/m³, α = {} 1/s",
+        s.tension_circ_n_per_m / 1e3,
+        s.tension_lat_n_per_m / 1e3,
+        s.foundation_n_per_m3,
+        s.spec.tyre.damping_alpha_per_s
+    );
+    println!("\n  lowest natural frequencies [Hz]:");
+    println!("      n  q    static  rotating   fixed fwd  fixed bwd");
+    for m in &s.lowest_modes {
+        println!(
+            "    {:>3} {:>2}  {:>8.1}  {:>8.1}   {:>9.1}  {:>9.1}",
+            m.n, m.q, m.static_hz, m.rotating_hz, m.fixed_forward_hz, m.fixed_backward_hz
+        );
+    }
+    println!(
+        "\n  contact grid: {} rows × {} columns = {} nodes, δx = {:.3} mm, δt = {:.4} ms (n_t = {})",
+        s.rows,
+        s.columns,
+        s.contact_nodes,
+        s.element_length_mm,
+        s.time_step_s * 1e3,
+        s.spec.grid.nt
+    );
+    println!(
+        "  smooth-road patch: {:.1} mm × {:.0} mm, {} loaded nodes, deflection {:.2} mm, mean pressure {:.0} kPa, ΣF = {:.1} N",
+        s.patch_length_mm, s.patch_width_mm, s.loaded_nodes, s.deflection_mm, s.mean_pressure_kpa, s.load_sum_n
+    );
+    println!(
+        "  modes kept: {} (|n| ≤ {}, q ≤ {}); point static compliance {:.4e} m/N",
+        s.modes_kept,
+        s.spec.grid.max_circ_order,
+        s.spec.grid.max_lat_order,
+        s.point_static_compliance_m_per_n
+    );
+    println!(
+        "  point Green's function: peak {:.4e} m/(N·s) at {:.3} ms, below 1 % of it after {:.2} ms ({} steps)",
+        s.green.point_peak_m_per_ns,
+        s.green.point_peak_time_s * 1e3,
+        s.green.decay_1pct_s * 1e3,
+        s.green.decay_1pct_samples
+    );
+}

@@ -1,0 +1,197 @@
+//! Stage: tyre parameters → the rolling tyre at the contact nodes (its modal
+//! model, Green's functions and smooth-road contact state).
+//!
+//! [`build_tyre`] runs the stages of this module in order: [`plate`] (closed
+//! form modes of the belt, rotated into the fixed frame), [`modal`] (the
+//! modes on the contact grid; Green's functions and their exact recursion),
+//! [`statics`] (the smooth-road contact that gives F_init and the patch).
+//! [`asset`] stores the result compactly; [`summary`] describes it.
+
+pub mod asset;
+pub mod modal;
+pub mod params;
+pub mod plate;
+pub mod statics;
+pub mod summary;
+
+pub use modal::{BeltModes, BeltState, ContactGrid};
+pub use params::{GridParams, OperatingPoint, TyreParams};
+pub use statics::StaticContact;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+
+/// Tread element stiffness used for the smooth-road contact, N/m: the seed's
+/// k_l = 1.5e5 N/m (seed table 3.1; MODEL.md 3.2).
+pub const DEFAULT_TREAD_STIFFNESS_N_PER_M: f64 = 1.5e5;
+
+/// Half-length of the candidate strip searched for the smooth-road patch, m.
+/// A passenger tyre's patch at its rated load is 0.1-0.2 m long.
+const CANDIDATE_HALF_LENGTH_M: f64 = 0.2;
+
+/// Everything that defines a tyre model; two equal specs give the same model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default)]
+pub struct TyreSpec {
+    pub tyre: TyreParams,
+    pub operating_point: OperatingPoint,
+    pub grid: GridParams,
+    /// Tread stiffness of the smooth-road contact, N/m (default: seed k_l).
+    pub tread_stiffness_n_per_m: Option<f64>,
+}
+
+impl TyreSpec {
+    pub fn validate(&self) -> Result<(), Error> {
+        self.tyre.validate()?;
+        self.operating_point.validate()?;
+        self.grid.validate()?;
+        let width = self.grid.columns as f64 * self.grid.column_pitch_m;
+        if width >= self.tyre.belt_width_m {
+            return Err(Error::parameter(
+                "grid.columns",
+                self.grid.columns,
+                format!(
+                    "{} columns × {} m = {width:.3} m must be narrower than the belt ({} m)",
+                    self.grid.columns, self.grid.column_pitch_m, self.tyre.belt_width_m
+                ),
+            ));
+        }
+        if let Some(k) = self.tread_stiffness_n_per_m {
+            crate::error::check_range("tread_stiffness_n_per_m", k, 1e3, 1e8)?;
+        }
+        Ok(())
+    }
+
+    pub fn tread_stiffness(&self) -> f64 {
+        self.tread_stiffness_n_per_m
+            .unwrap_or(DEFAULT_TREAD_STIFFNESS_N_PER_M)
+    }
+}
+
+/// The rolling tyre at its contact nodes, ready for the contact solver.
+#[derive(Debug, Clone)]
+pub struct TyreModel {
+    pub spec: TyreSpec,
+    /// Time step δt = n_t δx / v, s.
+    pub dt_s: f64,
+    pub grid: ContactGrid,
+    /// Smooth-road contact force of each node, N (sums to the load).
+    pub f_init_n: Vec<f64>,
+    /// Smooth-road inward belt displacement of each node, m.
+    pub belt_static_m: Vec<f64>,
+    /// Height of the undeformed tread surface above its lowest point, m.
+    pub undeformed_height_m: Vec<f64>,
+    /// Smooth-road tyre deflection, m.
+    pub deflection_m: f64,
+    pub belt: BeltModes,
+}
+
+pub(crate) fn column_positions(tyre: &TyreParams, grid: &GridParams) -> Vec<f64> {
+    let centre = tyre.belt_width_m / 2.0;
+    (0..grid.columns)
+        .map(|c| centre + (c as f64 - (grid.columns as f64 - 1.0) / 2.0) * grid.column_pitch_m)
+        .collect()
+}
+
+/// Row positions x = i δx for the integer indices first, first − 1, …: every
+/// grid (candidate strip, contact grid, decoded asset) computes them alike.
+pub(crate) fn rows_from_index(first_index: i64, rows: usize, dx: f64) -> Vec<f64> {
+    (0..rows as i64)
+        .map(|r| (first_index - r) as f64 * dx)
+        .collect()
+}
+
+/// h₀(x) = R − √(R² − x²): the undeformed tread surface above its lowest point.
+pub(crate) fn undeformed_height(radius_m: f64, x_m: f64) -> f64 {
+    radius_m - (radius_m * radius_m - x_m * x_m).sqrt()
+}
+
+/// Builds the tyre model: modes, smooth-road contact, contact grid.
+pub fn build_tyre(spec: &TyreSpec) -> Result<TyreModel, Error> {
+    spec.validate()?;
+    let (tyre, g) = (&spec.tyre, &spec.grid);
+    let speed = spec.operating_point.speed_m_per_s();
+    let dt = g.time_step_s(speed);
+    let dx = g.element_length_m;
+    let columns = column_positions(tyre, g);
+
+    // 1. The smooth-road patch on a generous candidate strip.
+    let half_rows = (CANDIDATE_HALF_LENGTH_M / dx).round() as usize;
+    let candidate = ContactGrid {
+        row_x_m: rows_from_index(half_rows as i64, 2 * half_rows + 1, dx),
+        column_y_m: columns.clone(),
+        element_length_m: dx,
+        column_pitch_m: g.column_pitch_m,
+    };
+    let belt = BeltModes::new(
+        tyre,
+        &candidate,
+        g.max_circ_order,
+        g.max_lat_order,
+        speed,
+        dt,
+    );
+    let c = belt.static_compliance_matrix();
+    let h0: Vec<f64> = (0..candidate.nodes())
+        .map(|i| undeformed_height(tyre.radius_m, candidate.position(i).0))
+        .collect();
+    let st =
+        statics::solve_flat_contact(&c, &h0, spec.tread_stiffness(), spec.operating_point.load_n)?;
+
+    // 2. Potential contact rows: the patch and a margin at each end.
+    let ncol = columns.len();
+    let loaded_rows: Vec<usize> = (0..candidate.rows())
+        .filter(|&r| (0..ncol).any(|cc| st.force_n[r * ncol + cc] > 0.0))
+        .collect();
+    let (first, last) = (loaded_rows[0], *loaded_rows.last().unwrap());
+    let margin = (g.contact_margin_m / dx).ceil() as usize;
+    if first < margin || last + margin >= candidate.rows() {
+        return Err(Error::Analysis(format!(
+            "the smooth-road patch ({:.0} mm long) does not fit the {:.0} mm candidate strip: load too high for this tyre",
+            (last - first + 1) as f64 * dx * 1e3,
+            2.0 * CANDIDATE_HALF_LENGTH_M * 1e3
+        )));
+    }
+    let (r0, r1) = (first - margin, last + margin);
+    let grid = ContactGrid {
+        row_x_m: rows_from_index(half_rows as i64 - r0 as i64, r1 - r0 + 1, dx),
+        column_y_m: columns,
+        element_length_m: dx,
+        column_pitch_m: g.column_pitch_m,
+    };
+    let pick = |v: &[f64]| v[r0 * ncol..(r1 + 1) * ncol].to_vec();
+    let belt = BeltModes::new(tyre, &grid, g.max_circ_order, g.max_lat_order, speed, dt);
+    Ok(TyreModel {
+        spec: spec.clone(),
+        dt_s: dt,
+        f_init_n: pick(&st.force_n),
+        belt_static_m: pick(&st.belt_displacement_m),
+        undeformed_height_m: pick(&h0),
+        deflection_m: st.deflection_m,
+        grid,
+        belt,
+    })
+}
+
+impl TyreModel {
+    pub fn speed_m_per_s(&self) -> f64 {
+        self.spec.operating_point.speed_m_per_s()
+    }
+
+    /// Time of one revolution, s.
+    pub fn revolution_time_s(&self) -> f64 {
+        std::f64::consts::TAU * self.spec.tyre.radius_m / self.speed_m_per_s()
+    }
+}
+
+/// The model for `spec`: the bundled asset when `spec` is the one it was
+/// built for, else a fresh build. Never a model of another speed or load.
+pub fn tyre_for(spec: &TyreSpec) -> Result<TyreModel, Error> {
+    if let Ok(model) = asset::decode(asset::DEFAULT_TYRE_ASSET) {
+        if model.spec == *spec {
+            return Ok(model);
+        }
+    }
+    build_tyre(spec)
+}

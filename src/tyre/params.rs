@@ -1,0 +1,232 @@
+//! Parameters of the reduced tyre model and of the operating point, each with
+//! its unit in its name and the source of its default.
+//!
+//! The belt is a pretensioned orthotropic Kirchhoff plate on an elastic
+//! foundation, closed around the circumference (the Chalmers tyre model:
+//! W. Kropp, "Structure-borne sound on a smooth tyre", Applied Acoustics 26,
+//! 1989; K. Larsson and W. Kropp, "A high-frequency three-dimensional tyre
+//! model based on two coupled elastic layers", JSV 253, 2002, uses the same
+//! plate as its outer layer). The thesis (seed, section 2.2) names this model
+//! as the basis of Andersson and Kropp's contact model. Its parameters come
+//! from design data of a passenger-car tyre; none is fitted to a rolling
+//! resistance. See the docs of each field.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_range, Error};
+
+/// The physical tyre: geometry, inflation, belt and sidewall properties.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TyreParams {
+    /// Rolling radius, m. Seed section 3.4 (MODEL.md 3.4): 0.316 m.
+    pub radius_m: f64,
+    /// Inflation pressure, Pa. Seed: 2 bar.
+    pub inflation_pa: f64,
+    /// Width of the belt plate between its supported edges, m: the belt of a
+    /// 225-section tyre (tread width about 0.8 of the section width).
+    pub belt_width_m: f64,
+    /// Mass per unit area of belt plus tread, kg/m²: tread rubber about 9 mm
+    /// at 1150 kg/m³ (10.4 kg/m²) plus two steel plies and a cap ply
+    /// (about 2.6 kg/m²); our estimate from typical construction.
+    pub areal_mass_kg_per_m2: f64,
+    /// Radius of the sidewall at the maximum section width, m: rim radius of
+    /// a 16" rim (0.203 m) plus 55 % of the 135 mm section height of a
+    /// 225/60 R16. Sets the lateral membrane tension (below).
+    pub max_width_radius_m: f64,
+    /// Height of one sidewall, from bead to belt edge, m (section height of
+    /// a 225/60 R16 less the tread and belt, about 0.10 m).
+    pub sidewall_height_m: f64,
+    /// Circumferential bending stiffness of the belt per unit width, N·m: a
+    /// sandwich of two steel-cord plies (1 mm thick, 1.5 mm apart, in-plane
+    /// modulus about 10 GPa along the tyre at ±22° cord angle): 2·E·t·(d/2)²
+    /// ≈ 11 N·m plus the plies' own bending, 13 N·m in all. Our estimate.
+    pub bending_circ_nm: f64,
+    /// Lateral bending stiffness of the belt per unit width, N·m: the same
+    /// plies across the tyre are about five times softer at ±22° (our
+    /// estimate); 2.6 N·m.
+    pub bending_lat_nm: f64,
+    /// Rayleigh mass-proportional damping α, 1/s (D = αM, β = 0): seed eq.
+    /// (3.5), α = 500 (table B.2 lists 300).
+    pub damping_alpha_per_s: f64,
+}
+
+impl Default for TyreParams {
+    fn default() -> Self {
+        TyreParams {
+            radius_m: 0.316,
+            inflation_pa: 2.0e5,
+            belt_width_m: 0.18,
+            areal_mass_kg_per_m2: 13.0,
+            max_width_radius_m: 0.277,
+            sidewall_height_m: 0.10,
+            bending_circ_nm: 13.0,
+            bending_lat_nm: 2.6,
+            damping_alpha_per_s: 500.0,
+        }
+    }
+}
+
+impl TyreParams {
+    /// Circumferential membrane tension of the pressurised belt, N/m: the
+    /// hoop tension of a cylinder, T = p·R (Laplace; S.K. Clark, Mechanics of
+    /// Pneumatic Tires, 1981, ch. 1, the belt carries the hoop load).
+    pub fn tension_circ_n_per_m(&self) -> f64 {
+        self.inflation_pa * self.radius_m
+    }
+
+    /// Lateral (meridional) membrane tension at the crown, N/m: equilibrium
+    /// of a pressurised torus, T = p (R² − R_w²) / (2R) with R_w the radius
+    /// of the maximum section width (netting theory; Clark 1981, ch. 1).
+    pub fn tension_lat_n_per_m(&self) -> f64 {
+        let r = self.radius_m;
+        let rw = self.max_width_radius_m;
+        self.inflation_pa * (r * r - rw * rw) / (2.0 * r)
+    }
+
+    /// Elastic foundation stiffness per unit belt area, N/m³: the two
+    /// sidewalls as pretensioned membranes of height h under the lateral
+    /// tension T_y: a radial belt displacement w tilts each by w/h, so each
+    /// pulls back T_y·w/h per unit circumference; shared over the belt width,
+    /// s = 2 T_y / (h b). Our derivation, in the spirit of Kropp (1989), where
+    /// the foundation stands for the sidewalls.
+    pub fn foundation_n_per_m3(&self) -> f64 {
+        2.0 * self.tension_lat_n_per_m() / (self.sidewall_height_m * self.belt_width_m)
+    }
+
+    /// Checks every field against its documented range (README, "Limits").
+    pub fn validate(&self) -> Result<(), Error> {
+        check_range("tyre.radius_m", self.radius_m, 0.15, 0.6)?;
+        check_range("tyre.inflation_pa", self.inflation_pa, 0.5e5, 5.0e5)?;
+        check_range("tyre.belt_width_m", self.belt_width_m, 0.08, 0.4)?;
+        check_range(
+            "tyre.areal_mass_kg_per_m2",
+            self.areal_mass_kg_per_m2,
+            2.0,
+            60.0,
+        )?;
+        check_range(
+            "tyre.max_width_radius_m",
+            self.max_width_radius_m,
+            0.05,
+            self.radius_m * 0.99,
+        )?;
+        check_range("tyre.sidewall_height_m", self.sidewall_height_m, 0.03, 0.3)?;
+        check_range("tyre.bending_circ_nm", self.bending_circ_nm, 0.01, 1000.0)?;
+        check_range("tyre.bending_lat_nm", self.bending_lat_nm, 0.01, 1000.0)?;
+        check_range(
+            "tyre.damping_alpha_per_s",
+            self.damping_alpha_per_s,
+            0.0,
+            5000.0,
+        )?;
+        Ok(())
+    }
+}
+
+/// Speed and load, the operating point the Green's functions belong to.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct OperatingPoint {
+    /// Vehicle speed, km/h. Seed: 80.
+    pub speed_kmh: f64,
+    /// Wheel load, N. Seed: 4100.
+    pub load_n: f64,
+}
+
+impl Default for OperatingPoint {
+    fn default() -> Self {
+        OperatingPoint {
+            speed_kmh: 80.0,
+            load_n: 4100.0,
+        }
+    }
+}
+
+impl OperatingPoint {
+    pub fn speed_m_per_s(&self) -> f64 {
+        self.speed_kmh / 3.6
+    }
+
+    pub fn validate(&self) -> Result<(), Error> {
+        check_range("speed_kmh", self.speed_kmh, 5.0, 200.0)?;
+        check_range("load_n", self.load_n, 500.0, 10000.0)?;
+        Ok(())
+    }
+}
+
+/// The discretisation: contact grid, time step and modal truncation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct GridParams {
+    /// Length of a contact element along the circumference, m: one tread
+    /// block (15 mm) carries 7 spring-dampers (seed table 3.1), so
+    /// δx = 15/7 mm. (The seed's own FE rows were 4.4 mm long, which is where
+    /// its δt ≈ 0.2 ms at 80 km/h comes from: seed appendix B, road_texture.m,
+    /// "22 points within one element" at 0.2 mm; n_t = 2 here gives that δt.)
+    pub element_length_m: f64,
+    /// Lateral pitch of the contact columns, m: one tread block width, 20 mm
+    /// (seed table 3.1).
+    pub column_pitch_m: f64,
+    /// Number of contact columns across the tread (even, placed symmetric
+    /// about the centre line): 8 × 20 mm = 160 mm contact width, the tread
+    /// width of a 225-section tyre.
+    pub columns: usize,
+    /// Elements the road moves per time step, n_t (seed eq. 3.12).
+    pub nt: usize,
+    /// Rows kept beyond the static contact patch at each end, m: texture
+    /// peaks reach the tread before the smooth-road patch begins. 15 mm of
+    /// circumference lifts the belt by about 3 mm above the road
+    /// (x·Δx/R beyond a 60 mm half-patch), more than the depth of most
+    /// textures (MPD ≤ 3 mm).
+    pub contact_margin_m: f64,
+    /// Highest circumferential order n kept (modes e^{inθ}, |n| ≤ n_max).
+    pub max_circ_order: usize,
+    /// Number of lateral half-waves q kept (modes sin(qπy/b), 1 ≤ q ≤ q_max).
+    pub max_lat_order: usize,
+}
+
+impl Default for GridParams {
+    fn default() -> Self {
+        GridParams {
+            element_length_m: 0.015 / 7.0,
+            column_pitch_m: 0.02,
+            columns: 8,
+            nt: 1,
+            contact_margin_m: 0.015,
+            // Chosen by the convergence study (`texroll tyre --convergence`,
+            // README): the static point compliance and the peak of the point
+            // Green's function change by less than 0.5 % beyond these.
+            max_circ_order: 160,
+            max_lat_order: 15,
+        }
+    }
+}
+
+impl GridParams {
+    pub fn validate(&self) -> Result<(), Error> {
+        check_range(
+            "grid.element_length_m",
+            self.element_length_m,
+            0.5e-3,
+            10e-3,
+        )?;
+        check_range("grid.column_pitch_m", self.column_pitch_m, 2e-3, 0.05)?;
+        check_range("grid.columns", self.columns as f64, 1.0, 32.0)?;
+        check_range("grid.nt", self.nt as f64, 1.0, 8.0)?;
+        check_range("grid.contact_margin_m", self.contact_margin_m, 0.0, 0.1)?;
+        check_range(
+            "grid.max_circ_order",
+            self.max_circ_order as f64,
+            1.0,
+            2000.0,
+        )?;
+        check_range("grid.max_lat_order", self.max_lat_order as f64, 1.0, 200.0)?;
+        Ok(())
+    }
+
+    /// Time step δt = n_t δx / v, s (seed eq. 3.12).
+    pub fn time_step_s(&self, speed_m_per_s: f64) -> f64 {
+        self.nt as f64 * self.element_length_m / speed_m_per_s
+    }
+}

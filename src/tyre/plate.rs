@@ -1,0 +1,185 @@
+//! The belt plate's modes in closed form, and their motion in the fixed
+//! (Eulerian) frame of the rolling tyre.
+//!
+//! Equation of the belt in the rotating (material) frame, radial
+//! displacement w(ξ, y, t), ξ along the circumference, y across
+//! (Kropp 1989, eq. 1, with the damping of the seed, eq. 3.5):
+//!
+//! ```text
+//! m'' ẅ + α m'' ẇ + B_x w_ξξξξ + 2 B_xy w_ξξyy + B_y w_yyyy
+//!       − (T_x + T_c) w_ξξ − T_y w_yy + s w = p,     B_xy = √(B_x B_y)
+//! ```
+//!
+//! with T_c = m'' V² the hoop tension that the centrifugal load adds in a
+//! belt spinning with surface speed V (a rotating ring: Huang and Soedel,
+//! JSV 115, 1987). Edges simply supported at y = 0, b; closed around the
+//! circumference L = 2πR. Modes e^{i k_n ξ} sin(κ_q y), k_n = n/R,
+//! κ_q = qπ/b, stiffness per unit modal mass
+//!
+//! ```text
+//! ω₀² = (B_x k⁴ + 2 B_xy k²κ² + B_y κ⁴ + T_x k² + T_y κ² + s) / m''
+//! ```
+//!
+//! In the fixed frame of the contact patch the belt surface moves with
+//! velocity u_b = −V along x (the vehicle moves to +x, the leading edge is at
+//! +x), so a material derivative is ∂t + u_b ∂x. Substituting the mode gives
+//! for its amplitude W (our derivation; the same structure as the gyroscopic
+//! and centrifugal terms P(Ω), S(Ω) of Lopez et al. 2007 in the seed's
+//! eqs. 3.2-3.4):
+//!
+//! ```text
+//! Ẅ + (α + 2 i k u_b) Ẇ + (ω₀² + i α k u_b) W = P / M,     M = m'' L b / 2
+//! ```
+//!
+//! The term −m'' k² u_b² W of the convective acceleration cancels the
+//! centrifugal tension T_c k² W. Its solution is W = e^{−i k u_b t} u(t) with
+//! u a damped oscillator of natural frequency ω_L² = ω₀² + k² V² (the mode
+//! in the rotating frame, stiffened by T_c): the wave is carried by the belt.
+//! In the fixed frame, the forward and backward waves ±n are seen at
+//! ω_L ∓ n Ω: they split by 2nΩ, growing with speed.
+
+use rustfft::num_complex::Complex64;
+
+use super::params::TyreParams;
+
+/// One (n, q) mode of the belt plate at a rotation speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlateMode {
+    /// Circumferential order n (waves around the tyre); n ≥ 0 is stored,
+    /// −n is its complex conjugate.
+    pub n: i32,
+    /// Lateral order q ≥ 1 (half-waves across the belt).
+    pub q: u32,
+    /// Natural angular frequency of the non-rotating belt, ω₀, rad/s.
+    pub omega_static_rad_s: f64,
+    /// Natural angular frequency in the rotating frame, ω_L, rad/s.
+    pub omega_rotating_rad_s: f64,
+    /// Wavenumber along the circumference, k = n/R, 1/m.
+    pub k_circ_per_m: f64,
+    /// Lateral wavenumber κ = qπ/b, 1/m.
+    pub k_lat_per_m: f64,
+}
+
+impl PlateMode {
+    /// Frequencies at which this mode is seen in the fixed frame, Hz: the
+    /// wave e^{i(kx − ωt)} travelling forward (ω_L − nΩ) and backward
+    /// (ω_L + nΩ) relative to the contact patch.
+    pub fn fixed_frame_hz(&self, speed_m_per_s: f64) -> (f64, f64) {
+        let shift = self.k_circ_per_m * speed_m_per_s;
+        let two_pi = std::f64::consts::TAU;
+        (
+            (self.omega_rotating_rad_s - shift) / two_pi,
+            (self.omega_rotating_rad_s + shift) / two_pi,
+        )
+    }
+}
+
+/// Stiffness terms of the plate per unit area for the wavenumbers (k, κ),
+/// N/m³ (the numerator of ω₀², see module docs).
+pub fn areal_stiffness_n_per_m3(tyre: &TyreParams, k: f64, kappa: f64) -> f64 {
+    let (k2, c2) = (k * k, kappa * kappa);
+    let bxy = (tyre.bending_circ_nm * tyre.bending_lat_nm).sqrt();
+    tyre.bending_circ_nm * k2 * k2
+        + 2.0 * bxy * k2 * c2
+        + tyre.bending_lat_nm * c2 * c2
+        + tyre.tension_circ_n_per_m() * k2
+        + tyre.tension_lat_n_per_m() * c2
+        + tyre.foundation_n_per_m3()
+}
+
+/// The modes 0 ≤ n ≤ n_max, 1 ≤ q ≤ q_max at surface speed V, m/s.
+pub fn plate_modes(
+    tyre: &TyreParams,
+    n_max: usize,
+    q_max: usize,
+    speed_m_per_s: f64,
+) -> Vec<PlateMode> {
+    let mut modes = Vec::with_capacity((n_max + 1) * q_max);
+    for n in 0..=n_max {
+        let k = n as f64 / tyre.radius_m;
+        for q in 1..=q_max {
+            let kappa = q as f64 * std::f64::consts::PI / tyre.belt_width_m;
+            let w0_sq = areal_stiffness_n_per_m3(tyre, k, kappa) / tyre.areal_mass_kg_per_m2;
+            let wl_sq = w0_sq + (k * speed_m_per_s).powi(2);
+            modes.push(PlateMode {
+                n: n as i32,
+                q: q as u32,
+                omega_static_rad_s: w0_sq.sqrt(),
+                omega_rotating_rad_s: wl_sq.sqrt(),
+                k_circ_per_m: k,
+                k_lat_per_m: kappa,
+            });
+        }
+    }
+    modes
+}
+
+/// Modal mass of every mode, kg: M = m'' ∫∫ |e^{ikξ} sin κy|² dξ dy = m'' L b / 2.
+pub fn modal_mass_kg(tyre: &TyreParams) -> f64 {
+    tyre.areal_mass_kg_per_m2 * std::f64::consts::TAU * tyre.radius_m * tyre.belt_width_m / 2.0
+}
+
+/// Lateral shape sin(qπy/b) at y measured from the belt edge.
+pub fn lateral_shape(tyre: &TyreParams, q: u32, y_from_edge_m: f64) -> f64 {
+    (q as f64 * std::f64::consts::PI * y_from_edge_m / tyre.belt_width_m).sin()
+}
+
+/// The exact propagator over δt of a mode's state (W, Ẇ) in the fixed frame,
+/// without forcing: e^{A δt} for A = [[0, 1], [−b, −a]] with
+/// a = α + 2iku_b, b = ω₀² + iαku_b (module docs). By Cayley-Hamilton,
+/// e^{Aτ} = e^{−aτ/2} [cosh(βτ) I + sinh(βτ)/β (A + a/2 I)], β² = a²/4 − b.
+pub fn mode_propagator(
+    mode: &PlateMode,
+    alpha_per_s: f64,
+    belt_velocity_m_per_s: f64,
+    dt_s: f64,
+) -> [[Complex64; 2]; 2] {
+    let i = Complex64::i();
+    let ku = mode.k_circ_per_m * belt_velocity_m_per_s;
+    let w0_sq = mode.omega_static_rad_s * mode.omega_static_rad_s;
+    let a = alpha_per_s + 2.0 * i * ku;
+    let b = w0_sq + i * alpha_per_s * ku;
+    let beta = (a * a / 4.0 - b).sqrt();
+    let bt = beta * dt_s;
+    let cosh = bt.cosh();
+    // sinh(βτ)/β without the 0/0 of a critically damped mode.
+    let sinhc = if bt.norm() < 1e-4 {
+        dt_s * (1.0 + bt * bt / 6.0)
+    } else {
+        bt.sinh() / beta
+    };
+    let decay = (-a * dt_s / 2.0).exp();
+    let half_a = a / 2.0;
+    [
+        [decay * (cosh + sinhc * half_a), decay * sinhc],
+        [decay * (-b * sinhc), decay * (cosh + sinhc * (-a + half_a))],
+    ]
+}
+
+/// Impulse response of one mode's amplitude per unit modal impulse and unit
+/// modal mass, h(t) = e^{−iku_b t} e^{−αt/2} sin(ω_d t)/ω_d (module docs),
+/// for t ≥ 0; 0 before the impulse.
+pub fn mode_impulse_response(
+    mode: &PlateMode,
+    alpha_per_s: f64,
+    belt_velocity_m_per_s: f64,
+    t_s: f64,
+) -> Complex64 {
+    if t_s < 0.0 {
+        return Complex64::new(0.0, 0.0);
+    }
+    let wl_sq = mode.omega_rotating_rad_s * mode.omega_rotating_rad_s;
+    let disc = wl_sq - alpha_per_s * alpha_per_s / 4.0;
+    let envelope = (-alpha_per_s * t_s / 2.0).exp();
+    let osc = if disc > 1e-9 {
+        let wd = disc.sqrt();
+        (wd * t_s).sin() / wd
+    } else if disc < -1e-9 {
+        let bd = (-disc).sqrt();
+        (bd * t_s).sinh() / bd
+    } else {
+        t_s
+    };
+    let phase = Complex64::from_polar(1.0, -mode.k_circ_per_m * belt_velocity_m_per_s * t_s);
+    phase * envelope * osc
+}

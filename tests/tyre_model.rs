@@ -1,0 +1,330 @@
+//! The reduced tyre model (issue 3): closed forms, reciprocity, causality,
+//! the static limit, natural frequencies, speed splitting and the asset.
+
+use std::f64::consts::{PI, TAU};
+
+use texroll::tyre::plate::{
+    areal_stiffness_n_per_m3, modal_mass_kg, mode_impulse_response, plate_modes,
+};
+use texroll::tyre::summary::{green_decay, modal_convergence, summarise};
+use texroll::tyre::{asset, build_tyre, tyre_for, BeltModes, ContactGrid, TyreParams, TyreSpec};
+
+fn grid(rows: &[f64], cols: &[f64]) -> ContactGrid {
+    ContactGrid {
+        row_x_m: rows.to_vec(),
+        column_y_m: cols.to_vec(),
+        element_length_m: 0.015 / 7.0,
+        column_pitch_m: 0.02,
+    }
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(1e-300)
+}
+
+#[test]
+fn one_mode_one_node_is_a_damped_oscillator() {
+    let tyre = TyreParams::default();
+    let y = 0.06; // off-centre, so sin(πy/b) ≠ 1 is exercised
+    let belt = BeltModes::new(&tyre, &grid(&[0.0], &[y]), 0, 1, 0.0, 1e-4);
+    // Independent closed form: ω₀² = (T_y κ² + B_y κ⁴ + s)/m'', φ = sin κy,
+    // g = φ² e^{−αt/2} sin(ω_d t)/(ω_d M).
+    let kappa = PI / tyre.belt_width_m;
+    let w0sq = (tyre.tension_lat_n_per_m() * kappa.powi(2)
+        + tyre.bending_lat_nm * kappa.powi(4)
+        + tyre.foundation_n_per_m3())
+        / tyre.areal_mass_kg_per_m2;
+    let alpha = tyre.damping_alpha_per_s;
+    let wd = (w0sq - alpha * alpha / 4.0).sqrt();
+    let mass = tyre.areal_mass_kg_per_m2 * TAU * tyre.radius_m * tyre.belt_width_m / 2.0;
+    let phi = (kappa * y).sin();
+    for k in 1..200 {
+        let t = k as f64 * 1e-4;
+        let expected = phi * phi * (-alpha * t / 2.0).exp() * (wd * t).sin() / (wd * mass);
+        let got = belt.green(0, 0, t);
+        assert!(
+            (got - expected).abs() < 1e-12 * expected.abs().max(1e-3),
+            "t = {t}: {got} vs {expected}"
+        );
+    }
+    // Its static compliance is φ²/(M ω₀²).
+    assert!(rel(belt.static_compliance(0, 0), phi * phi / (mass * w0sq)) < 1e-12);
+}
+
+#[test]
+fn recursion_equals_the_seed_convolution() {
+    // x2(N) = δt Σ_{m≤N} F(m) g((N − m + 1)δt) (seed eq. 3.11) against the
+    // modal recursion, for an arbitrary force history on a small rolling grid.
+    let tyre = TyreParams::default();
+    let dt = 1e-4;
+    let dx = 0.015 / 7.0;
+    let g = grid(&[2.0 * dx, dx, 0.0, -dx], &[0.07, 0.09, 0.11]);
+    let belt = BeltModes::new(&tyre, &g, 40, 6, 22.2, dt);
+    let nodes = g.nodes();
+    let steps = 60;
+    let force = |m: usize, j: usize| ((m * 7 + j * 13) % 11) as f64 - 5.0 + (m as f64 * 0.3).sin();
+    let mut state = belt.zero_state();
+    let mut x = vec![0.0; nodes];
+    for n in 0..steps {
+        let f: Vec<f64> = (0..nodes).map(|j| force(n, j)).collect();
+        let mut next = belt.propagate(&state);
+        belt.add_impulse(&mut next, &belt.project(&f));
+        state = next;
+        belt.evaluate(&BeltModes::displacement_amplitudes(&state), &mut x);
+        for i in [0, 5, nodes - 1] {
+            let conv: f64 = (0..=n)
+                .map(|m| {
+                    (0..nodes)
+                        .map(|j| force(m, j) * belt.green(i, j, (n - m + 1) as f64 * dt))
+                        .sum::<f64>()
+                        * dt
+                })
+                .sum();
+            assert!(
+                (x[i] - conv).abs() < 1e-9 * conv.abs().max(1e-6),
+                "step {n} node {i}: {} vs {conv}",
+                x[i]
+            );
+        }
+    }
+    // And the instantaneous compliance is g(δt) δt.
+    let g1 = belt.instantaneous_compliance();
+    assert!(rel(g1[3 * nodes + 7], belt.green(3, 7, dt) * dt) < 1e-10);
+}
+
+#[test]
+fn reciprocity_static_and_gyroscopic_symmetry_rolling() {
+    let tyre = TyreParams::default();
+    let dx = 0.015 / 7.0;
+    let g = grid(&[dx, 0.0, -dx], &[0.05, 0.09]);
+    let still = BeltModes::new(&tyre, &g, 60, 8, 0.0, 1e-4);
+    let fwd = BeltModes::new(&tyre, &g, 60, 8, 22.2, 1e-4);
+    let bwd = BeltModes::new(&tyre, &g, 60, 8, -22.2, 1e-4);
+    let (i, j) = (0, 5); // different rows and columns
+    let mut asym = 0.0f64;
+    for k in 1..100 {
+        let t = k as f64 * 1e-4;
+        let s = still.green(i, j, t);
+        assert!((s - still.green(j, i, t)).abs() <= 1e-12 * s.abs().max(1e-9));
+        let (a, b) = (fwd.green(i, j, t), bwd.green(j, i, t));
+        assert!(
+            (a - b).abs() <= 1e-10 * a.abs().max(1e-9),
+            "t = {t}: g_ij(Ω) {a} vs g_ji(−Ω) {b}"
+        );
+        asym = asym.max((a - fwd.green(j, i, t)).abs() / a.abs().max(1e-9));
+    }
+    // Rotation really breaks plain reciprocity, so the test above can fail.
+    assert!(
+        asym > 0.05,
+        "rolling tyre should not be reciprocal, max asymmetry {asym}"
+    );
+}
+
+#[test]
+fn causal_and_decayed_within_the_record() {
+    let model = build_tyre(&TyreSpec::default()).unwrap();
+    let belt = &model.belt;
+    let c = summarise(&model);
+    assert_eq!(belt.green(10, 10, -1e-6), 0.0);
+    assert_eq!(belt.green(10, 10, 0.0), 0.0);
+    let d = green_decay(belt, 10, 0.05);
+    assert!(
+        d.decay_1pct_samples > 20 && d.decay_1pct_samples < 400,
+        "{d:?}"
+    );
+    // Beyond the record, every pair stays below 1 % of the point peak.
+    let t_end = d.decay_1pct_s;
+    for j in [0, 10, 100, model.grid.nodes() - 1] {
+        for k in 0..200 {
+            let t = t_end + k as f64 * model.dt_s;
+            assert!(
+                belt.green(10, j, t).abs() < 0.01 * d.point_peak_m_per_ns,
+                "pair (10,{j}) at {t}"
+            );
+        }
+    }
+    assert!(c.green.decay_1pct_s > 0.0);
+}
+
+#[test]
+fn integral_of_green_is_static_compliance() {
+    let tyre = TyreParams::default();
+    let g = grid(&[0.0, -0.015 / 7.0], &[0.09]);
+    for speed in [0.0, 22.2] {
+        let dt = 2e-6;
+        let belt = BeltModes::new(&tyre, &g, 30, 4, speed, dt);
+        for (i, j) in [(0, 0), (0, 1), (1, 0)] {
+            // Simpson's rule over 0.2 s (e^{−αt/2} = e^{−50}).
+            let n = 100_000;
+            let integral: f64 = (0..=n)
+                .map(|k| {
+                    let w = if k == 0 || k == n {
+                        1.0
+                    } else if k % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    };
+                    w * belt.green(i, j, k as f64 * dt)
+                })
+                .sum::<f64>()
+                * dt
+                / 3.0;
+            let c = belt.static_compliance(i, j);
+            assert!(
+                rel(integral, c) < 1e-6,
+                "speed {speed} ({i},{j}): ∫g = {integral}, C = {c}"
+            );
+        }
+    }
+}
+
+#[test]
+fn natural_frequencies_in_the_published_range() {
+    // Passenger tyres show their first radial (n = 0-3) belt modes at about
+    // 80-130 Hz (the seed's FE: a mode at 129 Hz; Kindt, Sas and Desmet,
+    // "Measurement and analysis of rolling tire vibrations", Optics and
+    // Lasers in Engineering 47, 2009: radial modes from about 80 Hz).
+    let tyre = TyreParams::default();
+    let modes = plate_modes(&tyre, 3, 1, 0.0);
+    let hz: Vec<f64> = modes.iter().map(|m| m.omega_static_rad_s / TAU).collect();
+    assert!(hz[0] > 70.0 && hz[0] < 100.0, "{hz:?}");
+    assert!(hz.windows(2).all(|w| w[1] > w[0]), "{hz:?}");
+    assert!(hz[3] > 110.0 && hz[3] < 150.0, "{hz:?}");
+    // Consistent with the dispersion relation.
+    let m = modes[2];
+    let w0sq =
+        areal_stiffness_n_per_m3(&tyre, m.k_circ_per_m, m.k_lat_per_m) / tyre.areal_mass_kg_per_m2;
+    assert!(rel(m.omega_static_rad_s, w0sq.sqrt()) < 1e-14);
+}
+
+/// Frequency of the largest DFT magnitude of a sampled signal within [lo, hi] Hz.
+fn spectral_peak_hz(signal: &[f64], dt: f64, lo: f64, hi: f64) -> f64 {
+    let n = signal.len();
+    let df = 1.0 / (n as f64 * dt);
+    let mut best = (0.0, 0.0);
+    let mut f = lo;
+    while f <= hi {
+        let (mut re, mut im) = (0.0, 0.0);
+        for (k, v) in signal.iter().enumerate() {
+            let ph = TAU * f * k as f64 * dt;
+            re += v * ph.cos();
+            im -= v * ph.sin();
+        }
+        let mag = re.hypot(im);
+        if mag > best.1 {
+            best = (f, mag);
+        }
+        f += df / 20.0;
+    }
+    best.0
+}
+
+#[test]
+fn rotation_splits_forward_and_backward_waves_by_2_n_omega() {
+    // One circumferential order (n = 3, q = 1) with light damping: the
+    // sampled impulse response in the fixed frame, phase e^{−i k u_b t},
+    // peaks at ω_L − nΩ for the forward wave (the e^{+inθ} member); the
+    // pair's split grows linearly with Ω.
+    let tyre = TyreParams {
+        damping_alpha_per_s: 5.0,
+        ..Default::default()
+    };
+    let dt = 1e-4;
+    let mut splits = Vec::new();
+    for speed in [5.0, 15.0, 30.0] {
+        let mode = plate_modes(&tyre, 3, 1, speed)[3];
+        assert_eq!(mode.n, 3);
+        let resp: Vec<_> = (0..20_000)
+            .map(|k| mode_impulse_response(&mode, tyre.damping_alpha_per_s, -speed, k as f64 * dt))
+            .collect();
+        let (fwd, bwd) = mode.fixed_frame_hz(speed);
+        // e^{−i k u_b t} with u_b = −V is e^{+i nΩ t}: the complex signal's
+        // spectrum sits at −(ω_L ± nΩ); read its two real projections.
+        let re: Vec<f64> = resp.iter().map(|c| c.re).collect();
+        let lo = fwd - 20.0;
+        let peak_fwd = spectral_peak_hz(&re, dt, lo.max(1.0), (fwd + bwd) / 2.0);
+        let peak_bwd = spectral_peak_hz(&re, dt, (fwd + bwd) / 2.0, bwd + 20.0);
+        assert!(
+            (peak_fwd - fwd).abs() < 0.5,
+            "V = {speed}: peak {peak_fwd} vs {fwd}"
+        );
+        assert!(
+            (peak_bwd - bwd).abs() < 0.5,
+            "V = {speed}: peak {peak_bwd} vs {bwd}"
+        );
+        let omega = speed / tyre.radius_m;
+        assert!(rel(bwd - fwd, 2.0 * 3.0 * omega / TAU) < 1e-12);
+        splits.push(peak_bwd - peak_fwd);
+    }
+    assert!(splits[0] < splits[1] && splits[1] < splits[2], "{splits:?}");
+}
+
+#[test]
+fn smooth_road_contact_carries_the_load() {
+    let spec = TyreSpec::default();
+    let model = build_tyre(&spec).unwrap();
+    let total: f64 = model.f_init_n.iter().sum();
+    assert!(rel(total, spec.operating_point.load_n) < 1e-9);
+    assert!(model.f_init_n.iter().all(|&f| f >= 0.0));
+    let k = spec.tread_stiffness();
+    for i in 0..model.grid.nodes() {
+        let gap = model.undeformed_height_m[i] + model.belt_static_m[i] + model.f_init_n[i] / k
+            - model.deflection_m;
+        assert!(gap > -1e-9, "node {i} penetrates by {gap}");
+        if model.f_init_n[i] > 0.0 {
+            assert!(gap.abs() < 1e-9, "loaded node {i} has gap {gap}");
+        }
+    }
+    // The margin rows at both ends carry no smooth-road load.
+    let cols = model.grid.columns();
+    assert!(model.f_init_n[..cols].iter().all(|&f| f == 0.0));
+    assert!(model.f_init_n[model.f_init_n.len() - cols..]
+        .iter()
+        .all(|&f| f == 0.0));
+    let s = summarise(&model);
+    assert!(
+        s.patch_length_mm > 70.0 && s.patch_length_mm < 180.0,
+        "{}",
+        s.patch_length_mm
+    );
+}
+
+#[test]
+fn default_truncation_is_converged() {
+    let spec = TyreSpec::default();
+    let rows = modal_convergence(
+        &spec,
+        &[
+            (spec.grid.max_circ_order, spec.grid.max_lat_order),
+            (400, 31),
+        ],
+    );
+    let r = &rows[0];
+    assert!(r.compliance_change.abs() < 0.015, "{r:?}");
+    assert!(r.receptance_change.iter().all(|c| c.abs() < 0.015), "{r:?}");
+    assert!(modal_mass_kg(&spec.tyre) > 0.0);
+}
+
+#[test]
+fn bundled_asset_is_the_default_model() {
+    let model = build_tyre(&TyreSpec::default()).unwrap();
+    let bytes = asset::encode(&model);
+    assert!(
+        bytes == asset::DEFAULT_TYRE_ASSET,
+        "assets/default_tyre.bin is stale: run `cargo run --release -- tyre --out assets/default_tyre.bin`"
+    );
+    let decoded = asset::decode(&bytes).unwrap();
+    for (a, b) in decoded.f_init_n.iter().zip(&model.f_init_n) {
+        assert!((a - b).abs() <= 1e-6 * b.abs().max(1.0));
+    }
+    assert_eq!(decoded.grid, model.grid);
+    // Another speed is built for that speed, never taken from the asset.
+    let mut other = TyreSpec::default();
+    other.operating_point.speed_kmh = 50.0;
+    let m50 = tyre_for(&other).unwrap();
+    assert_eq!(m50.spec.operating_point.speed_kmh, 50.0);
+    assert!(rel(m50.dt_s, other.grid.element_length_m / (50.0 / 3.6)) < 1e-12);
+    assert!(asset::decode(&bytes[..bytes.len() - 3]).is_err());
+    assert!(asset::decode(b"not an asset").is_err());
+}
