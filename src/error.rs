@@ -19,6 +19,9 @@ pub enum Error {
     /// The profile was read but is unusable for the requested analysis.
     #[error("{0}")]
     Analysis(String),
+    /// The caller cancelled a long computation.
+    #[error("cancelled")]
+    Cancelled,
 }
 
 impl Error {

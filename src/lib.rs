@@ -5,9 +5,11 @@
 //! the page show). The wasm façade (`wasm`) and the CLI (`src/bin/texroll.rs`)
 //! only translate to and from these stages.
 
+pub mod contact;
 pub mod error;
 pub mod profile;
 pub mod report;
+pub mod rolling;
 pub mod texture;
 pub mod tyre;
 

@@ -87,9 +87,79 @@ fn recursion_equals_the_seed_convolution() {
             );
         }
     }
-    // And the instantaneous compliance is g(δt) δt.
+}
+
+/// ∫_a^b g_ij dt by Simpson's rule on 200 intervals.
+fn green_integral(belt: &BeltModes, i: usize, j: usize, a: f64, b: f64) -> f64 {
+    let n = 200;
+    let h = (b - a) / n as f64;
+    (0..=n)
+        .map(|k| {
+            let w = if k == 0 || k == n {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            w * belt.green(i, j, a + k as f64 * h)
+        })
+        .sum::<f64>()
+        * h
+        / 3.0
+}
+
+#[test]
+fn held_forces_equal_the_convolution_with_step_integrals() {
+    // Forces held over each step: x2(N) = Σ_m F(m) ∫_{(N−m)δt}^{(N−m+1)δt} g dt
+    // (the seed's eq. 3.11 with exact step weights), against the recursion.
+    let tyre = TyreParams::default();
+    let dt = 1e-4;
+    let dx = 0.015 / 7.0;
+    let g = grid(&[dx, 0.0, -dx], &[0.08, 0.1]);
+    let belt = BeltModes::new(&tyre, &g, 30, 5, 22.2, dt);
+    let nodes = g.nodes();
+    let force = |m: usize, j: usize| ((m * 5 + j * 3) % 7) as f64 - 3.0;
+    let steps = 25;
+    let weights: Vec<Vec<Vec<f64>>> = (0..steps)
+        .map(|lag| {
+            (0..nodes)
+                .map(|i| {
+                    (0..nodes)
+                        .map(|j| {
+                            green_integral(&belt, i, j, lag as f64 * dt, (lag + 1) as f64 * dt)
+                        })
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    let mut state = belt.zero_state();
+    let mut x = vec![0.0; nodes];
+    for n in 0..steps {
+        let f: Vec<f64> = (0..nodes).map(|j| force(n, j)).collect();
+        let mut next = belt.propagate(&state);
+        belt.add_held_force(&mut next, &belt.project(&f));
+        state = next;
+        belt.evaluate(&BeltModes::displacement_amplitudes(&state), &mut x);
+        for i in 0..nodes {
+            let conv: f64 = (0..=n)
+                .map(|m| {
+                    (0..nodes)
+                        .map(|j| force(m, j) * weights[n - m][i][j])
+                        .sum::<f64>()
+                })
+                .sum();
+            assert!(
+                (x[i] - conv).abs() < 1e-8 * conv.abs().max(1e-7),
+                "step {n} node {i}: {} vs {conv}",
+                x[i]
+            );
+        }
+    }
+    // The instantaneous compliance is the first step's weight.
     let g1 = belt.instantaneous_compliance();
-    assert!(rel(g1[3 * nodes + 7], belt.green(3, 7, dt) * dt) < 1e-10);
+    assert!(rel(g1[nodes + 4], weights[0][1][4]) < 1e-8);
 }
 
 #[test]

@@ -143,6 +143,33 @@ pub struct Profile {
 }
 
 impl Profile {
+    /// A flat profile (all heights zero) of a length and spacing, m: the
+    /// smooth road of reference runs.
+    pub fn flat(spacing_m: f64, length_m: f64) -> Profile {
+        let n = (length_m / spacing_m).round() as usize + 1;
+        Profile {
+            start_m: 0.0,
+            spacing_m,
+            heights_m: vec![0.0; n],
+            dropout: vec![false; n],
+            report: ReadReport {
+                format: "generated".into(),
+                delimiter: String::new(),
+                decimal_comma: false,
+                header_lines: 0,
+                units: LengthUnit::M,
+                units_source: "generated".into(),
+                rows: n,
+                dropout_points: 0,
+                gap_points: 0,
+                native_spacing_mm: spacing_m * 1e3,
+                resampled: false,
+                plates_trimmed_mm: None,
+                metadata: Vec::new(),
+            },
+        }
+    }
+
     /// Builds a profile from heights already on a uniform grid, with no
     /// drop-outs (synthesized or test profiles).
     pub fn from_heights(spacing_m: f64, heights_m: Vec<f64>, label: &str) -> Profile {

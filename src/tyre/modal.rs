@@ -15,11 +15,13 @@
 //! The seed discretises the belt displacement as the convolution
 //! x2(N) = δt Σ_{m≤N} F_b(m) g((N − m + 1) δt) (seed eq. 3.11, with the zero
 //! sample dropped). Because every mode's g is the first component of the
-//! propagated state (W, Ẇ) with W(0) = 0, Ẇ(0) = 1, the same sum is produced
-//! exactly by the recursion S(N) = E (S(N−1) + δt P(N) e₂) per mode, with
-//! E = e^{Aδt} ([`super::plate::mode_propagator`]) and P the modal force. Its
-//! cost per step is O(nodes × modes) instead of O(nodes² × samples), and it
-//! has no record length to truncate.
+//! propagated state (W, Ẇ) with W(0) = 0, Ẇ(0) = 1, such a sum is produced
+//! exactly by a recursion per mode, S(N) = E S(N−1) + Γ P(N), with
+//! E = e^{Aδt} ([`super::plate::mode_propagator`]) and P the modal force;
+//! texroll holds each force over its step (Γ = ∫₀^δt e^{Aτ}e₂ dτ, weights
+//! ∫ g over each step: [`BeltModes::add_held_force`]). Its cost per step is
+//! O(nodes × modes) instead of O(nodes² × samples), and it has no record
+//! length to truncate.
 
 use rustfft::num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -28,6 +30,61 @@ use super::params::TyreParams;
 use super::plate::{
     lateral_shape, modal_mass_kg, mode_impulse_response, mode_propagator, PlateMode,
 };
+
+/// Γ = ∫₀^τ e^{Aσ} e₂ dσ = A⁻¹ (e^{Aτ} − I) e₂ for A = [[0, 1], [−b, −a]]:
+/// [(1 − E₁₁ − a E₀₁)/b, E₀₁] (b = ω₀² + iαku_b ≠ 0 for a belt on a foundation).
+fn held_response(
+    mode: &PlateMode,
+    alpha: f64,
+    belt_velocity: f64,
+    e: &[[Complex64; 2]; 2],
+) -> [Complex64; 2] {
+    let ku = mode.k_circ_per_m * belt_velocity;
+    let a = Complex64::new(alpha, 2.0 * ku);
+    let b = Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku);
+    [
+        (Complex64::new(1.0, 0.0) - e[1][1] - a * e[0][1]) / b,
+        e[0][1],
+    ]
+}
+
+/// ∫ Re[(Ṡ + iku S) Ṡ*] over a step by Simpson's rule on 64 intervals, for
+/// the (rare) critically damped mode where the closed form degenerates.
+fn simpson_mode_power(
+    _e: &[[Complex64; 2]; 2],
+    s: &[Complex64; 2],
+    p: &Complex64,
+    b: Complex64,
+    ku: f64,
+    dt: f64,
+    alpha: f64,
+) -> f64 {
+    let a = Complex64::new(alpha, 2.0 * ku);
+    let parts = 64;
+    let h = dt / parts as f64;
+    let (mut x, mut v) = (s[0], s[1]);
+    let power = |x: Complex64, v: Complex64| ((v + Complex64::new(0.0, ku) * x) * v.conj()).re;
+    let mut sum = power(x, v);
+    for k in 1..=parts {
+        // Classical Runge-Kutta on ẍ = p − a ẋ − b x.
+        let f = |x: Complex64, v: Complex64| (v, p - a * v - b * x);
+        let (k1x, k1v) = f(x, v);
+        let (k2x, k2v) = f(x + k1x * (h / 2.0), v + k1v * (h / 2.0));
+        let (k3x, k3v) = f(x + k2x * (h / 2.0), v + k2v * (h / 2.0));
+        let (k4x, k4v) = f(x + k3x * h, v + k3v * h);
+        x += (k1x + 2.0 * k2x + 2.0 * k3x + k4x) * (h / 6.0);
+        v += (k1v + 2.0 * k2v + 2.0 * k3v + k4v) * (h / 6.0);
+        let w = if k == parts {
+            1.0
+        } else if k % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        sum += w * power(x, v);
+    }
+    sum * h / 3.0
+}
 
 /// Positions of the potential contact nodes, row-major: node = row · columns + column.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -74,6 +131,10 @@ pub struct BeltModes {
     lateral: Vec<Vec<f64>>,
     /// Propagator e^{Aδt} of each mode, in `modes` order.
     propagator: Vec<[[Complex64; 2]; 2]>,
+    /// Response Γ = ∫₀^δt e^{Aτ} e₂ dτ of each mode's state to a unit modal
+    /// force held over the step.
+    hold: Vec<[Complex64; 2]>,
+
     n_max: usize,
     q_max: usize,
     rows: usize,
@@ -127,15 +188,24 @@ impl BeltModes {
                     .collect()
             })
             .collect();
-        let propagator = modes
+        let alpha = tyre.damping_alpha_per_s;
+        let propagator: Vec<_> = modes
             .iter()
-            .map(|m| mode_propagator(m, tyre.damping_alpha_per_s, belt_velocity, dt_s))
+            .map(|m| mode_propagator(m, alpha, belt_velocity, dt_s))
             .collect();
+
+        let hold = modes
+            .iter()
+            .zip(&propagator)
+            .map(|(m, e)| held_response(m, alpha, belt_velocity, e))
+            .collect();
+
         BeltModes {
             modes,
             row_phase,
             lateral,
             propagator,
+            hold,
             n_max,
             q_max,
             rows: grid.rows(),
@@ -294,11 +364,12 @@ impl BeltModes {
         sum / self.modal_mass_kg
     }
 
-    /// The instantaneous compliance G1_ij = δt g_ij(δt), m/N: how far node i
-    /// moves within the step in which node j is loaded (seed eq. 3.11, g(1)δt).
+    /// The instantaneous compliance G1_ij = ∫₀^δt g_ij dτ, m/N: how far node
+    /// i moves within the step in which node j is loaded. The seed's eq. 3.11
+    /// takes g(δt)δt, the rectangle rule of the same integral; see
+    /// [`Self::add_held_force`] for why the exact integral is used here.
     pub fn instantaneous_compliance(&self) -> Vec<f64> {
-        let dt = self.dt_s;
-        self.dense_by_offset(|k| self.propagator[k][0][1] * dt)
+        self.dense_by_offset(|k| self.hold[k][0])
     }
 
     pub fn zero_state(&self) -> BeltState {
@@ -387,24 +458,129 @@ impl BeltModes {
         }
     }
 
+    /// Adds the response to the step's modal forces P held constant over the
+    /// step: S(N) = E S(N−1) + Γ P(N). This is the seed's convolution
+    /// (eq. 3.11) with each force acting over its own step rather than as an
+    /// impulse at its end, i.e. with weights ∫ g over each step in place of
+    /// g(m δt) δt. The two agree as δt → 0; the held force keeps the energy
+    /// balance: an impulse per step pumps ½ F·G1·F per step into the modes
+    /// above the step's Nyquist frequency even for a constant force, which
+    /// does no work in continuous time and none here.
+    pub fn add_held_force(&self, propagated: &mut BeltState, modal_force_n: &[Complex64]) {
+        for ((s, g), p) in propagated
+            .modal
+            .iter_mut()
+            .zip(&self.hold)
+            .zip(modal_force_n)
+        {
+            s[0] += g[0] * p;
+            s[1] += g[1] * p;
+        }
+    }
+
+    /// Energy the belt's damping takes out of the fixed-frame balance over a
+    /// step from `start` under held modal forces P, J: the integral of
+    /// [`Self::fixed_frame_damping_power_w`] over the step, in closed form.
+    /// Within a step each mode's state is z(τ) = z_p + c₁v₁e^{λ₁τ} + c₂v₂e^{λ₂τ}
+    /// (z_p = (P/b, 0) the held force's static response, λ = −a/2 ± β,
+    /// v = (1, λ)), so the power is a sum of exponentials e^{(λᵢ + λⱼ*)τ} and
+    /// e^{λⱼ*τ}, each integrated exactly. Returns the end state as well.
+    pub fn damping_energy_over_step(
+        &self,
+        start: &BeltState,
+        modal_force_n: &[Complex64],
+    ) -> (f64, BeltState) {
+        let dt = self.dt_s;
+        let integral = |mu: Complex64, e_mu: Complex64| {
+            if (mu * dt).norm() < 1e-8 {
+                Complex64::new(dt, 0.0) * (1.0 + mu * dt / 2.0)
+            } else {
+                (e_mu - 1.0) / mu
+            }
+        };
+        let mut energy = 0.0;
+        let mut end = Vec::with_capacity(start.modal.len());
+        for (k, (((m, s), p), (e, g))) in self
+            .modes
+            .iter()
+            .zip(&start.modal)
+            .zip(modal_force_n)
+            .zip(self.propagator.iter().zip(&self.hold))
+            .enumerate()
+        {
+            end.push([
+                e[0][0] * s[0] + e[0][1] * s[1] + g[0] * p,
+                e[1][0] * s[0] + e[1][1] * s[1] + g[1] * p,
+            ]);
+            let n = k / self.q_max;
+            let ku = m.k_circ_per_m * self.belt_velocity_m_per_s;
+            let a = Complex64::new(self.alpha_per_s, 2.0 * ku);
+            let b = Complex64::new(m.omega_static_rad_s.powi(2), self.alpha_per_s * ku);
+            let beta = (a * a / 4.0 - b).sqrt();
+            if (beta * dt).norm() < 1e-6 {
+                // Critically damped: Simpson on a fine subdivision instead.
+                energy += Self::weight(n) * self.alpha_per_s / self.modal_mass_kg
+                    * simpson_mode_power(e, s, p, b, ku, dt, self.alpha_per_s);
+                continue;
+            }
+            let lam = [-a / 2.0 + beta, -a / 2.0 - beta];
+            let zp = *p / b;
+            let (d0, d1) = (s[0] - zp, s[1]);
+            let c2 = (d1 - lam[0] * d0) / (lam[1] - lam[0]);
+            let c = [d0 - c2, c2];
+            let iku = Complex64::new(0.0, ku);
+            let big_a = [c[0] * (lam[0] + iku), c[1] * (lam[1] + iku)];
+            let big_b = [c[0] * lam[0], c[1] * lam[1]];
+            let e_lam = [(lam[0] * dt).exp(), (lam[1] * dt).exp()];
+            let mut acc = Complex64::new(0.0, 0.0);
+            for i in 0..2 {
+                for j in 0..2 {
+                    let mu = lam[i] + lam[j].conj();
+                    acc += big_a[i] * big_b[j].conj() * integral(mu, e_lam[i] * e_lam[j].conj());
+                }
+            }
+            for j in 0..2 {
+                acc += iku * zp * big_b[j].conj() * integral(lam[j].conj(), e_lam[j].conj());
+            }
+            energy += Self::weight(n) * self.alpha_per_s * acc.re / self.modal_mass_kg;
+        }
+        (energy, BeltState { modal: end })
+    }
+
     /// First components of the state (the modal displacements W).
     pub fn displacement_amplitudes(state: &BeltState) -> Vec<Complex64> {
         state.modal.iter().map(|s| s[0]).collect()
     }
 
-    /// Power dissipated by the Rayleigh damping of the belt, W, in a state:
-    /// α ∫ m'' |Dw/Dt|² dA with the material velocity Dw/Dt = Ẇ + i k u_b W
-    /// of each mode; by orthogonality Σ_k α M_k |Ẇ_k + i k u_b W_k|² w_n over
-    /// the stored n ≥ 0 (the modal amplitudes here carry a factor 1/M).
-    pub fn damping_power_w(&self, state: &BeltState) -> f64 {
+    /// The damping term of the belt's energy balance in the fixed frame, W.
+    /// For each mode, Re[(Ẅ + (α + 2iku_b)Ẇ + (ω₀² + iαku_b)W − P/M) Ẇ*] = 0
+    /// (module docs of [`super::plate`]) splits into d/dt ½(|Ẇ|² + ω₀²|W|²),
+    /// the gyroscopic term (no work) and α Re[(Ẇ + iku_b W) Ẇ*]: the Rayleigh
+    /// force on the material velocity times the fixed-frame velocity. Summed
+    /// over the modes with the modal mass (amplitudes here carry M), this is
+    /// what the belt dissipates of the power Σ F_b ẋ2 fed in at fixed nodes.
+    pub fn fixed_frame_damping_power_w(&self, state: &BeltState) -> f64 {
         let mut p = 0.0;
         for (k, (m, s)) in self.modes.iter().zip(&state.modal).enumerate() {
             let n = k / self.q_max;
-            let v = s[1] + Complex64::i() * m.k_circ_per_m * self.belt_velocity_m_per_s * s[0];
-            p += Self::weight(n) * v.norm_sqr();
+            let ku = m.k_circ_per_m * self.belt_velocity_m_per_s;
+            let material = s[1] + Complex64::i() * ku * s[0];
+            p += Self::weight(n) * (material * s[1].conj()).re;
         }
-        // Amplitudes are per unit modal mass: W_true = S / M, so
-        // α M |V/M|² = α |V|² / M.
         self.alpha_per_s * p / self.modal_mass_kg
+    }
+
+    /// The fixed-frame energy of the belt's dynamic part, J:
+    /// Σ_k ½ (|Ẇ|² + ω₀²|W|²) M, whose rate is the power fed in minus
+    /// [`Self::fixed_frame_damping_power_w`].
+    pub fn fixed_frame_energy_j(&self, state: &BeltState) -> f64 {
+        let mut e = 0.0;
+        for (k, (m, s)) in self.modes.iter().zip(&state.modal).enumerate() {
+            let n = k / self.q_max;
+            e += Self::weight(n)
+                * 0.5
+                * (s[1].norm_sqr() + m.omega_static_rad_s.powi(2) * s[0].norm_sqr());
+        }
+        e / self.modal_mass_kg
     }
 }

@@ -1,6 +1,7 @@
 //! The native command-line façade of texroll: parses arguments, calls the
 //! core, prints a table or JSON. No computation lives here.
 
+mod rrc_cmd;
 mod tyre_cmd;
 
 use std::path::PathBuf;
@@ -59,6 +60,9 @@ enum Command {
     /// Build the reduced tyre model: natural frequencies, contact grid,
     /// Green's functions; optionally write it as a binary asset.
     Tyre(tyre_cmd::TyreArgs),
+    /// Rolling resistance of a profile: texture part from the contact
+    /// model plus the smooth-road part.
+    Rrc(rrc_cmd::RrcArgs),
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
@@ -163,6 +167,7 @@ fn run(cli: Cli) -> Result<(), String> {
             Ok(())
         }
         Command::Tyre(args) => tyre_cmd::run(args),
+        Command::Rrc(args) => rrc_cmd::run(args),
     }
 }
 

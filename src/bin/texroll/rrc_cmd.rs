@@ -1,0 +1,180 @@
+//! `texroll rrc`: the rolling resistance of a profile.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use clap::Args;
+use texroll::contact::ContactLaw;
+use texroll::rolling::{simulate, RunParams, RunResult};
+use texroll::tyre::{tyre_for, TyreSpec};
+use texroll::{analyse_file, AnalysisRequest};
+
+#[derive(Args)]
+pub struct RrcArgs {
+    file: PathBuf,
+    /// Vehicle speed, km/h.
+    #[arg(long, default_value_t = 80.0)]
+    speed_kmh: f64,
+    /// Wheel load, N.
+    #[arg(long, default_value_t = 4100.0)]
+    load_n: f64,
+    /// Road elements moved per time step, n_t.
+    #[arg(long, default_value_t = 1)]
+    nt: usize,
+    /// Void (groove) length between blocks, elements (0: slick).
+    #[arg(long)]
+    void_elements: Option<usize>,
+    /// Tread element stiffness k_l, N/m.
+    #[arg(long)]
+    tread_stiffness_n_per_m: Option<f64>,
+    /// Tread element damping d, N·s/m.
+    #[arg(long)]
+    tread_damping_ns_per_m: Option<f64>,
+    /// Tread rubber shear modulus for the contact law, Pa.
+    #[arg(long)]
+    shear_modulus_pa: Option<f64>,
+    /// Use the seed's fifth-power contact law instead of the tabulated one.
+    #[arg(long)]
+    fifth_power: bool,
+    /// Smooth-road RRC added to the texture part.
+    #[arg(long)]
+    rrc_smooth: Option<f64>,
+    /// Upper limit of the simulated distance, revolutions.
+    #[arg(long)]
+    max_revolutions: Option<f64>,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Write the full run (grid, F_init, modal data, per-node histories) as JSON.
+    #[arg(long)]
+    dump: Option<PathBuf>,
+}
+
+pub fn run(args: RrcArgs) -> Result<(), String> {
+    let bytes = std::fs::read(&args.file).map_err(|e| format!("{}: {e}", args.file.display()))?;
+    let fail = |e: texroll::Error| format!("{}: {e}", args.file.display());
+    let metrics = analyse_file(&bytes, &AnalysisRequest::default()).map_err(fail)?;
+    let profile =
+        texroll::profile::read_profile(&bytes, &Default::default()).map_err(|e| fail(e.into()))?;
+    let mut spec = TyreSpec::default();
+    spec.operating_point.speed_kmh = args.speed_kmh;
+    spec.operating_point.load_n = args.load_n;
+    spec.grid.nt = args.nt;
+    let mut params = RunParams::default();
+    if let Some(v) = args.void_elements {
+        params.tread.void_elements = v;
+    }
+    if let Some(v) = args.tread_stiffness_n_per_m {
+        params.tread.stiffness_n_per_m = v;
+    }
+    if let Some(v) = args.tread_damping_ns_per_m {
+        params.tread.damping_ns_per_m = v;
+    }
+    if let Some(v) = args.shear_modulus_pa {
+        params.tread.shear_modulus_pa = v;
+    }
+    if args.fifth_power {
+        params.contact_law = ContactLaw::FifthPower;
+    }
+    if let Some(v) = args.rrc_smooth {
+        params.rrc_smooth = v;
+    }
+    if let Some(v) = args.max_revolutions {
+        params.max_revolutions = v;
+    }
+    params.keep_node_histories = args.dump.is_some();
+    spec.grid.element_length_m = params.tread.element_length_m();
+    let started = Instant::now();
+    let tyre = tyre_for(&spec).map_err(fail)?;
+    let mut result = simulate(&profile, &tyre, &params, &mut |_| true).map_err(fail)?;
+    result.wall_time_s = started.elapsed().as_secs_f64();
+    if let Some(path) = &args.dump {
+        let dump = serde_json::json!({
+            "tyre": spec,
+            "run": params,
+            "grid": tyre.grid,
+            "time_step_s": tyre.dt_s,
+            "f_init_n": tyre.f_init_n,
+            "belt_static_m": tyre.belt_static_m,
+            "undeformed_height_m": tyre.undeformed_height_m,
+            "instantaneous_compliance_m_per_n": tyre.belt.instantaneous_compliance(),
+            "modes": tyre.belt.modes.iter().map(|m| serde_json::json!({
+                "n": m.n, "q": m.q, "omega_static_rad_s": m.omega_static_rad_s
+            })).collect::<Vec<_>>(),
+            "result": result,
+        });
+        std::fs::write(path, serde_json::to_vec(&dump).map_err(|e| e.to_string())?)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    if args.json {
+        let mut value = serde_json::to_value(&result).map_err(|e| e.to_string())?;
+        if let Some(obj) = value.as_object_mut() {
+            obj.remove("node_histories");
+            obj.insert(
+                "metrics".into(),
+                serde_json::to_value(&metrics).map_err(|e| e.to_string())?,
+            );
+            for key in [
+                "mpd_mm", "etd_mm", "rms_mm", "ra_mm", "rsk", "rku", "lmi_db", "lma_db", "lme_db",
+            ] {
+                let v = serde_json::to_value(&metrics).map_err(|e| e.to_string())?[key].clone();
+                obj.insert(key.into(), v);
+            }
+        }
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?
+        );
+    } else {
+        print_result(&args.file, &result, metrics.rms_mm, metrics.mpd_mm);
+    }
+    Ok(())
+}
+
+fn print_result(file: &std::path::Path, r: &RunResult, rms_mm: f64, mpd_mm: Option<f64>) {
+    println!("texroll rrc — {}", file.display());
+    println!(
+        "  RMS {:.3} mm, MPD {} mm; {} km/h, {} N, δt = {:.4} ms (n_t = {}), {} contact nodes",
+        rms_mm,
+        mpd_mm.map_or("—".into(), |v| format!("{v:.3}")),
+        r.speed_kmh,
+        r.load_n,
+        r.time_step_s * 1e3,
+        r.nt,
+        r.contact_nodes
+    );
+    println!();
+    println!("  RRC total    {:.5}", r.rrc_total);
+    println!(
+        "  RRC texture  {:.5}   (P_dis = {:.2} W)",
+        r.rrc_texture, r.power_w
+    );
+    println!("  RRC smooth   {:.5}   (parameter)", r.rrc_smooth);
+    println!();
+    println!(
+        "  mean contact force {:.1} N ({:+.2} % of the load), {:.2} revolutions ({:.2} measured)",
+        r.mean_contact_force_n,
+        100.0 * (r.mean_contact_force_n - r.load_n) / r.load_n,
+        r.revolutions,
+        r.measured_revolutions
+    );
+    println!(
+        "  solver: {} unconverged steps, max residual {:.2e} m, {:.2} Newton iterations per step; converged: {}",
+        r.unconverged_steps, r.max_residual_m, r.mean_iterations, r.converged
+    );
+    let e = &r.energy;
+    println!(
+        "  belt: input {:.3} W = damping {:.3} W + stored {:.3} W ({:+.2} %); tread dampers {:.3} W (smooth road {:.3} W)",
+        e.belt_input_w,
+        e.belt_damping_w,
+        e.belt_storage_change_w,
+        100.0 * e.belt_relative_error,
+        e.tread_damping_w,
+        e.tread_smooth_road_w
+    );
+    println!(
+        "  seed eq. 3.13 (Σ F ẋ1 at fixed nodes): {:.3} W",
+        r.seed_fixed_node_power_w
+    );
+    println!("  wall time {:.2} s", r.wall_time_s);
+}

@@ -1,0 +1,12 @@
+//! Stage: the contact subsystem at every potential contact node (seed
+//! section 3.5, figs. 3.5-3.6): the road element's nonlinear contact spring
+//! ([`stiffness`]), the tread spring-damper ([`tread`]) and the equilibrium
+//! of both with the belt in each time step ([`solver`]).
+
+pub mod solver;
+pub mod stiffness;
+pub mod tread;
+
+pub use solver::{StepProblem, StepSolution, StepSolver};
+pub use stiffness::{ContactLaw, ElementLaw};
+pub use tread::TreadParams;

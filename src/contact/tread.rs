@@ -1,0 +1,95 @@
+//! The tread: massless spring-dampers between belt and road (seed eq. 3.8),
+//! arranged in blocks and voids along the circumference.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_range, Error};
+
+/// Tread parameters, seed table 3.1 unless stated.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TreadParams {
+    /// Block length along the circumference, m: 15 mm.
+    pub block_length_m: f64,
+    /// Block width, m: 20 mm (one contact column).
+    pub block_width_m: f64,
+    /// Block height (tread depth), m: 6 mm.
+    pub block_height_m: f64,
+    /// Spring-dampers per block: 7. Sets the element length δx = l/N.
+    pub elements_per_block: usize,
+    /// Void (groove) between blocks, in elements. The seed models voids as
+    /// zero-stiffness elements without giving their length; 2 elements
+    /// (4.3 mm) is our choice, a typical lateral groove of a passenger tread.
+    /// 0 gives a slick tread.
+    pub void_elements: usize,
+    /// Element spring stiffness k_l, N/m: 1.5e5 (table 3.1; table B.2 lists
+    /// 1.5e4). Consistent with E = 20 MPa: E·δx·w/h = 1.43e5.
+    pub stiffness_n_per_m: f64,
+    /// Element damping d, N·s/m: 5.
+    pub damping_ns_per_m: f64,
+    /// Shear modulus of the tread rubber for the contact law, Pa: 0.6 MPa
+    /// (table B.2).
+    pub shear_modulus_pa: f64,
+    /// Lateral offset of the pattern between neighbouring columns, in
+    /// elements (0: grooves straight across the tread).
+    pub column_stagger_elements: usize,
+}
+
+impl Default for TreadParams {
+    fn default() -> Self {
+        TreadParams {
+            block_length_m: 0.015,
+            block_width_m: 0.02,
+            block_height_m: 0.006,
+            elements_per_block: 7,
+            void_elements: 2,
+            stiffness_n_per_m: 1.5e5,
+            damping_ns_per_m: 5.0,
+            shear_modulus_pa: 0.6e6,
+            column_stagger_elements: 0,
+        }
+    }
+}
+
+impl TreadParams {
+    pub fn validate(&self) -> Result<(), Error> {
+        check_range("tread.block_length_m", self.block_length_m, 2e-3, 0.1)?;
+        check_range("tread.block_width_m", self.block_width_m, 2e-3, 0.1)?;
+        check_range("tread.block_height_m", self.block_height_m, 1e-3, 0.02)?;
+        check_range(
+            "tread.elements_per_block",
+            self.elements_per_block as f64,
+            1.0,
+            50.0,
+        )?;
+        check_range("tread.void_elements", self.void_elements as f64, 0.0, 50.0)?;
+        check_range("tread.stiffness_n_per_m", self.stiffness_n_per_m, 1e3, 1e8)?;
+        check_range("tread.damping_ns_per_m", self.damping_ns_per_m, 0.0, 1e4)?;
+        check_range("tread.shear_modulus_pa", self.shear_modulus_pa, 1e4, 1e9)?;
+        check_range(
+            "tread.column_stagger_elements",
+            self.column_stagger_elements as f64,
+            0.0,
+            100.0,
+        )?;
+        Ok(())
+    }
+
+    /// Element length δx = block length / elements per block, m.
+    pub fn element_length_m(&self) -> f64 {
+        self.block_length_m / self.elements_per_block as f64
+    }
+
+    /// Pattern period in elements.
+    pub fn period_elements(&self) -> usize {
+        self.elements_per_block + self.void_elements
+    }
+
+    /// Whether tread element `material_index` (counted along the
+    /// circumference) in `column` is rubber (true) or a void.
+    pub fn is_solid(&self, material_index: i64, column: usize) -> bool {
+        let p = self.period_elements() as i64;
+        let shifted = material_index + (column * self.column_stagger_elements) as i64;
+        shifted.rem_euclid(p) < self.elements_per_block as i64
+    }
+}

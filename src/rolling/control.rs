@@ -1,0 +1,408 @@
+//! The course of a run: settle, control the load, measure (seed section 3.5:
+//! "during initialization of the simulation the sum of contact forces is
+//! monitored. If necessary, the indentation of the road p(t) is increased to
+//! match the desired axle load"; eq. 3.13 over one revolution after the load
+//! has converged and transients have faded).
+//!
+//! Every window is a whole number of road periods, at least one revolution
+//! long: the tyre model is uniform around the circumference, so its state
+//! depends only on the road under it, and start and end states match when
+//! the road has come round (seed: "t2 chosen so that start and end states
+//! match"). The mean force of such a window is free of the texture's own
+//! fluctuation, so the load control (a secant on the road offset) converges
+//! in a few windows; the first window whose mean force is within the
+//! tolerance, after the transients of the last offset change have died, is
+//! the measured one. A profile longer than three revolutions gets windows of
+//! one revolution instead; its stored-energy change then shows in the
+//! energy balance.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::tyre::TyreModel;
+
+use super::result::{EnergyBalance, NodeHistories, RunHistories, RunResult};
+use super::stepper::Stepper;
+use super::{Progress, Road, RunParams};
+
+/// Where a run is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Phase {
+    Settling,
+    LoadControl,
+    Measuring,
+}
+
+fn gcd(a: usize, b: usize) -> usize {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
+struct Run<'a, 'p> {
+    st: Stepper<'a>,
+    tyre: &'a TyreModel,
+    params: &'p RunParams,
+    hist: RunHistories,
+    unconverged: usize,
+    max_residual: f64,
+    iterations: usize,
+    steps_per_rev: f64,
+    max_steps: i64,
+    last: super::stepper::StepReport,
+}
+
+impl Run<'_, '_> {
+    fn step(
+        &mut self,
+        phase: Phase,
+        progress: &mut dyn FnMut(Progress) -> bool,
+    ) -> Result<(), Error> {
+        if self.st.step >= self.max_steps {
+            return Err(Error::Analysis(format!(
+                "the run needs more than max_revolutions = {} revolutions",
+                self.params.max_revolutions
+            )));
+        }
+        let r = self.st.advance(phase == Phase::Measuring);
+        self.last = r;
+        if !r.converged {
+            self.unconverged += 1;
+        }
+        self.max_residual = self.max_residual.max(r.residual_m);
+        self.iterations += r.iterations;
+        self.hist.time_s.push(self.st.step as f64 * self.tyre.dt_s);
+        self.hist.total_force_n.push(r.total_force_n);
+        self.hist.offset_m.push(self.st.offset_m);
+        if self.st.step % 64 == 0 {
+            let p = Progress {
+                revolutions: self.st.step as f64 / self.steps_per_rev,
+                max_revolutions: self.params.max_revolutions,
+                phase,
+            };
+            if !progress(p) {
+                return Err(Error::Cancelled);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Sums over one window.
+struct Window {
+    mean_force_n: f64,
+    /// Σ F ẋ1 at the nodes (seed eq. 3.13), W.
+    seed_power_w: f64,
+    /// Σ F ẋ2 at the nodes (held forces: exact work on the belt), W.
+    belt_input_w: f64,
+    belt_damping_w: f64,
+    tread_damping_w: f64,
+    /// Change of the belt's modal energy and of the work of F_init on it, W.
+    belt_storage_w: f64,
+    hist: RunHistories,
+    dumps: Option<NodeHistories>,
+}
+
+struct Layout {
+    rows: usize,
+    cols: usize,
+    centre_col: usize,
+    history_node: usize,
+}
+
+fn window(
+    run: &mut Run,
+    road: &Road,
+    steps: usize,
+    layout: &Layout,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<Window, Error> {
+    let tyre = run.tyre;
+    let params = run.params;
+    let dt = tyre.dt_s;
+    let nt = tyre.spec.grid.nt as i64;
+    let (rows, cols, centre_col) = (layout.rows, layout.cols, layout.centre_col);
+    let nodes = run.st.nodes();
+    let mut hist = RunHistories {
+        history_node: layout.history_node,
+        node_power_w: vec![0.0; nodes],
+        ..Default::default()
+    };
+    let mut dumps = params.keep_node_histories.then(NodeHistories::default);
+    let (mut seed, mut belt_in, mut belt, mut tread, mut force_sum) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let belt_energy = |st: &Stepper| {
+        let init: f64 = tyre
+            .f_init_n
+            .iter()
+            .zip(&st.belt_m)
+            .map(|(f, x)| f * x)
+            .sum();
+        st.belt_modes().fixed_frame_energy_j(st.belt_state()) + init
+    };
+    let e_start = belt_energy(&run.st);
+    // The block whose first element enters row 0 first after the start.
+    let first_m = run.st.material_index(0, run.st.step) + 1;
+    let period = params.tread.period_elements() as i64;
+    let stagger = (centre_col * params.tread.column_stagger_elements) as i64;
+    let block_m = (first_m..first_m + period)
+        .find(|m| (m + stagger).rem_euclid(period) == 0)
+        .unwrap_or(first_m);
+    let block_len = params.tread.elements_per_block as i64;
+    let map_every = steps
+        .checked_div(params.force_map_instants)
+        .map_or(usize::MAX, |v| v.max(1));
+    for s in 0..steps {
+        let x1_prev = run.st.tip_m.clone();
+        let f_prev = run.st.force_n.clone();
+        let x2_prev = run.st.belt_m.clone();
+        run.step(Phase::Measuring, progress)?;
+        let st = &run.st;
+        for i in 0..nodes {
+            // x1 is a sampled field (trapezoid); the belt's forces are held
+            // over the step, so their work on it is F(N) Δx2 exactly.
+            let p = 0.5 * (st.force_n[i] + f_prev[i]) * (st.tip_m[i] - x1_prev[i]);
+            seed += p;
+            hist.node_power_w[i] += p;
+            belt_in += st.force_n[i] * (st.belt_m[i] - x2_prev[i]);
+        }
+        tread += run.last.tread_damping_j;
+        belt += run.last.belt_damping_j;
+        force_sum += run.last.total_force_n;
+        let t = st.step as f64 * dt;
+        hist.measured_time_s.push(t);
+        hist.node_belt_m.push(st.belt_m[layout.history_node]);
+        hist.node_tip_m.push(st.tip_m[layout.history_node]);
+        hist.node_force_n.push(st.force_n[layout.history_node]);
+        let entered = st.step * nt - block_m;
+        if entered >= 0 && entered - block_len < rows as i64 {
+            let f: f64 = (block_m..block_m + block_len)
+                .map(|m| st.step * nt - m)
+                .filter(|&r| r >= 0 && r < rows as i64)
+                .map(|r| st.force_n[r as usize * cols + centre_col])
+                .sum();
+            hist.block_t_over_trev
+                .push(entered as f64 / nt as f64 * dt / tyre.revolution_time_s());
+            hist.block_force_n.push(f);
+        }
+        if s % map_every == map_every / 2 && hist.force_maps_n.len() < params.force_map_instants {
+            hist.force_map_time_s.push(t);
+            hist.force_maps_n.push(st.force_n.clone());
+        }
+        if let Some(d) = dumps.as_mut() {
+            d.road_height_m.push(
+                (0..nodes)
+                    .map(|i| {
+                        st.offset_m + road.top_m[road.element(st.material_index(i / cols, st.step))]
+                    })
+                    .collect(),
+            );
+            d.force_n.push(st.force_n.clone());
+            d.tip_m.push(st.tip_m.clone());
+            d.belt_m.push(st.belt_m.clone());
+        }
+    }
+    let span = steps as f64 * dt;
+    hist.node_power_w.iter_mut().for_each(|p| *p /= span);
+    Ok(Window {
+        mean_force_n: force_sum / steps as f64,
+        seed_power_w: seed / span,
+        belt_input_w: belt_in / span,
+        belt_damping_w: belt / span,
+        tread_damping_w: tread / span,
+        belt_storage_w: (belt_energy(&run.st) - e_start) / span,
+        hist,
+        dumps,
+    })
+}
+
+/// Steady tread-damper dissipation of the slick tyre on a flat road, W: the
+/// smooth-road hysteresis of the tread, part of the smooth-road RRC and so
+/// taken off the texture part.
+pub fn smooth_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Result<f64, Error> {
+    let mut slick = params.clone();
+    slick.tread.void_elements = 0;
+    slick.keep_node_histories = false;
+    slick.force_map_instants = 0;
+    let dx = slick.tread.element_length_m();
+    let flat = crate::profile::Profile::flat(dx / 4.0, 64.0 * dx);
+    let road = Road::from_profile(&flat, &slick.tread, slick.contact_law)?;
+    let mut st = Stepper::new(tyre, &road, &slick);
+    st.offset_m = initial_offset(tyre, &road);
+    let rows = tyre.grid.rows();
+    let nt = tyre.spec.grid.nt;
+    let settle = 2 * rows / nt
+        + 2 * (2.0 * 100f64.ln() / tyre.spec.tyre.damping_alpha_per_s.max(1.0) / tyre.dt_s)
+            as usize;
+    for _ in 0..settle {
+        st.advance(false);
+    }
+    let steps = 64;
+    let mut sum = 0.0;
+    for _ in 0..steps {
+        sum += st.advance(false).tread_damping_j;
+    }
+    Ok(sum / (steps as f64 * tyre.dt_s))
+}
+
+/// The road's mean plane where the smooth-road tips are, lifted by the
+/// typical indentation that carries the mean smooth-road force.
+fn initial_offset(tyre: &TyreModel, road: &Road) -> f64 {
+    let loaded: Vec<f64> = tyre.f_init_n.iter().cloned().filter(|&f| f > 0.0).collect();
+    let mean_f = loaded.iter().sum::<f64>() / loaded.len().max(1) as f64;
+    let elements = road.elements();
+    let sample: Vec<usize> = (0..elements).step_by((elements / 64).max(1)).collect();
+    let n = sample.len() as f64;
+    let mean_top = sample.iter().map(|&e| road.top_m[e]).sum::<f64>() / n;
+    let mean_indent = sample
+        .iter()
+        .map(|&e| road.laws[e].indentation_for(mean_f))
+        .sum::<f64>()
+        / n;
+    tyre.deflection_m - mean_top + mean_indent
+}
+
+pub fn run(
+    st: Stepper,
+    tyre: &TyreModel,
+    road: &Road,
+    params: &RunParams,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RunResult, Error> {
+    let dt = tyre.dt_s;
+    let nt = tyre.spec.grid.nt;
+    let load = tyre.spec.operating_point.load_n;
+    let rows = tyre.grid.rows();
+    let cols = tyre.grid.columns();
+    let steps_per_rev = tyre.revolution_time_s() / dt;
+    let mut run = Run {
+        st,
+        tyre,
+        params,
+        hist: RunHistories::default(),
+        unconverged: 0,
+        max_residual: 0.0,
+        iterations: 0,
+        steps_per_rev,
+        max_steps: (params.max_revolutions * steps_per_rev).ceil() as i64,
+        last: super::stepper::StepReport {
+            iterations: 0,
+            residual_m: 0.0,
+            converged: true,
+            total_force_n: 0.0,
+            belt_damping_j: 0.0,
+            tread_damping_j: 0.0,
+        },
+    };
+    // Transients: an element crosses the grid in rows/n_t steps; the belt
+    // forgets in 2 ln(100)/α (1 % of its impulse response envelope e^{−αt/2}).
+    let alpha = tyre.spec.tyre.damping_alpha_per_s.max(1.0);
+    let settle = rows / nt + (2.0 * 100f64.ln() / alpha / dt).ceil() as usize;
+    // Windows: whole periods of road and tread pattern together (the state
+    // depends on both through the material index N n_t − r), in steps
+    // lcm(elements, pattern, n_t)/n_t; whole road periods if that is too long.
+    let elements = road.elements();
+    let lcm = |a: usize, b: usize| a / gcd(a, b) * b;
+    let whole = |period_elements: usize| {
+        let period_steps = lcm(period_elements, nt) / nt;
+        period_steps * (steps_per_rev / period_steps as f64).ceil() as usize
+    };
+    let mut steps = whole(lcm(elements, params.tread.period_elements()));
+    if steps as f64 > 3.0 * steps_per_rev {
+        steps = whole(elements);
+    }
+    if steps as f64 > 3.0 * steps_per_rev {
+        steps = steps_per_rev.ceil() as usize;
+    }
+    let smooth_tread_w = smooth_tread_dissipation_w(tyre, params)?;
+    run.st.offset_m = initial_offset(tyre, road);
+    let centre_col = cols / 2;
+    let centre_row = (0..rows)
+        .max_by(|&a, &b| {
+            tyre.f_init_n[a * cols + centre_col].total_cmp(&tyre.f_init_n[b * cols + centre_col])
+        })
+        .unwrap_or(rows / 2);
+    let layout = Layout {
+        rows,
+        cols,
+        centre_col,
+        history_node: centre_row * cols + centre_col,
+    };
+
+    let mut stiffness = load / tyre.deflection_m.max(1e-4);
+    let mut last: Option<(f64, f64)> = None;
+    let (w, load_ok) = loop {
+        for _ in 0..settle {
+            run.step(Phase::Settling, progress)?;
+        }
+        let remaining = run.max_steps - run.st.step;
+        let w = window(&mut run, road, steps, &layout, progress)?;
+        let error = (w.mean_force_n - load) / load;
+        if error.abs() <= params.load_tolerance {
+            break (w, true);
+        }
+        if remaining < 2 * (steps + settle) as i64 {
+            break (w, false);
+        }
+        let offset = run.st.offset_m;
+        if let Some((o0, f0)) = last {
+            let secant = (w.mean_force_n - f0) / (offset - o0);
+            if secant.is_finite() && secant > 0.0 {
+                stiffness = secant.clamp(0.2 * stiffness, 5.0 * stiffness);
+            }
+        }
+        last = Some((offset, w.mean_force_n));
+        run.st.offset_m += (load - w.mean_force_n) / stiffness;
+    };
+
+    // Texture power: what the belt's damping dissipates of the vibration the
+    // contact forces feed in at the fixed nodes, plus what the tread dampers
+    // take beyond their smooth-road share. Dissipations, so a window whose
+    // end state differs from its start does not count stored energy as loss.
+    let tread_texture_w = w.tread_damping_w - smooth_tread_w;
+    let power = w.belt_damping_w + tread_texture_w;
+    let rrc_texture = power / (load * tyre.speed_m_per_s());
+    let belt_balance = w.belt_input_w - w.belt_damping_w - w.belt_storage_w;
+    let mut hist = w.hist;
+    hist.time_s = std::mem::take(&mut run.hist.time_s);
+    hist.total_force_n = std::mem::take(&mut run.hist.total_force_n);
+    hist.offset_m = std::mem::take(&mut run.hist.offset_m);
+    let total_steps = run.st.step as f64;
+    Ok(RunResult {
+        rrc_total: params.rrc_smooth + rrc_texture,
+        rrc_texture,
+        rrc_smooth: params.rrc_smooth,
+        power_w: power,
+        seed_fixed_node_power_w: w.seed_power_w,
+        mean_contact_force_n: w.mean_force_n,
+        load_n: load,
+        speed_kmh: tyre.spec.operating_point.speed_kmh,
+        revolutions: total_steps / steps_per_rev,
+        measured_revolutions: steps as f64 / steps_per_rev,
+        measured_steps: steps,
+        time_step_s: dt,
+        nt,
+        contact_nodes: run.st.nodes(),
+        converged: run.unconverged == 0 && load_ok,
+        load_converged: load_ok,
+        unconverged_steps: run.unconverged,
+        max_residual_m: run.max_residual,
+        mean_iterations: run.iterations as f64 / total_steps,
+        road_elements: elements,
+        road_period_m: road.period_m(),
+        final_offset_m: run.st.offset_m,
+        energy: EnergyBalance {
+            belt_input_w: w.belt_input_w,
+            belt_damping_w: w.belt_damping_w,
+            belt_storage_change_w: w.belt_storage_w,
+            belt_relative_error: belt_balance / w.belt_input_w.abs().max(1e-12),
+            tread_damping_w: w.tread_damping_w,
+            tread_smooth_road_w: smooth_tread_w,
+        },
+        wall_time_s: 0.0,
+        histories: hist,
+        node_histories: w.dumps,
+    })
+}

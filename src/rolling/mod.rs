@@ -1,0 +1,116 @@
+//! Stage: one rolling simulation end to end (seed section 3.5): the tyre on
+//! a textured road, stepped in time with load control, its dissipated power
+//! and rolling resistance, and the histories that explain it.
+//!
+//! [`simulate`] is the pipeline: [`road`] (profile → road elements with their
+//! contact laws), [`crate::tyre`] (the rolling tyre at its contact nodes),
+//! [`stepper`] (one time step: shift, solve, advance the belt),
+//! [`control`] (load control and the measurement window) and [`result`]
+//! (power, RRC, histories).
+
+pub mod control;
+pub mod result;
+pub mod road;
+pub mod stepper;
+
+pub use result::{RunHistories, RunResult};
+pub use road::Road;
+
+use serde::{Deserialize, Serialize};
+
+use crate::contact::{ContactLaw, TreadParams};
+use crate::error::{check_range, Error};
+use crate::profile::Profile;
+use crate::tyre::TyreModel;
+
+/// Smooth-road RRC added to the texture part when none is given: the seed's
+/// measurements put the total near 0.01 with the texture part up to 20 % of
+/// it on rough roads (MODEL.md 3.4), so 0.008 for the smooth part.
+pub const DEFAULT_RRC_SMOOTH: f64 = 0.008;
+
+/// How a run is done; the tyre (speed, load, grid, n_t) comes with the model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RunParams {
+    pub tread: TreadParams,
+    pub contact_law: ContactLaw,
+    /// Smooth-road part of the RRC, −.
+    pub rrc_smooth: f64,
+    /// Upper limit of the simulated distance, revolutions (seed: 10).
+    pub max_revolutions: f64,
+    /// Equilibrium tolerance on the indentation residual, m.
+    pub tolerance_m: f64,
+    /// Allowed relative error of the mean contact force against the load over
+    /// the measured window (issue 4: 0.5 %).
+    pub load_tolerance: f64,
+    /// Snapshots of the contact-force map over the measured window.
+    pub force_map_instants: usize,
+    /// Keep the full per-node histories (for `--dump`).
+    pub keep_node_histories: bool,
+}
+
+impl Default for RunParams {
+    fn default() -> Self {
+        RunParams {
+            tread: TreadParams::default(),
+            contact_law: ContactLaw::default(),
+            rrc_smooth: DEFAULT_RRC_SMOOTH,
+            max_revolutions: 10.0,
+            tolerance_m: 1e-10,
+            load_tolerance: 0.005,
+            force_map_instants: 6,
+            keep_node_histories: false,
+        }
+    }
+}
+
+impl RunParams {
+    pub fn validate(&self) -> Result<(), Error> {
+        self.tread.validate()?;
+        check_range("rrc_smooth", self.rrc_smooth, 0.0, 0.05)?;
+        check_range("max_revolutions", self.max_revolutions, 1.0, 50.0)?;
+        check_range("tolerance_m", self.tolerance_m, 1e-14, 1e-6)?;
+        check_range("load_tolerance", self.load_tolerance, 1e-4, 0.1)?;
+        check_range(
+            "force_map_instants",
+            self.force_map_instants as f64,
+            0.0,
+            50.0,
+        )?;
+        Ok(())
+    }
+}
+
+/// Progress of a run, for the page's progress bar.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Progress {
+    pub revolutions: f64,
+    pub max_revolutions: f64,
+    pub phase: control::Phase,
+}
+
+/// Runs one simulation. `progress` is called now and then; returning false
+/// cancels the run.
+pub fn simulate(
+    profile: &Profile,
+    tyre: &TyreModel,
+    params: &RunParams,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RunResult, Error> {
+    params.validate()?;
+    let dx = params.tread.element_length_m();
+    if (dx - tyre.grid.element_length_m).abs() > 1e-12 {
+        return Err(Error::parameter(
+            "tread.block_length_m",
+            params.tread.block_length_m,
+            format!(
+                "block length / elements per block = {:.4} mm must equal the tyre model's element length {:.4} mm",
+                dx * 1e3,
+                tyre.grid.element_length_m * 1e3
+            ),
+        ));
+    }
+    let road = Road::from_profile(profile, &params.tread, params.contact_law)?;
+    let stepper = stepper::Stepper::new(tyre, &road, params);
+    control::run(stepper, tyre, &road, params, progress)
+}

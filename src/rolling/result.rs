@@ -1,0 +1,95 @@
+//! What a run returns: the rolling resistance, the checks that make it
+//! trustworthy, and the histories behind it (for plots and `--dump`).
+
+use serde::{Deserialize, Serialize};
+
+/// Time series and maps for the plots of issue 4.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct RunHistories {
+    /// Time of each step of the whole run, s, and the total contact force, N.
+    pub time_s: Vec<f64>,
+    pub total_force_n: Vec<f64>,
+    /// Road offset (load control) at each step, m.
+    pub offset_m: Vec<f64>,
+    /// The node whose belt and tip displacements are recorded (patch centre).
+    pub history_node: usize,
+    /// Belt x2 and tip x1 of that node over the measured window, m.
+    pub measured_time_s: Vec<f64>,
+    pub node_belt_m: Vec<f64>,
+    pub node_tip_m: Vec<f64>,
+    pub node_force_n: Vec<f64>,
+    /// One tread block (centre column) through the patch: time since it
+    /// entered the grid over the revolution time, and its contact force, N.
+    pub block_t_over_trev: Vec<f64>,
+    pub block_force_n: Vec<f64>,
+    /// Contact-force maps (rows × columns, row-major) at instants of the
+    /// measured window, with their times, s.
+    pub force_map_time_s: Vec<f64>,
+    pub force_maps_n: Vec<Vec<f64>>,
+    /// Time-averaged power F ẋ1 of each node over the measured window, W.
+    pub node_power_w: Vec<f64>,
+}
+
+/// Per-node histories of the measured window, row-major per step (`--dump`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct NodeHistories {
+    pub road_height_m: Vec<Vec<f64>>,
+    pub force_n: Vec<Vec<f64>>,
+    pub tip_m: Vec<Vec<f64>>,
+    pub belt_m: Vec<Vec<f64>>,
+}
+
+/// The energy balance of the measured window in the fixed frame, W.
+///
+/// The belt's: the power the contact forces feed in at the fixed nodes,
+/// Σ F ẋ2, equals its modal damping plus the change of its stored energy
+/// (an independent integration of the modal states, [`crate::tyre::BeltModes::damping_energy_over_step`]).
+/// The tread's: its dampers' dissipation on this road and, for reference, the
+/// steady smooth-road (slick, flat) value that belongs to the smooth RRC.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EnergyBalance {
+    pub belt_input_w: f64,
+    pub belt_damping_w: f64,
+    pub belt_storage_change_w: f64,
+    /// (input − damping − storage) / input.
+    pub belt_relative_error: f64,
+    pub tread_damping_w: f64,
+    pub tread_smooth_road_w: f64,
+}
+
+/// The result of one simulation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunResult {
+    pub rrc_total: f64,
+    pub rrc_texture: f64,
+    pub rrc_smooth: f64,
+    /// Texture power, W: the belt input at the contact nodes plus the tread
+    /// dampers' dissipation beyond their smooth-road value (README, "Power").
+    pub power_w: f64,
+    /// The seed's eq. 3.13, Σ F ẋ1 at the fixed nodes, for comparison, W.
+    pub seed_fixed_node_power_w: f64,
+    pub mean_contact_force_n: f64,
+    pub load_n: f64,
+    pub speed_kmh: f64,
+    /// Simulated distance, revolutions; and of it the measured window.
+    pub revolutions: f64,
+    pub measured_revolutions: f64,
+    pub measured_steps: usize,
+    pub time_step_s: f64,
+    pub nt: usize,
+    pub contact_nodes: usize,
+    /// Every step converged, the load was met within its tolerance.
+    pub converged: bool,
+    pub load_converged: bool,
+    pub unconverged_steps: usize,
+    pub max_residual_m: f64,
+    pub mean_iterations: f64,
+    pub road_elements: usize,
+    pub road_period_m: f64,
+    pub final_offset_m: f64,
+    pub energy: EnergyBalance,
+    pub wall_time_s: f64,
+    pub histories: RunHistories,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub node_histories: Option<NodeHistories>,
+}

@@ -1,0 +1,105 @@
+//! The road as the contact solver sees it: elements of the tread's length,
+//! each with its texture, its top and its contact law, repeating around the
+//! profile.
+//!
+//! The seed repeats its 2.8 m profile to cover ten revolutions (appendix B,
+//! road_texture.m). A measured profile does not end where it starts, so a
+//! plain repetition puts a step at the seam; the linear trend through the
+//! profile's two ends is removed first (z − z₀ − (z_N − z₀) x/L, with z₀ and
+//! z_N the means of the first and last 5 mm), which makes the repeated
+//! profile continuous without changing its texture wavelengths below L.
+
+use crate::contact::{ContactLaw, ElementLaw, TreadParams};
+use crate::error::Error;
+use crate::profile::Profile;
+
+/// Length averaged at each end to join the seam, m.
+const SEAM_AVERAGE_M: f64 = 0.005;
+
+/// The discretised road.
+#[derive(Debug, Clone)]
+pub struct Road {
+    /// Top of each element's texture, m (relative to the profile's mean).
+    pub top_m: Vec<f64>,
+    pub laws: Vec<ElementLaw>,
+    pub element_length_m: f64,
+}
+
+impl Road {
+    /// Elements of length δx (= the tread element) from a profile.
+    pub fn from_profile(
+        profile: &Profile,
+        tread: &TreadParams,
+        law: ContactLaw,
+    ) -> Result<Road, Error> {
+        let dx = tread.element_length_m();
+        let h = &profile.heights_m;
+        let spacing = profile.spacing_m;
+        let length = spacing * (h.len() - 1) as f64;
+        let elements = (length / dx).floor() as usize;
+        if elements < 8 {
+            return Err(Error::Analysis(format!(
+                "profile of {:.1} mm is shorter than 8 tread elements ({:.1} mm)",
+                length * 1e3,
+                8.0 * dx * 1e3
+            )));
+        }
+        let seamless = remove_seam_trend(h, spacing);
+        let mean = seamless.iter().sum::<f64>() / seamless.len() as f64;
+        // Points per element: the profile's own, or 4 at least (the bearing
+        // curve needs a few); linear interpolation between samples.
+        let per_element = ((dx / spacing).round() as usize).max(4);
+        let sample = |x: f64| {
+            let u = (x / spacing).clamp(0.0, (h.len() - 1) as f64);
+            let i = (u.floor() as usize).min(h.len() - 2);
+            let t = u - i as f64;
+            seamless[i] * (1.0 - t) + seamless[i + 1] * t - mean
+        };
+        let mut top = Vec::with_capacity(elements);
+        let mut laws = Vec::with_capacity(elements);
+        for e in 0..elements {
+            let z: Vec<f64> = (0..per_element)
+                .map(|k| sample((e as f64 + (k as f64 + 0.5) / per_element as f64) * dx))
+                .collect();
+            top.push(z.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
+            laws.push(ElementLaw::from_texture(
+                &z,
+                dx,
+                tread.block_width_m,
+                tread.block_height_m,
+                tread.shear_modulus_pa,
+                law,
+            ));
+        }
+        Ok(Road {
+            top_m: top,
+            laws,
+            element_length_m: dx,
+        })
+    }
+
+    pub fn elements(&self) -> usize {
+        self.top_m.len()
+    }
+
+    /// Length of one repetition of the road, m.
+    pub fn period_m(&self) -> f64 {
+        self.elements() as f64 * self.element_length_m
+    }
+
+    /// Element under a material index (the road repeats).
+    pub fn element(&self, index: i64) -> usize {
+        index.rem_euclid(self.elements() as i64) as usize
+    }
+}
+
+fn remove_seam_trend(h: &[f64], spacing: f64) -> Vec<f64> {
+    let k = ((SEAM_AVERAGE_M / spacing).round() as usize).clamp(1, h.len() / 4);
+    let z0 = h[..k].iter().sum::<f64>() / k as f64;
+    let z1 = h[h.len() - k..].iter().sum::<f64>() / k as f64;
+    let n = (h.len() - 1) as f64;
+    h.iter()
+        .enumerate()
+        .map(|(i, z)| z - (z1 - z0) * i as f64 / n)
+        .collect()
+}

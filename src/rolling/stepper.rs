@@ -1,0 +1,218 @@
+//! One time step of the rolling tyre (seed section 3.5, figs. 3.8-3.9 and
+//! appendix B, solve_contact_problem.m): the tread and the road move on by
+//! n_t elements, the belt's past forces are propagated, the equilibrium of
+//! the step is solved, and the step's forces are added to the belt.
+//!
+//! Heights are upward in the fixed frame, from the lowest point of the
+//! undeformed tread: node i's undeformed tip is at s_i = R − √(R² − x_i²),
+//! the belt displacement x2 = w_static + Δw (smooth-road deformation plus
+//! the dynamic part Δw = Σ g * (F − F_init), seed eq. 3.11), the tip
+//! x1 = s + x2 + c with c the tread compression, and the road under the node
+//! at p = offset + top of its element. Contact when δ = p − x1 > 0.
+
+use crate::contact::{StepProblem, StepSolver, TreadParams};
+use crate::tyre::{BeltModes, BeltState, TyreModel};
+
+use super::{Road, RunParams};
+
+/// What one step produced.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    pub iterations: usize,
+    pub residual_m: f64,
+    pub converged: bool,
+    pub total_force_n: f64,
+    /// Energy the belt's damping took out during the step, J (when asked).
+    pub belt_damping_j: f64,
+    /// Energy the tread dampers took out during the step, J: Σ d ċ² δt with
+    /// ċ each element's own compression rate.
+    pub tread_damping_j: f64,
+}
+
+/// The state of the simulation between steps.
+pub struct Stepper<'a> {
+    tyre: &'a TyreModel,
+    road: &'a Road,
+    tread: TreadParams,
+    solver: StepSolver,
+    nodes: usize,
+    columns: usize,
+    nt: usize,
+    /// Steps taken.
+    pub step: i64,
+    /// Height of the road's mean plane above the tread's lowest point, m.
+    pub offset_m: f64,
+    belt: BeltState,
+    /// Tread compression of the element at each node, m.
+    pub compression_m: Vec<f64>,
+    /// Indentation of each node (warm start of the next step), m.
+    indentation_m: Vec<f64>,
+    pub force_n: Vec<f64>,
+    /// Tip height x1 and belt height x2 of each node, m.
+    pub tip_m: Vec<f64>,
+    pub belt_m: Vec<f64>,
+    /// Compression each node's element had in the previous step (its own
+    /// history, shifted with it), m.
+    pub previous_compression_m: Vec<f64>,
+    g1_f_init: Vec<f64>,
+}
+
+impl<'a> Stepper<'a> {
+    pub fn new(tyre: &'a TyreModel, road: &'a Road, params: &RunParams) -> Self {
+        let nodes = tyre.grid.nodes();
+        let g1 = tyre.belt.instantaneous_compliance();
+        let g1_f_init = (0..nodes)
+            .map(|i| {
+                (0..nodes)
+                    .map(|j| g1[i * nodes + j] * tyre.f_init_n[j])
+                    .sum()
+            })
+            .collect();
+        let k = params.tread.stiffness_n_per_m;
+        // Start from the smooth-road state: belt deformed, tread compressed
+        // by F_init / k, the road's mean plane at the static deflection.
+        let compression: Vec<f64> = tyre.f_init_n.iter().map(|f| f / k).collect();
+        Stepper {
+            tyre,
+            road,
+            tread: params.tread,
+            solver: StepSolver::new(g1, nodes, params.tolerance_m),
+            nodes,
+            columns: tyre.grid.columns(),
+            nt: tyre.spec.grid.nt,
+            step: 0,
+            offset_m: tyre.deflection_m,
+            belt: tyre.belt.zero_state(),
+            previous_compression_m: compression.clone(),
+            compression_m: compression,
+            indentation_m: vec![0.0; nodes],
+            force_n: tyre.f_init_n.clone(),
+            tip_m: vec![0.0; nodes],
+            belt_m: tyre.belt_static_m.clone(),
+            g1_f_init,
+        }
+    }
+
+    pub fn nodes(&self) -> usize {
+        self.nodes
+    }
+    pub fn belt_state(&self) -> &BeltState {
+        &self.belt
+    }
+    pub fn belt_modes(&self) -> &BeltModes {
+        &self.tyre.belt
+    }
+
+    /// Material index of the tread element (and road element) at `row` after `step` steps.
+    pub fn material_index(&self, row: usize, step: i64) -> i64 {
+        step * self.nt as i64 - row as i64
+    }
+
+    pub fn is_solid(&self, node: usize, step: i64) -> bool {
+        let (row, col) = (node / self.columns, node % self.columns);
+        self.tread.stiffness_n_per_m > 0.0
+            && self.tread.is_solid(self.material_index(row, step), col)
+    }
+
+    /// Moves on by one step and solves it; with `energy`, also integrates
+    /// the belt's damping over the step (Simpson, three states).
+    pub fn advance(&mut self, energy: bool) -> StepReport {
+        let step = self.step + 1;
+        let nt = self.nt;
+        let cols = self.columns;
+        // 1. Tread elements and their indentation move n_t rows; new,
+        //    undeformed elements enter at the leading edge (seed fig. 3.9).
+        let shift = nt * cols;
+        let mut prev_c = vec![0.0; self.nodes];
+        let mut guess = vec![0.0; self.nodes];
+        let kept = self.nodes.saturating_sub(shift);
+        prev_c[shift..].copy_from_slice(&self.compression_m[..kept]);
+        guess[shift..].copy_from_slice(&self.indentation_m[..kept]);
+        // 2. The belt displacement the past forces cause now.
+        let belt = &self.tyre.belt;
+        let mut propagated = belt.propagate(&self.belt);
+        let mut history = vec![0.0; self.nodes];
+        belt.evaluate(
+            &BeltModes::displacement_amplitudes(&propagated),
+            &mut history,
+        );
+        // 3. The step's equilibrium on the solid nodes.
+        let dt = self.tyre.dt_s;
+        let (k, d) = (self.tread.stiffness_n_per_m, self.tread.damping_ns_per_m);
+        let a = 1.0 / (k + d / dt);
+        let solid: Vec<usize> = (0..self.nodes)
+            .filter(|&i| self.is_solid(i, step))
+            .collect();
+        let mut e = Vec::with_capacity(solid.len());
+        let mut laws = Vec::with_capacity(solid.len());
+        for &i in &solid {
+            let row = i / cols;
+            let element = self.road.element(self.material_index(row, step));
+            let p = self.offset_m + self.road.top_m[element];
+            let b = a * d / dt * prev_c[i];
+            let known_belt = self.tyre.belt_static_m[i] + history[i] - self.g1_f_init[i];
+            e.push(p - self.tyre.undeformed_height_m[i] - known_belt - b);
+            laws.push(&self.road.laws[element]);
+        }
+        let compliance = vec![a; solid.len()];
+        let guess_solid: Vec<f64> = solid.iter().map(|&i| guess[i]).collect();
+        let problem = StepProblem {
+            nodes: &solid,
+            e_m: &e,
+            tread_compliance_m_per_n: &compliance,
+            laws: &laws,
+        };
+        let sol = self.solver.solve(&problem, &guess_solid);
+        // 4. Forces, compressions, belt and tip of every node.
+        let mut force = vec![0.0; self.nodes];
+        let mut indentation = vec![0.0; self.nodes];
+        let mut compression = vec![0.0; self.nodes];
+        for (r, &i) in solid.iter().enumerate() {
+            force[i] = sol.force_n[r];
+            indentation[i] = sol.indentation_m[r];
+            compression[i] = a * force[i] + a * d / dt * prev_c[i];
+        }
+        let fb: Vec<f64> = force
+            .iter()
+            .zip(&self.tyre.f_init_n)
+            .map(|(f, f0)| f - f0)
+            .collect();
+        let modal_force = belt.project(&fb);
+        let belt_damping_j = if energy {
+            belt.damping_energy_over_step(&self.belt, &modal_force).0
+        } else {
+            0.0
+        };
+        belt.add_held_force(&mut propagated, &modal_force);
+        let tread_damping_j: f64 = solid
+            .iter()
+            .map(|&i| {
+                let rate = (compression[i] - prev_c[i]) / dt;
+                d * rate * rate * dt
+            })
+            .sum();
+        let mut dynamic = vec![0.0; self.nodes];
+        belt.evaluate(
+            &BeltModes::displacement_amplitudes(&propagated),
+            &mut dynamic,
+        );
+        for i in 0..self.nodes {
+            self.belt_m[i] = self.tyre.belt_static_m[i] + dynamic[i];
+            self.tip_m[i] = self.tyre.undeformed_height_m[i] + self.belt_m[i] + compression[i];
+        }
+        self.belt = propagated;
+        self.previous_compression_m = prev_c;
+        self.compression_m = compression;
+        self.indentation_m = indentation;
+        self.force_n = force;
+        self.step = step;
+        StepReport {
+            iterations: sol.iterations,
+            residual_m: sol.residual_m,
+            converged: sol.converged,
+            total_force_n: self.force_n.iter().sum(),
+            belt_damping_j,
+            tread_damping_j,
+        }
+    }
+}
