@@ -25,11 +25,7 @@ pub enum Error {
 }
 
 impl Error {
-    pub(crate) fn parameter(
-        name: &'static str,
-        value: impl ToString,
-        reason: impl Into<String>,
-    ) -> Self {
+    pub(crate) fn parameter(name: &'static str, value: impl ToString, reason: impl Into<String>) -> Self {
         Error::Parameter {
             name,
             value: value.to_string(),
@@ -45,11 +41,7 @@ pub(crate) fn check_range(name: &'static str, value: f64, lo: f64, hi: f64) -> R
         return Err(Error::parameter(name, value, "must be a finite number"));
     }
     if value < lo || value > hi {
-        return Err(Error::parameter(
-            name,
-            value,
-            format!("must lie between {lo} and {hi}"),
-        ));
+        return Err(Error::parameter(name, value, format!("must lie between {lo} and {hi}")));
     }
     Ok(value)
 }

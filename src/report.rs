@@ -80,22 +80,12 @@ pub fn preview(profile: &Profile, points: usize) -> ProfilePreview {
         return out;
     }
     for b in 0..buckets {
-        let (lo, hi) = (
-            b * n / buckets,
-            ((b + 1) * n / buckets).max(b * n / buckets + 1),
-        );
+        let (lo, hi) = (b * n / buckets, ((b + 1) * n / buckets).max(b * n / buckets + 1));
         let run = &profile.heights_m[lo..hi];
         let (imin, imax) = run.iter().enumerate().fold((0, 0), |(a, c), (i, v)| {
-            (
-                if *v < run[a] { i } else { a },
-                if *v > run[c] { i } else { c },
-            )
+            (if *v < run[a] { i } else { a }, if *v > run[c] { i } else { c })
         });
-        for i in if imin <= imax {
-            [imin, imax]
-        } else {
-            [imax, imin]
-        } {
+        for i in if imin <= imax { [imin, imax] } else { [imax, imin] } {
             out.x_m.push((lo + i) as f64 * profile.spacing_m);
             out.z_mm.push(run[i] * 1e3);
         }
@@ -104,10 +94,7 @@ pub fn preview(profile: &Profile, points: usize) -> ProfilePreview {
 }
 
 /// Texture metrics of a profile already read.
-pub fn metrics_report(
-    profile: &Profile,
-    request: &AnalysisRequest,
-) -> Result<MetricsReport, Error> {
+pub fn metrics_report(profile: &Profile, request: &AnalysisRequest) -> Result<MetricsReport, Error> {
     let m = analyse_texture(profile, &request.texture)?;
     Ok(MetricsReport {
         mpd_mm: m.mpd.mpd_mm,
@@ -130,12 +117,7 @@ pub fn metrics_report(
         interpolated_points: profile.report.interpolated_points(),
         enveloped: m.enveloped,
         spectrum: SpectrumArrays {
-            centre_wavelength_mm: m
-                .spectrum
-                .bands
-                .iter()
-                .map(|b| b.centre_wavelength_mm)
-                .collect(),
+            centre_wavelength_mm: m.spectrum.bands.iter().map(|b| b.centre_wavelength_mm).collect(),
             level_db: m.spectrum.bands.iter().map(|b| b.level_db).collect(),
         },
         segments: m.mpd.segments,

@@ -29,8 +29,7 @@ fn request_from(options: JsValue) -> Result<AnalysisRequest, JsValue> {
 #[wasm_bindgen]
 pub fn analyse(bytes: &[u8], options: JsValue) -> Result<JsValue, JsValue> {
     let request = request_from(options)?;
-    let report =
-        crate::analyse_file(bytes, &request).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    let report = crate::analyse_file(bytes, &request).map_err(|e| JsValue::from_str(&e.to_string()))?;
     to_js(&report)
 }
 

@@ -9,20 +9,13 @@ const SHARED: &str = concat!(
 );
 
 fn texroll(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_texroll"))
-        .args(args)
-        .output()
-        .unwrap()
+    Command::new(env!("CARGO_BIN_EXE_texroll")).args(args).output().unwrap()
 }
 
 #[test]
 fn metrics_json_has_the_documented_fields() {
     let out = texroll(&["metrics", SHARED, "--json"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in [
         "mpd_mm",
@@ -49,9 +42,7 @@ fn metrics_json_has_the_documented_fields() {
         s["level_db"].as_array().unwrap().len()
     );
     assert!((v["mpd_mm"].as_f64().unwrap() - 2.8225).abs() < 1e-3);
-    assert!(
-        (v["etd_mm"].as_f64().unwrap() - (0.2 + 0.8 * v["mpd_mm"].as_f64().unwrap())).abs() < 1e-12
-    );
+    assert!((v["etd_mm"].as_f64().unwrap() - (0.2 + 0.8 * v["mpd_mm"].as_f64().unwrap())).abs() < 1e-12);
 }
 
 #[test]
@@ -75,8 +66,7 @@ fn options_reach_the_core() {
     let bytes = std::fs::read(SHARED).unwrap();
     let core = serde_json::to_value(texroll::analyse_file(&bytes, &request).unwrap()).unwrap();
     assert_eq!(cli, core);
-    let plain =
-        serde_json::to_value(texroll::analyse_file(&bytes, &Default::default()).unwrap()).unwrap();
+    let plain = serde_json::to_value(texroll::analyse_file(&bytes, &Default::default()).unwrap()).unwrap();
     assert_ne!(cli["mpd_mm"], plain["mpd_mm"]);
 }
 
@@ -105,16 +95,10 @@ fn errors_go_to_stderr_with_a_failure_code() {
     );
     let out = texroll(&["metrics", "/no/such/file"]);
     assert!(!out.status.success());
-    assert!(String::from_utf8(out.stderr)
-        .unwrap()
-        .contains("/no/such/file"));
+    assert!(String::from_utf8(out.stderr).unwrap().contains("/no/such/file"));
     let out = texroll(&["metrics", SHARED, "--spike-alpha", "0"]);
     assert_eq!(
-        String::from_utf8(out.stderr)
-            .unwrap()
-            .lines()
-            .last()
-            .unwrap(),
+        String::from_utf8(out.stderr).unwrap().lines().last().unwrap(),
         format!("texroll: {SHARED}: parameter `spike_alpha` = 0: must lie between 0.5 and 100")
     );
 }

@@ -90,11 +90,7 @@ fn units_are_detected_from_magnitudes() {
             })
             .collect()
     };
-    for (per_mm, unit) in [
-        (1.0, LengthUnit::Mm),
-        (1e-3, LengthUnit::M),
-        (1e3, LengthUnit::Um),
-    ] {
+    for (per_mm, unit) in [(1.0, LengthUnit::Mm), (1e-3, LengthUnit::M), (1e3, LengthUnit::Um)] {
         let p = read_profile(write(per_mm).as_bytes(), &ReadOptions::default()).unwrap();
         assert_eq!(p.report.units, unit);
         assert!(p.report.units_source.starts_with("detected"));
@@ -116,13 +112,8 @@ fn errors_name_the_problem() {
     assert_eq!(msg(short_then_bad), "line 3: column 2: `x` is not a number");
     let too_many_columns = "0 1 2 3\n";
     assert!(msg(too_many_columns).starts_with("line 1: 4 columns"));
-    let all_nan: String = (0..400)
-        .map(|i| format!("{} NaN\n", i as f64 * 0.5))
-        .collect();
-    assert_eq!(
-        msg(&all_nan),
-        "every height is a drop-out: there is nothing to measure"
-    );
+    let all_nan: String = (0..400).map(|i| format!("{} NaN\n", i as f64 * 0.5)).collect();
+    assert_eq!(msg(&all_nan), "every height is a drop-out: there is nothing to measure");
     let big = vec![b' '; texroll::profile::MAX_FILE_BYTES + 1];
     assert!(analyse_file(&big, &AnalysisRequest::default())
         .unwrap_err()
@@ -164,10 +155,7 @@ fn baselines_follow_the_file_x_wherever_it_starts() {
     for x0 in [1e8, -3000.0, 5e5] {
         let r = analyse_file(rows(x0).as_bytes(), &AnalysisRequest::default()).unwrap();
         assert_eq!(r.total_segments, base.total_segments);
-        assert!(
-            (r.mpd_mm.unwrap() - base.mpd_mm.unwrap()).abs() < 1e-9,
-            "start {x0}"
-        );
+        assert!((r.mpd_mm.unwrap() - base.mpd_mm.unwrap()).abs() < 1e-9, "start {x0}");
         assert_eq!(r.segments[0].start_mm, x0);
     }
 }

@@ -36,14 +36,9 @@ fn reads_the_captif_file() {
         "{start} {end}"
     );
     assert!(p.heights_m.iter().all(|z| z.abs() < 0.03), "no plate left");
-    assert_eq!(
-        r.metadata[0],
-        ("Road Name".to_string(), "CAPTIF".to_string())
-    );
+    assert_eq!(r.metadata[0], ("Road Name".to_string(), "CAPTIF".to_string()));
     // Drop-outs between the plates, all interpolated.
-    assert!(
-        r.dropout_points > 2000 && r.dropout_points == p.dropout.iter().filter(|&&d| d).count()
-    );
+    assert!(r.dropout_points > 2000 && r.dropout_points == p.dropout.iter().filter(|&&d| d).count());
 }
 
 #[test]
@@ -53,10 +48,7 @@ fn mpd_matches_captif_slp_at_both_spike_constants() {
         for trim in [true, false] {
             let r = analyse_file(CAPTIF_STATION1, &request(alpha, trim)).unwrap();
             let mpd = r.mpd_mm.unwrap();
-            assert!(
-                (mpd / mpd_ref - 1.0).abs() < 0.02,
-                "alpha {alpha} trim {trim}: {mpd}"
-            );
+            assert!((mpd / mpd_ref - 1.0).abs() < 0.02, "alpha {alpha} trim {trim}: {mpd}");
             assert_eq!(r.valid_segments, valid_ref, "alpha {alpha} trim {trim}");
             // Untrimmed, the plate baselines count (invalid); trimmed, they are gone.
             assert_eq!(r.total_segments, if trim { 17 } else { 19 });
@@ -82,10 +74,7 @@ fn plates_do_not_reach_the_amplitude_metrics() {
 fn native_metrics_equal_the_golden_file() {
     let report = analyse_file(CAPTIF_STATION1, &AnalysisRequest::default()).unwrap();
     let actual = serde_json::to_value(&report).unwrap();
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/golden/captif_station1_metrics.json"
-    );
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/captif_station1_metrics.json");
     if std::env::var_os("TEXROLL_UPDATE_GOLDEN").is_some() {
         std::fs::write(path, serde_json::to_string_pretty(&actual).unwrap() + "\n").unwrap();
         return;

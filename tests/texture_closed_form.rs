@@ -11,11 +11,7 @@ const DX_MM: f64 = 0.5;
 /// A profile whose samples sit at x = 0.5, 1.0, … mm, so that every 100 mm
 /// baseline holds exactly 200 samples, as ISO 13473-1 lays them.
 fn profile(heights_mm: Vec<f64>) -> Profile {
-    let mut p = Profile::from_heights(
-        DX_MM * 1e-3,
-        heights_mm.iter().map(|z| z * 1e-3).collect(),
-        "test",
-    );
+    let mut p = Profile::from_heights(DX_MM * 1e-3, heights_mm.iter().map(|z| z * 1e-3).collect(), "test");
     p.start_m = DX_MM * 1e-3;
     p
 }
@@ -32,11 +28,7 @@ fn cosine(a_mm: f64, lambda_mm: f64, segments: usize) -> Vec<f64> {
 /// (sample 100.5 of each 200), like `cosine`.
 fn square(a_mm: f64, period: usize, segments: usize) -> Vec<f64> {
     (1..=segments * 200)
-        .map(|i| {
-            a_mm * (2.0 * PI * (i as f64 - 100.5) / period as f64)
-                .cos()
-                .signum()
-        })
+        .map(|i| a_mm * (2.0 * PI * (i as f64 - 100.5) / period as f64).cos().signum())
         .collect()
 }
 
@@ -59,11 +51,7 @@ fn sine_amplitude_metrics() {
     // Ra of a cosine sampled at the midpoints of P = 20 intervals a period:
     // Σ|cos| in closed form is 2A / (P sin(π/P)) (→ 2A/π as P → ∞).
     let p = 20.0;
-    assert!(
-        close(m.ra_mm, 2.0 * a / (p * (PI / p).sin()), 1e-9),
-        "Ra {}",
-        m.ra_mm
-    );
+    assert!(close(m.ra_mm, 2.0 * a / (p * (PI / p).sin()), 1e-9), "Ra {}", m.ra_mm);
     assert!(m.rsk.abs() < 1e-9, "Rsk {}", m.rsk);
     assert!(close(m.rku, 1.5, 1e-9), "Rku {}", m.rku);
 }
@@ -79,11 +67,7 @@ fn sine_mpd_is_the_filtered_sampled_peak() {
     assert_eq!(r.spike_points, 0);
     // Inner baselines are free of the filter's end transients.
     for s in &r.segments[1..7] {
-        assert!(
-            close(s.msd_mm, expected, 1e-9),
-            "MSD {} vs {expected}",
-            s.msd_mm
-        );
+        assert!(close(s.msd_mm, expected, 1e-9), "MSD {} vs {expected}", s.msd_mm);
     }
     assert!(close(r.mpd_mm.unwrap(), expected, 2e-3));
 }
@@ -110,10 +94,7 @@ fn square_wave_amplitude_and_mpd() {
         assert!(close(s.msd_mm, a, 1e-3), "MSD {}", s.msd_mm);
     }
     let r = mean_profile_depth(&p, &unfiltered).unwrap();
-    assert_eq!(
-        r.valid_segments, 0,
-        "every step is a spike: > 5 % of each baseline"
-    );
+    assert_eq!(r.valid_segments, 0, "every step is a spike: > 5 % of each baseline");
 }
 
 #[test]
@@ -131,14 +112,10 @@ fn filtered_square_wave_peak_follows_its_fourier_series() {
         .map(|k| {
             (0..period)
                 .map(|n| {
-                    let (re, im) =
-                        one_period
-                            .iter()
-                            .enumerate()
-                            .fold((0.0, 0.0), |(re, im), (j, z)| {
-                                let w = 2.0 * PI * (n * j) as f64 / p;
-                                (re + z * w.cos(), im - z * w.sin())
-                            });
+                    let (re, im) = one_period.iter().enumerate().fold((0.0, 0.0), |(re, im), (j, z)| {
+                        let w = 2.0 * PI * (n * j) as f64 / p;
+                        (re + z * w.cos(), im - z * w.sin())
+                    });
                     let harmonic = n.min(period - n);
                     let gain = if harmonic == 0 {
                         1.0
@@ -170,19 +147,9 @@ fn sine_band_level_is_its_rms_in_db() {
     let a = 1.0;
     let p = profile(cosine(a, 10.0, 20));
     let s = texture_spectrum(&p.heights_m, p.spacing_m);
-    let level = |lam: f64| {
-        s.bands
-            .iter()
-            .find(|b| b.centre_wavelength_mm == lam)
-            .unwrap()
-            .level_db
-    };
+    let level = |lam: f64| s.bands.iter().find(|b| b.centre_wavelength_mm == lam).unwrap().level_db;
     let expected = 20.0 * (a * 1e-3 / 2f64.sqrt() / 1e-6).log10();
-    assert!(
-        (level(10.0) - expected).abs() < 0.01,
-        "{} vs {expected}",
-        level(10.0)
-    );
+    assert!((level(10.0) - expected).abs() < 0.01, "{} vs {expected}", level(10.0));
     assert!(level(8.0) < expected - 40.0 && level(12.5) < expected - 40.0);
     // Energetic sums: only the macro range holds energy.
     assert!((s.lma_db.unwrap() - expected).abs() < 0.01);
@@ -200,15 +167,8 @@ fn square_wave_harmonics_in_their_bands() {
     let (a, period) = (1.0, 20usize); // 10 mm
     let p = profile(square(a, period, 20));
     let s = texture_spectrum(&p.heights_m, p.spacing_m);
-    let level = |lam: f64| {
-        s.bands
-            .iter()
-            .find(|b| b.centre_wavelength_mm == lam)
-            .unwrap()
-            .level_db
-    };
-    let harmonic =
-        |n: f64| 4.0 * a / (period as f64 * (n * PI / period as f64).sin()) / 2f64.sqrt();
+    let level = |lam: f64| s.bands.iter().find(|b| b.centre_wavelength_mm == lam).unwrap().level_db;
+    let harmonic = |n: f64| 4.0 * a / (period as f64 * (n * PI / period as f64).sin()) / 2f64.sqrt();
     let db = |rms_mm: f64| 20.0 * (rms_mm * 1e-3 / 1e-6).log10();
     assert!((level(10.0) - db(harmonic(1.0))).abs() < 0.02);
     // The third harmonic, 3.33 mm, lies in the 3.15 mm band.
@@ -228,11 +188,7 @@ fn invariances() {
         .unwrap()
         .mpd_mm
         .unwrap();
-    assert!(
-        m0.rsk.abs() > 0.1,
-        "the test profile must be skewed: Rsk {}",
-        m0.rsk
-    );
+    assert!(m0.rsk.abs() > 0.1, "the test profile must be skewed: Rsk {}", m0.rsk);
 
     // Offset and slope: removed by the detrending and the slope suppression.
     let tilted: Vec<f64> = base
@@ -241,11 +197,7 @@ fn invariances() {
         .map(|(i, z)| z + 7.0 + 1e-3 * i as f64)
         .collect();
     let m = amplitude_metrics(&profile(tilted.clone()).heights_m).unwrap();
-    assert!(
-        close(m.rms_mm, m0.rms_mm, 1e-9)
-            && close(m.rsk, m0.rsk, 1e-9)
-            && close(m.rku, m0.rku, 1e-9)
-    );
+    assert!(close(m.rms_mm, m0.rms_mm, 1e-9) && close(m.rsk, m0.rsk, 1e-9) && close(m.rku, m0.rku, 1e-9));
     let mpd = mean_profile_depth(&profile(tilted), &MpdOptions::default())
         .unwrap()
         .mpd_mm
@@ -255,11 +207,7 @@ fn invariances() {
     // Sign flip: peaks become pits.
     let flipped: Vec<f64> = base.iter().map(|z| -z).collect();
     let m = amplitude_metrics(&profile(flipped).heights_m).unwrap();
-    assert!(
-        close(m.rsk, -m0.rsk, 1e-9)
-            && close(m.rms_mm, m0.rms_mm, 1e-12)
-            && close(m.rku, m0.rku, 1e-9)
-    );
+    assert!(close(m.rsk, -m0.rsk, 1e-9) && close(m.rms_mm, m0.rms_mm, 1e-12) && close(m.rku, m0.rku, 1e-9));
 
     // Scaling by c: lengths scale, moments ratios do not, levels move 20 log10 c.
     let c = 0.5;

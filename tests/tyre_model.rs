@@ -3,9 +3,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use texroll::tyre::plate::{
-    areal_stiffness_n_per_m3, modal_mass_kg, mode_impulse_response, plate_modes,
-};
+use texroll::tyre::plate::{areal_stiffness_n_per_m3, modal_mass_kg, mode_impulse_response, plate_modes};
 use texroll::tyre::summary::{green_decay, modal_convergence, summarise};
 use texroll::tyre::{asset, build_tyre, tyre_for, BeltModes, ContactGrid, TyreParams, TyreSpec};
 
@@ -30,10 +28,9 @@ fn one_mode_one_node_is_a_damped_oscillator() {
     // Independent closed form: ω₀² = (T_y κ² + B_y κ⁴ + s)/m'', φ = sin κy,
     // g = φ² e^{−αt/2} sin(ω_d t)/(ω_d M).
     let kappa = PI / tyre.belt_width_m;
-    let w0sq = (tyre.tension_lat_n_per_m() * kappa.powi(2)
-        + tyre.bending_lat_nm * kappa.powi(4)
-        + tyre.foundation_n_per_m3())
-        / tyre.areal_mass_kg_per_m2;
+    let w0sq =
+        (tyre.tension_lat_n_per_m() * kappa.powi(2) + tyre.bending_lat_nm * kappa.powi(4) + tyre.foundation_n_per_m3())
+            / tyre.areal_mass_kg_per_m2;
     let alpha = tyre.damping_alpha_per_s;
     let wd = (w0sq - alpha * alpha / 4.0).sqrt();
     let mass = tyre.areal_mass_kg_per_m2 * TAU * tyre.radius_m * tyre.belt_width_m / 2.0;
@@ -126,9 +123,7 @@ fn held_forces_equal_the_convolution_with_step_integrals() {
             (0..nodes)
                 .map(|i| {
                     (0..nodes)
-                        .map(|j| {
-                            green_integral(&belt, i, j, lag as f64 * dt, (lag + 1) as f64 * dt)
-                        })
+                        .map(|j| green_integral(&belt, i, j, lag as f64 * dt, (lag + 1) as f64 * dt))
                         .collect()
                 })
                 .collect()
@@ -144,11 +139,7 @@ fn held_forces_equal_the_convolution_with_step_integrals() {
         belt.evaluate(&BeltModes::displacement_amplitudes(&state), &mut x);
         for i in 0..nodes {
             let conv: f64 = (0..=n)
-                .map(|m| {
-                    (0..nodes)
-                        .map(|j| force(m, j) * weights[n - m][i][j])
-                        .sum::<f64>()
-                })
+                .map(|m| (0..nodes).map(|j| force(m, j) * weights[n - m][i][j]).sum::<f64>())
                 .sum();
             assert!(
                 (x[i] - conv).abs() < 1e-8 * conv.abs().max(1e-7),
@@ -198,10 +189,7 @@ fn causal_and_decayed_within_the_record() {
     assert_eq!(belt.green(10, 10, -1e-6), 0.0);
     assert_eq!(belt.green(10, 10, 0.0), 0.0);
     let d = green_decay(belt, 10, 0.05);
-    assert!(
-        d.decay_1pct_samples > 20 && d.decay_1pct_samples < 400,
-        "{d:?}"
-    );
+    assert!(d.decay_1pct_samples > 20 && d.decay_1pct_samples < 400, "{d:?}");
     // Beyond the record, every pair stays below 1 % of the point peak.
     let t_end = d.decay_1pct_s;
     for j in [0, 10, 100, model.grid.nodes() - 1] {
@@ -263,8 +251,7 @@ fn natural_frequencies_in_the_published_range() {
     assert!(hz[3] > 110.0 && hz[3] < 150.0, "{hz:?}");
     // Consistent with the dispersion relation.
     let m = modes[2];
-    let w0sq =
-        areal_stiffness_n_per_m3(&tyre, m.k_circ_per_m, m.k_lat_per_m) / tyre.areal_mass_kg_per_m2;
+    let w0sq = areal_stiffness_n_per_m3(&tyre, m.k_circ_per_m, m.k_lat_per_m) / tyre.areal_mass_kg_per_m2;
     assert!(rel(m.omega_static_rad_s, w0sq.sqrt()) < 1e-14);
 }
 
@@ -315,14 +302,8 @@ fn rotation_splits_forward_and_backward_waves_by_2_n_omega() {
         let lo = fwd - 20.0;
         let peak_fwd = spectral_peak_hz(&re, dt, lo.max(1.0), (fwd + bwd) / 2.0);
         let peak_bwd = spectral_peak_hz(&re, dt, (fwd + bwd) / 2.0, bwd + 20.0);
-        assert!(
-            (peak_fwd - fwd).abs() < 0.5,
-            "V = {speed}: peak {peak_fwd} vs {fwd}"
-        );
-        assert!(
-            (peak_bwd - bwd).abs() < 0.5,
-            "V = {speed}: peak {peak_bwd} vs {bwd}"
-        );
+        assert!((peak_fwd - fwd).abs() < 0.5, "V = {speed}: peak {peak_fwd} vs {fwd}");
+        assert!((peak_bwd - bwd).abs() < 0.5, "V = {speed}: peak {peak_bwd} vs {bwd}");
         let omega = speed / tyre.radius_m;
         assert!(rel(bwd - fwd, 2.0 * 3.0 * omega / TAU) < 1e-12);
         splits.push(peak_bwd - peak_fwd);
@@ -339,8 +320,7 @@ fn smooth_road_contact_carries_the_load() {
     assert!(model.f_init_n.iter().all(|&f| f >= 0.0));
     let k = spec.tread_stiffness();
     for i in 0..model.grid.nodes() {
-        let gap = model.undeformed_height_m[i] + model.belt_static_m[i] + model.f_init_n[i] / k
-            - model.deflection_m;
+        let gap = model.undeformed_height_m[i] + model.belt_static_m[i] + model.f_init_n[i] / k - model.deflection_m;
         assert!(gap > -1e-9, "node {i} penetrates by {gap}");
         if model.f_init_n[i] > 0.0 {
             assert!(gap.abs() < 1e-9, "loaded node {i} has gap {gap}");
@@ -349,9 +329,7 @@ fn smooth_road_contact_carries_the_load() {
     // The margin rows at both ends carry no smooth-road load.
     let cols = model.grid.columns();
     assert!(model.f_init_n[..cols].iter().all(|&f| f == 0.0));
-    assert!(model.f_init_n[model.f_init_n.len() - cols..]
-        .iter()
-        .all(|&f| f == 0.0));
+    assert!(model.f_init_n[model.f_init_n.len() - cols..].iter().all(|&f| f == 0.0));
     let s = summarise(&model);
     assert!(
         s.patch_length_mm > 70.0 && s.patch_length_mm < 180.0,
@@ -363,13 +341,7 @@ fn smooth_road_contact_carries_the_load() {
 #[test]
 fn default_truncation_is_converged() {
     let spec = TyreSpec::default();
-    let rows = modal_convergence(
-        &spec,
-        &[
-            (spec.grid.max_circ_order, spec.grid.max_lat_order),
-            (400, 31),
-        ],
-    );
+    let rows = modal_convergence(&spec, &[(spec.grid.max_circ_order, spec.grid.max_lat_order), (400, 31)]);
     let r = &rows[0];
     assert!(r.compliance_change.abs() < 0.015, "{r:?}");
     assert!(r.receptance_change.iter().all(|c| c.abs() < 0.015), "{r:?}");

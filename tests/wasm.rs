@@ -31,10 +31,7 @@ fn facade_gives_the_same_numbers_to_javascript() {
 #[wasm_bindgen_test]
 fn facade_reports_errors_as_messages() {
     let err = texroll::wasm::analyse(b"0 1\n1 2\n2 abc\n", JsValue::UNDEFINED).unwrap_err();
-    assert_eq!(
-        err.as_string().unwrap(),
-        "line 3: column 2: `abc` is not a number"
-    );
+    assert_eq!(err.as_string().unwrap(), "line 3: column 2: `abc` is not a number");
     let options = js_sys::JSON::parse(r#"{"texture":{"mpd":{"spike_alpha":-1}}}"#).unwrap();
     let err = texroll::wasm::analyse(CAPTIF_STATION1, options).unwrap_err();
     assert_eq!(

@@ -78,26 +78,23 @@ impl StepSolver {
         }
     }
 
-    fn residual(
-        &self,
-        p: &StepProblem,
-        delta: &[f64],
-        force: &mut [f64],
-        slope: &mut [f64],
-    ) -> Vec<f64> {
+    fn residual(&self, p: &StepProblem, delta: &[f64], force: &mut [f64], slope: &mut [f64]) -> Vec<f64> {
         let n = delta.len();
         for r in 0..n {
             let (f, k) = p.laws[r].force_and_slope(delta[r]);
             force[r] = f;
             slope[r] = k;
         }
+        // Only the loaded nodes couple: O(nodes × loaded) per evaluation.
+        let loaded: Vec<(usize, f64)> = (0..n)
+            .filter(|&s| force[s] != 0.0)
+            .map(|s| (p.nodes[s], force[s]))
+            .collect();
         (0..n)
             .map(|r| {
-                let mf: f64 = (0..n)
-                    .filter(|&s| force[s] != 0.0)
-                    .map(|s| self.m(p, r, s) * force[s])
-                    .sum();
-                delta[r] - p.e_m[r] + mf
+                let row = &self.g1[p.nodes[r] * self.nodes..(p.nodes[r] + 1) * self.nodes];
+                let mf: f64 = loaded.iter().map(|&(j, f)| row[j] * f).sum();
+                delta[r] - p.e_m[r] + mf + p.tread_compliance_m_per_n[r] * force[r]
             })
             .collect()
     }
@@ -138,11 +135,7 @@ impl StepSolver {
             }
             for r in 0..n {
                 if slope[r] == 0.0 {
-                    let coupling: f64 = active
-                        .iter()
-                        .zip(&y)
-                        .map(|(&s, yv)| self.m(p, r, s) * yv)
-                        .sum();
+                    let coupling: f64 = active.iter().zip(&y).map(|(&s, yv)| self.m(p, r, s) * yv).sum();
                     step[r] = -res[r] - coupling;
                 }
             }

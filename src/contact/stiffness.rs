@@ -60,9 +60,7 @@ pub struct ElementLaw {
 
 /// The punch stiffness k(r, h), N/m (module docs).
 pub fn punch_stiffness_n_per_m(shear_modulus_pa: f64, radius_m: f64, layer_m: f64) -> f64 {
-    8.0 * shear_modulus_pa
-        * radius_m
-        * (1.0 + 3.0 * std::f64::consts::PI / 16.0 * (radius_m / layer_m).powi(3))
+    8.0 * shear_modulus_pa * radius_m * (1.0 + 3.0 * std::f64::consts::PI / 16.0 * (radius_m / layer_m).powi(3))
 }
 
 impl ElementLaw {
@@ -136,10 +134,7 @@ impl ElementLaw {
         let last = self.force_n.len() - 1;
         let i = (x.floor() as usize).min(last - 1);
         let slope = (self.force_n[i + 1] - self.force_n[i]) / self.step_m;
-        (
-            self.force_n[i] + slope * (d_m - i as f64 * self.step_m),
-            slope,
-        )
+        (self.force_n[i] + slope * (d_m - i as f64 * self.step_m), slope)
     }
 
     /// Indentation at which the law carries `force_n`, m (inverse of F).
@@ -151,11 +146,7 @@ impl ElementLaw {
             return (force_n / a).powf(0.2);
         }
         let last = self.force_n.len() - 1;
-        let i = self
-            .force_n
-            .partition_point(|&f| f < force_n)
-            .clamp(1, last)
-            - 1;
+        let i = self.force_n.partition_point(|&f| f < force_n).clamp(1, last) - 1;
         let slope = (self.force_n[i + 1] - self.force_n[i]) / self.step_m;
         i as f64 * self.step_m + (force_n - self.force_n[i]) / slope
     }

@@ -56,12 +56,7 @@ impl TreadParams {
         check_range("tread.block_length_m", self.block_length_m, 2e-3, 0.1)?;
         check_range("tread.block_width_m", self.block_width_m, 2e-3, 0.1)?;
         check_range("tread.block_height_m", self.block_height_m, 1e-3, 0.02)?;
-        check_range(
-            "tread.elements_per_block",
-            self.elements_per_block as f64,
-            1.0,
-            50.0,
-        )?;
+        check_range("tread.elements_per_block", self.elements_per_block as f64, 1.0, 50.0)?;
         check_range("tread.void_elements", self.void_elements as f64, 0.0, 50.0)?;
         check_range("tread.stiffness_n_per_m", self.stiffness_n_per_m, 1e3, 1e8)?;
         check_range("tread.damping_ns_per_m", self.damping_ns_per_m, 0.0, 1e4)?;

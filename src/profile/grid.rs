@@ -101,15 +101,9 @@ fn resample(x: &[f64], z: &[f64], h: f64, typical_step: f64) -> (Vec<f64>, Vec<b
     (out, gap)
 }
 
-pub(crate) fn to_uniform_grid(
-    raw: RawSamples,
-    options: &ReadOptions,
-) -> Result<Profile, ReadError> {
+pub(crate) fn to_uniform_grid(raw: RawSamples, options: &ReadOptions) -> Result<Profile, ReadError> {
     let RawSamples {
-        x_m,
-        z_m,
-        mut report,
-        ..
+        x_m, z_m, mut report, ..
     } = raw;
     let length_mm = if x_m.len() > 1 {
         (x_m[x_m.len() - 1] - x_m[0]) * 1e3

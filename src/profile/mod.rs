@@ -231,9 +231,7 @@ pub enum ReadError {
         value: String,
         reason: String,
     },
-    #[error(
-        "the profile is {length_mm:.1} mm long; at least {min_mm} mm (one MPD baseline) are needed"
-    )]
+    #[error("the profile is {length_mm:.1} mm long; at least {min_mm} mm (one MPD baseline) are needed")]
     TooShort { length_mm: f64, min_mm: f64 },
     #[error("the profile has {samples} samples on its grid; the limit is {limit}")]
     TooManySamples { samples: usize, limit: usize },

@@ -158,8 +158,7 @@ fn detect_format(lines: &[&str], forced_decimal_comma: Option<bool>) -> (Delimit
     } else {
         Delimiter::Whitespace
     };
-    let decimal_comma =
-        forced_decimal_comma.unwrap_or(delim != Delimiter::Comma && any(',') && !any('.'));
+    let decimal_comma = forced_decimal_comma.unwrap_or(delim != Delimiter::Comma && any(',') && !any('.'));
     (delim, decimal_comma)
 }
 
@@ -248,9 +247,7 @@ fn layout_for(columns: usize, first_fields: &[f64]) -> Result<Layout, String> {
         2 => Ok(Layout::XZ),
         3 if first_fields.first().is_some_and(|v| v.fract() == 0.0) => Ok(Layout::IndexXZ),
         3 => Err("three columns must be (point number, x, z)".into()),
-        n => Err(format!(
-            "{n} columns: expected (x, z), (z) or (point number, x, z)"
-        )),
+        n => Err(format!("{n} columns: expected (x, z), (z) or (point number, x, z)")),
     }
 }
 
@@ -275,10 +272,7 @@ fn read_table(
         if is_comment(raw) {
             continue;
         }
-        let line_err = |message: String| ReadError::Line {
-            line: line_no,
-            message,
-        };
+        let line_err = |message: String| ReadError::Line { line: line_no, message };
         if raw.trim().is_empty() {
             // In a one-column file an empty line is a missing reading; at the
             // end of the file it is only the last newline.
@@ -324,10 +318,7 @@ fn read_table(
         for (c, f) in fields.iter().enumerate() {
             match parse_field(f, decimal_comma) {
                 Some(Field::Number(v)) if v.abs() > IMPLAUSIBLE_MAGNITUDE => {
-                    return Err(line_err(format!(
-                        "column {}: {v} is not a plausible length",
-                        c + 1
-                    )))
+                    return Err(line_err(format!("column {}: {v} is not a plausible length", c + 1)))
                 }
                 Some(Field::Number(v)) => values.push(v),
                 Some(Field::Missing) => values.push(f64::NAN),
@@ -398,9 +389,7 @@ fn road_between_plates(x: &[f64], z: &[f64]) -> Option<(f64, f64)> {
     let mid = x.len().div_ceil(2);
     let edge = |i: &usize| plate[*i] != plate[*i - 1];
     let start = (1..mid).rev().find(edge).map(|i| x[i] + PLATE_BUFFER_M);
-    let end = (mid.max(1)..x.len())
-        .find(edge)
-        .map(|i| x[i] - PLATE_BUFFER_M);
+    let end = (mid.max(1)..x.len()).find(edge).map(|i| x[i] - PLATE_BUFFER_M);
     let start = start.unwrap_or(x[0]);
     let end = end.unwrap_or(x[x.len() - 1] + 1.0);
     (end > start).then_some((start, end))
@@ -420,9 +409,7 @@ pub(crate) fn parse(bytes: &[u8], options: &ReadOptions) -> Result<RawSamples, R
     let text = decode(bytes)?;
     let lines: Vec<&str> = text.split('\n').collect();
 
-    let marker = lines
-        .iter()
-        .position(|l| l.trim_start().starts_with("*****DATA"));
+    let marker = lines.iter().position(|l| l.trim_start().starts_with("*****DATA"));
     let (format, data_start, metadata) = match marker {
         Some(m) => {
             let meta = lines[..m]
@@ -477,18 +464,14 @@ pub(crate) fn parse(bytes: &[u8], options: &ReadOptions) -> Result<RawSamples, R
                 reason: "must be a number above 0 and at most 100 mm".into(),
             });
         }
-        (0..table.z.len())
-            .map(|i| i as f64 * spacing_mm / 1e3)
-            .collect()
+        (0..table.z.len()).map(|i| i as f64 * spacing_mm / 1e3).collect()
     };
     let mut z_m: Vec<f64> = table.z.iter().map(|z| z / per_m).collect();
     let mut x_m = x_m;
     let mut plates_trimmed_mm = None;
     if marker.is_some() && options.trim_plates && has_x {
         if let Some((start, end)) = road_between_plates(&x_m, &z_m) {
-            let keep: Vec<usize> = (0..x_m.len())
-                .filter(|&i| x_m[i] >= start && x_m[i] < end)
-                .collect();
+            let keep: Vec<usize> = (0..x_m.len()).filter(|&i| x_m[i] >= start && x_m[i] < end).collect();
             x_m = keep.iter().map(|&i| x_m[i]).collect();
             z_m = keep.iter().map(|&i| z_m[i]).collect();
             let kept_lines: Vec<usize> = keep.iter().map(|&i| table.lines[i]).collect();
@@ -591,17 +574,12 @@ mod tests {
     #[test]
     fn non_increasing_x_names_line() {
         let err = parse(b"0 1\n1 2\n1 3\n", &opts()).unwrap_err();
-        assert!(err
-            .to_string()
-            .starts_with("line 3: x = 1 does not increase"));
+        assert!(err.to_string().starts_with("line 3: x = 1 does not increase"));
     }
 
     #[test]
     fn one_column_needs_spacing() {
-        assert_eq!(
-            parse(b"1.0\n2.0\n", &opts()).unwrap_err(),
-            ReadError::SpacingNeeded
-        );
+        assert_eq!(parse(b"1.0\n2.0\n", &opts()).unwrap_err(), ReadError::SpacingNeeded);
         let o = ReadOptions {
             spacing_mm: Some(0.5),
             ..opts()

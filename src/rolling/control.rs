@@ -56,11 +56,7 @@ struct Run<'a, 'p> {
 }
 
 impl Run<'_, '_> {
-    fn step(
-        &mut self,
-        phase: Phase,
-        progress: &mut dyn FnMut(Progress) -> bool,
-    ) -> Result<(), Error> {
+    fn step(&mut self, phase: Phase, progress: &mut dyn FnMut(Progress) -> bool) -> Result<(), Error> {
         if self.st.step >= self.max_steps {
             return Err(Error::Analysis(format!(
                 "the run needs more than max_revolutions = {} revolutions",
@@ -134,12 +130,7 @@ fn window(
     let mut dumps = params.keep_node_histories.then(NodeHistories::default);
     let (mut seed, mut belt_in, mut belt, mut tread, mut force_sum) = (0.0, 0.0, 0.0, 0.0, 0.0);
     let belt_energy = |st: &Stepper| {
-        let init: f64 = tyre
-            .f_init_n
-            .iter()
-            .zip(&st.belt_m)
-            .map(|(f, x)| f * x)
-            .sum();
+        let init: f64 = tyre.f_init_n.iter().zip(&st.belt_m).map(|(f, x)| f * x).sum();
         st.belt_modes().fixed_frame_energy_j(st.belt_state()) + init
     };
     let e_start = belt_energy(&run.st);
@@ -194,9 +185,7 @@ fn window(
         if let Some(d) = dumps.as_mut() {
             d.road_height_m.push(
                 (0..nodes)
-                    .map(|i| {
-                        st.offset_m + road.top_m[road.element(st.material_index(i / cols, st.step))]
-                    })
+                    .map(|i| st.offset_m + road.top_m[road.element(st.material_index(i / cols, st.step))])
                     .collect(),
             );
             d.force_n.push(st.force_n.clone());
@@ -233,9 +222,8 @@ pub fn smooth_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Resul
     st.offset_m = initial_offset(tyre, &road);
     let rows = tyre.grid.rows();
     let nt = tyre.spec.grid.nt;
-    let settle = 2 * rows / nt
-        + 2 * (2.0 * 100f64.ln() / tyre.spec.tyre.damping_alpha_per_s.max(1.0) / tyre.dt_s)
-            as usize;
+    let settle =
+        2 * rows / nt + 2 * (2.0 * 100f64.ln() / tyre.spec.tyre.damping_alpha_per_s.max(1.0) / tyre.dt_s) as usize;
     for _ in 0..settle {
         st.advance(false);
     }
@@ -320,9 +308,7 @@ pub fn run(
     run.st.offset_m = initial_offset(tyre, road);
     let centre_col = cols / 2;
     let centre_row = (0..rows)
-        .max_by(|&a, &b| {
-            tyre.f_init_n[a * cols + centre_col].total_cmp(&tyre.f_init_n[b * cols + centre_col])
-        })
+        .max_by(|&a, &b| tyre.f_init_n[a * cols + centre_col].total_cmp(&tyre.f_init_n[b * cols + centre_col]))
         .unwrap_or(rows / 2);
     let layout = Layout {
         rows,

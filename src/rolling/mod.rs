@@ -71,12 +71,7 @@ impl RunParams {
         check_range("max_revolutions", self.max_revolutions, 1.0, 50.0)?;
         check_range("tolerance_m", self.tolerance_m, 1e-14, 1e-6)?;
         check_range("load_tolerance", self.load_tolerance, 1e-4, 0.1)?;
-        check_range(
-            "force_map_instants",
-            self.force_map_instants as f64,
-            0.0,
-            50.0,
-        )?;
+        check_range("force_map_instants", self.force_map_instants as f64, 0.0, 50.0)?;
         Ok(())
     }
 }

@@ -27,11 +27,7 @@ pub struct Road {
 
 impl Road {
     /// Elements of length δx (= the tread element) from a profile.
-    pub fn from_profile(
-        profile: &Profile,
-        tread: &TreadParams,
-        law: ContactLaw,
-    ) -> Result<Road, Error> {
+    pub fn from_profile(profile: &Profile, tread: &TreadParams, law: ContactLaw) -> Result<Road, Error> {
         let dx = tread.element_length_m();
         let h = &profile.heights_m;
         let spacing = profile.spacing_m;

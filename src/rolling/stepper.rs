@@ -55,18 +55,35 @@ pub struct Stepper<'a> {
     /// history, shifted with it), m.
     pub previous_compression_m: Vec<f64>,
     g1_f_init: Vec<f64>,
+    /// G1 over all nodes, m/N (row-major).
+    g1: Vec<f64>,
+    /// Mirror partner of each node across the centre line, when the whole
+    /// problem is symmetric (see [`Stepper::new`]).
+    mirror: Option<Vec<usize>>,
 }
 
 impl<'a> Stepper<'a> {
     pub fn new(tyre: &'a TyreModel, road: &'a Road, params: &RunParams) -> Self {
         let nodes = tyre.grid.nodes();
         let g1 = tyre.belt.instantaneous_compliance();
+        let cols = tyre.grid.columns();
+        // The columns lie symmetric about the belt's centre line, the belt's
+        // modes are symmetric or antisymmetric about it, F_init is symmetric
+        // and the road is extruded across the tread; with an unstaggered
+        // pattern the solution is symmetric, so only half the columns are
+        // solved, each coupled to the other half through its mirror:
+        // M_ij = G1_ij + G1_i,mirror(j).
+        let symmetric = params.tread.column_stagger_elements == 0 && cols % 2 == 0;
+        let mirror: Option<Vec<usize>> =
+            symmetric.then(|| (0..nodes).map(|i| (i / cols) * cols + (cols - 1 - i % cols)).collect());
+        let solver_g1 = match &mirror {
+            Some(m) => (0..nodes * nodes)
+                .map(|ij| g1[ij] + g1[(ij / nodes) * nodes + m[ij % nodes]])
+                .collect(),
+            None => g1.clone(),
+        };
         let g1_f_init = (0..nodes)
-            .map(|i| {
-                (0..nodes)
-                    .map(|j| g1[i * nodes + j] * tyre.f_init_n[j])
-                    .sum()
-            })
+            .map(|i| (0..nodes).map(|j| g1[i * nodes + j] * tyre.f_init_n[j]).sum())
             .collect();
         let k = params.tread.stiffness_n_per_m;
         // Start from the smooth-road state: belt deformed, tread compressed
@@ -76,7 +93,7 @@ impl<'a> Stepper<'a> {
             tyre,
             road,
             tread: params.tread,
-            solver: StepSolver::new(g1, nodes, params.tolerance_m),
+            solver: StepSolver::new(solver_g1, nodes, params.tolerance_m),
             nodes,
             columns: tyre.grid.columns(),
             nt: tyre.spec.grid.nt,
@@ -90,6 +107,8 @@ impl<'a> Stepper<'a> {
             tip_m: vec![0.0; nodes],
             belt_m: tyre.belt_static_m.clone(),
             g1_f_init,
+            g1,
+            mirror,
         }
     }
 
@@ -110,8 +129,7 @@ impl<'a> Stepper<'a> {
 
     pub fn is_solid(&self, node: usize, step: i64) -> bool {
         let (row, col) = (node / self.columns, node % self.columns);
-        self.tread.stiffness_n_per_m > 0.0
-            && self.tread.is_solid(self.material_index(row, step), col)
+        self.tread.stiffness_n_per_m > 0.0 && self.tread.is_solid(self.material_index(row, step), col)
     }
 
     /// Moves on by one step and solves it; with `energy`, also integrates
@@ -132,16 +150,16 @@ impl<'a> Stepper<'a> {
         let belt = &self.tyre.belt;
         let mut propagated = belt.propagate(&self.belt);
         let mut history = vec![0.0; self.nodes];
-        belt.evaluate(
-            &BeltModes::displacement_amplitudes(&propagated),
-            &mut history,
-        );
+        belt.evaluate(&BeltModes::displacement_amplitudes(&propagated), &mut history);
         // 3. The step's equilibrium on the solid nodes.
         let dt = self.tyre.dt_s;
         let (k, d) = (self.tread.stiffness_n_per_m, self.tread.damping_ns_per_m);
         let a = 1.0 / (k + d / dt);
+        // Solved nodes: the solid ones, in the first half of the columns
+        // when the problem is mirror-symmetric.
+        let half = if self.mirror.is_some() { cols / 2 } else { cols };
         let solid: Vec<usize> = (0..self.nodes)
-            .filter(|&i| self.is_solid(i, step))
+            .filter(|&i| i % cols < half && self.is_solid(i, step))
             .collect();
         let mut e = Vec::with_capacity(solid.len());
         let mut laws = Vec::with_capacity(solid.len());
@@ -168,15 +186,14 @@ impl<'a> Stepper<'a> {
         let mut indentation = vec![0.0; self.nodes];
         let mut compression = vec![0.0; self.nodes];
         for (r, &i) in solid.iter().enumerate() {
-            force[i] = sol.force_n[r];
-            indentation[i] = sol.indentation_m[r];
-            compression[i] = a * force[i] + a * d / dt * prev_c[i];
+            let targets = [Some(i), self.mirror.as_ref().map(|m| m[i])];
+            for j in targets.into_iter().flatten() {
+                force[j] = sol.force_n[r];
+                indentation[j] = sol.indentation_m[r];
+                compression[j] = a * sol.force_n[r] + a * d / dt * prev_c[j];
+            }
         }
-        let fb: Vec<f64> = force
-            .iter()
-            .zip(&self.tyre.f_init_n)
-            .map(|(f, f0)| f - f0)
-            .collect();
+        let fb: Vec<f64> = force.iter().zip(&self.tyre.f_init_n).map(|(f, f0)| f - f0).collect();
         let modal_force = belt.project(&fb);
         let belt_damping_j = if energy {
             belt.damping_energy_over_step(&self.belt, &modal_force).0
@@ -184,18 +201,21 @@ impl<'a> Stepper<'a> {
             0.0
         };
         belt.add_held_force(&mut propagated, &modal_force);
-        let tread_damping_j: f64 = solid
-            .iter()
-            .map(|&i| {
+        let tread_damping_j: f64 = (0..self.nodes)
+            .filter(|&i| self.is_solid(i, step))
+            .map(|i| {
                 let rate = (compression[i] - prev_c[i]) / dt;
                 d * rate * rate * dt
             })
             .sum();
-        let mut dynamic = vec![0.0; self.nodes];
-        belt.evaluate(
-            &BeltModes::displacement_amplitudes(&propagated),
-            &mut dynamic,
-        );
+        // Δw = history + G1 (F − F_init): the same as evaluating the new
+        // state, for a dense product instead of a modal synthesis.
+        let dynamic: Vec<f64> = (0..self.nodes)
+            .map(|i| {
+                let row = &self.g1[i * self.nodes..(i + 1) * self.nodes];
+                history[i] + row.iter().zip(&fb).map(|(g, f)| g * f).sum::<f64>()
+            })
+            .collect();
         for i in 0..self.nodes {
             self.belt_m[i] = self.tyre.belt_static_m[i] + dynamic[i];
             self.tip_m[i] = self.tyre.undeformed_height_m[i] + self.belt_m[i] + compression[i];

@@ -31,21 +31,13 @@ impl Default for EnvelopeOptions {
 }
 
 /// The enveloped profile of heights on a grid of spacing `spacing_m`.
-pub fn envelope(
-    heights_m: &[f64],
-    spacing_m: f64,
-    options: &EnvelopeOptions,
-) -> Result<Vec<f64>, Error> {
+pub fn envelope(heights_m: &[f64], spacing_m: f64, options: &EnvelopeOptions) -> Result<Vec<f64>, Error> {
     let kappa = check_range("max_curvature_per_m", options.max_curvature_per_m, 1.0, 1e6)?;
     let n = heights_m.len();
     let centre = (n as f64 - 1.0) / 2.0;
     let x: Vec<f64> = (0..n).map(|i| (i as f64 - centre) * spacing_m).collect();
     let bowl = |xi: f64| 0.5 * kappa * xi * xi;
-    let y: Vec<f64> = heights_m
-        .iter()
-        .zip(&x)
-        .map(|(z, &xi)| z - bowl(xi))
-        .collect();
+    let y: Vec<f64> = heights_m.iter().zip(&x).map(|(z, &xi)| z - bowl(xi)).collect();
     // Upper hull: keep turning clockwise.
     let mut hull: Vec<usize> = Vec::with_capacity(n);
     for i in 0..n {
@@ -64,11 +56,7 @@ pub fn envelope(
     for pair in hull.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         for i in a..=b {
-            let t = if b > a {
-                (i - a) as f64 / (b - a) as f64
-            } else {
-                0.0
-            };
+            let t = if b > a { (i - a) as f64 / (b - a) as f64 } else { 0.0 };
             g[i] = y[a] + t * (y[b] - y[a]) + bowl(x[i]);
         }
     }
@@ -107,11 +95,7 @@ mod tests {
         assert!(a * k * k < 500.0);
         let z: Vec<f64> = (0..1000).map(|i| a * (k * i as f64 * 1e-3).sin()).collect();
         let g = envelope(&z, 1e-3, &EnvelopeOptions::default()).unwrap();
-        let worst = g
-            .iter()
-            .zip(&z)
-            .map(|(g, z)| (g - z).abs())
-            .fold(0.0, f64::max);
+        let worst = g.iter().zip(&z).map(|(g, z)| (g - z).abs()).fold(0.0, f64::max);
         assert!(worst < 1e-9, "{worst}");
     }
 }

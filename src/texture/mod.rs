@@ -39,10 +39,7 @@ pub struct TextureMetrics {
 }
 
 /// Computes the texture metrics of a profile.
-pub fn analyse_texture(
-    profile: &Profile,
-    options: &TextureOptions,
-) -> Result<TextureMetrics, Error> {
+pub fn analyse_texture(profile: &Profile, options: &TextureOptions) -> Result<TextureMetrics, Error> {
     let enveloped;
     let profile = match &options.envelope {
         Some(env) => {
@@ -55,9 +52,8 @@ pub fn analyse_texture(
         None => profile,
     };
     let mpd = mean_profile_depth(profile, &options.mpd)?;
-    let amplitude = amplitude_metrics(&profile.heights_m).ok_or_else(|| {
-        Error::Analysis("the profile is flat (RMS below 1 nm): Rsk and Rku are undefined".into())
-    })?;
+    let amplitude = amplitude_metrics(&profile.heights_m)
+        .ok_or_else(|| Error::Analysis("the profile is flat (RMS below 1 nm): Rsk and Rku are undefined".into()))?;
     Ok(TextureMetrics {
         etd_mm: mpd.mpd_mm.map(estimated_texture_depth_mm),
         spectrum: texture_spectrum(&profile.heights_m, profile.spacing_m),

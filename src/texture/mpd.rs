@@ -100,19 +100,10 @@ pub struct MpdResult {
 /// Averages the heights in the intervals ((k−1)Δ, kΔ], k = 1, 2, … of
 /// the target spacing Δ along the file's x (a reading at 0 joins the first
 /// interval). Returns the positions kΔ and the means.
-fn resample_by_averaging(
-    heights_mm: &[f64],
-    start_mm: f64,
-    native_mm: f64,
-    target_mm: f64,
-) -> (Vec<f64>, Vec<f64>) {
+fn resample_by_averaging(heights_mm: &[f64], start_mm: f64, native_mm: f64, target_mm: f64) -> (Vec<f64>, Vec<f64>) {
     let mut pos = Vec::new();
     let mut means = Vec::new();
-    let group_of = |i: usize| {
-        ((start_mm + i as f64 * native_mm) / target_mm - 1e-9)
-            .ceil()
-            .max(1.0) as i64
-    };
+    let group_of = |i: usize| ((start_mm + i as f64 * native_mm) / target_mm - 1e-9).ceil().max(1.0) as i64;
     let (mut sum, mut count, mut group) = (0.0, 0usize, group_of(0));
     for (i, &z) in heights_mm.iter().enumerate() {
         let g = group_of(i);
@@ -182,16 +173,9 @@ pub fn mean_profile_depth(profile: &Profile, options: &MpdOptions) -> Result<Mpd
     let start_mm = absolute_mm - (absolute_mm / seg_len).floor() * seg_len;
     let heights_mm: Vec<f64> = profile.heights_m.iter().map(|z| z * 1e3).collect();
     let (pos, mut z) = if native_mm < options.resample_spacing_mm * 0.999 {
-        resample_by_averaging(
-            &heights_mm,
-            start_mm,
-            native_mm,
-            options.resample_spacing_mm,
-        )
+        resample_by_averaging(&heights_mm, start_mm, native_mm, options.resample_spacing_mm)
     } else {
-        let pos = (0..heights_mm.len())
-            .map(|i| start_mm + i as f64 * native_mm)
-            .collect();
+        let pos = (0..heights_mm.len()).map(|i| start_mm + i as f64 * native_mm).collect();
         (pos, heights_mm)
     };
     let spacing_mm = if pos.len() > 1 {
@@ -237,11 +221,7 @@ pub fn mean_profile_depth(profile: &Profile, options: &MpdOptions) -> Result<Mpd
                 && spike_fraction <= options.max_spike_fraction,
         });
     }
-    let valid: Vec<f64> = segments
-        .iter()
-        .filter(|s| s.valid)
-        .map(|s| s.msd_mm)
-        .collect();
+    let valid: Vec<f64> = segments.iter().filter(|s| s.valid).map(|s| s.msd_mm).collect();
     let mpd_mm = (!valid.is_empty()).then(|| valid.iter().sum::<f64>() / valid.len() as f64);
     let stdev_mm = (valid.len() > 1).then(|| {
         let m = mpd_mm.unwrap_or(0.0);

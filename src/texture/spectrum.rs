@@ -27,9 +27,9 @@ pub const A_REF_M: f64 = 1e-6;
 
 /// Nominal centre wavelengths (mm) for m = 3 … 43 (500 mm … 0.05 mm).
 const NOMINAL_MM: [f64; 41] = [
-    500.0, 400.0, 315.0, 250.0, 200.0, 160.0, 125.0, 100.0, 80.0, 63.0, 50.0, 40.0, 31.5, 25.0,
-    20.0, 16.0, 12.5, 10.0, 8.0, 6.3, 5.0, 4.0, 3.15, 2.5, 2.0, 1.6, 1.25, 1.0, 0.8, 0.63, 0.5,
-    0.4, 0.315, 0.25, 0.2, 0.16, 0.125, 0.1, 0.08, 0.063, 0.05,
+    500.0, 400.0, 315.0, 250.0, 200.0, 160.0, 125.0, 100.0, 80.0, 63.0, 50.0, 40.0, 31.5, 25.0, 20.0, 16.0, 12.5, 10.0,
+    8.0, 6.3, 5.0, 4.0, 3.15, 2.5, 2.0, 1.6, 1.25, 1.0, 0.8, 0.63, 0.5, 0.4, 0.315, 0.25, 0.2, 0.16, 0.125, 0.1, 0.08,
+    0.063, 0.05,
 ];
 
 /// Largest zero-padded transform, to bound memory in the browser.
@@ -87,9 +87,7 @@ pub fn energetic_sum(levels: impl IntoIterator<Item = f64>) -> Option<f64> {
 fn periodogram(heights_m: &[f64], spacing_m: f64) -> (Vec<f64>, f64) {
     let z = remove_line(heights_m);
     let n = z.len();
-    let m = (4 * n)
-        .next_power_of_two()
-        .min(MAX_FFT.max(n.next_power_of_two()));
+    let m = (4 * n).next_power_of_two().min(MAX_FFT.max(n.next_power_of_two()));
     let w: Vec<f64> = (0..n)
         .map(|i| {
             let s = (std::f64::consts::PI * i as f64 / (n - 1).max(1) as f64).sin();
@@ -97,11 +95,7 @@ fn periodogram(heights_m: &[f64], spacing_m: f64) -> (Vec<f64>, f64) {
         })
         .collect();
     let sum_w2: f64 = w.iter().map(|v| v * v).sum();
-    let mut buf: Vec<Complex<f64>> = z
-        .iter()
-        .zip(&w)
-        .map(|(v, wi)| Complex::new(v * wi, 0.0))
-        .collect();
+    let mut buf: Vec<Complex<f64>> = z.iter().zip(&w).map(|(v, wi)| Complex::new(v * wi, 0.0)).collect();
     buf.resize(m, Complex::new(0.0, 0.0));
     FftPlanner::new().plan_fft_forward(m).process(&mut buf);
     // Parseval: Σ_k |X_k|² = m Σ (w z)²; mean square of z ≈ Σ(wz)² / Σw².

@@ -71,16 +71,13 @@ struct Reader<'a> {
 impl<'a> Reader<'a> {
     fn take(&mut self, n: usize) -> Result<&'a [u8], Error> {
         let end = self.at.checked_add(n).filter(|&e| e <= self.bytes.len());
-        let end = end
-            .ok_or_else(|| Error::Analysis(format!("tyre asset truncated at byte {}", self.at)))?;
+        let end = end.ok_or_else(|| Error::Analysis(format!("tyre asset truncated at byte {}", self.at)))?;
         let s = &self.bytes[self.at..end];
         self.at = end;
         Ok(s)
     }
     fn u32(&mut self) -> Result<u32, Error> {
-        Ok(u32::from_le_bytes(
-            self.take(4)?.try_into().expect("4 bytes"),
-        ))
+        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
     }
     fn f32s(&mut self, n: usize) -> Result<Vec<f64>, Error> {
         Ok(self
@@ -95,9 +92,7 @@ impl<'a> Reader<'a> {
 pub fn decode(bytes: &[u8]) -> Result<TyreModel, Error> {
     let mut r = Reader { bytes, at: 0 };
     if r.take(8)? != MAGIC {
-        return Err(Error::Analysis(
-            "not a texroll tyre asset (bad magic)".into(),
-        ));
+        return Err(Error::Analysis("not a texroll tyre asset (bad magic)".into()));
     }
     let version = r.u32()?;
     if version != VERSION {
@@ -106,8 +101,8 @@ pub fn decode(bytes: &[u8]) -> Result<TyreModel, Error> {
         )));
     }
     let n = r.u32()? as usize;
-    let header: Header = serde_json::from_slice(r.take(n)?)
-        .map_err(|e| Error::Analysis(format!("tyre asset header: {e}")))?;
+    let header: Header =
+        serde_json::from_slice(r.take(n)?).map_err(|e| Error::Analysis(format!("tyre asset header: {e}")))?;
     header.spec.validate()?;
     let nodes = r.u32()? as usize;
     let spec = header.spec;

@@ -64,8 +64,7 @@ impl TyreSpec {
     }
 
     pub fn tread_stiffness(&self) -> f64 {
-        self.tread_stiffness_n_per_m
-            .unwrap_or(DEFAULT_TREAD_STIFFNESS_N_PER_M)
+        self.tread_stiffness_n_per_m.unwrap_or(DEFAULT_TREAD_STIFFNESS_N_PER_M)
     }
 }
 
@@ -97,9 +96,7 @@ pub(crate) fn column_positions(tyre: &TyreParams, grid: &GridParams) -> Vec<f64>
 /// Row positions x = i δx for the integer indices first, first − 1, …: every
 /// grid (candidate strip, contact grid, decoded asset) computes them alike.
 pub(crate) fn rows_from_index(first_index: i64, rows: usize, dx: f64) -> Vec<f64> {
-    (0..rows as i64)
-        .map(|r| (first_index - r) as f64 * dx)
-        .collect()
+    (0..rows as i64).map(|r| (first_index - r) as f64 * dx).collect()
 }
 
 /// h₀(x) = R − √(R² − x²): the undeformed tread surface above its lowest point.
@@ -124,20 +121,12 @@ pub fn build_tyre(spec: &TyreSpec) -> Result<TyreModel, Error> {
         element_length_m: dx,
         column_pitch_m: g.column_pitch_m,
     };
-    let belt = BeltModes::new(
-        tyre,
-        &candidate,
-        g.max_circ_order,
-        g.max_lat_order,
-        speed,
-        dt,
-    );
+    let belt = BeltModes::new(tyre, &candidate, g.max_circ_order, g.max_lat_order, speed, dt);
     let c = belt.static_compliance_matrix();
     let h0: Vec<f64> = (0..candidate.nodes())
         .map(|i| undeformed_height(tyre.radius_m, candidate.position(i).0))
         .collect();
-    let st =
-        statics::solve_flat_contact(&c, &h0, spec.tread_stiffness(), spec.operating_point.load_n)?;
+    let st = statics::solve_flat_contact(&c, &h0, spec.tread_stiffness(), spec.operating_point.load_n)?;
 
     // 2. Potential contact rows: the patch and a margin at each end.
     let ncol = columns.len();

@@ -27,39 +27,68 @@ use rustfft::num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use super::params::TyreParams;
-use super::plate::{
-    lateral_shape, modal_mass_kg, mode_impulse_response, mode_propagator, PlateMode,
-};
+use super::plate::{lateral_shape, modal_mass_kg, mode_impulse_response, mode_propagator, PlateMode};
 
 /// Γ = ∫₀^τ e^{Aσ} e₂ dσ = A⁻¹ (e^{Aτ} − I) e₂ for A = [[0, 1], [−b, −a]]:
 /// [(1 − E₁₁ − a E₀₁)/b, E₀₁] (b = ω₀² + iαku_b ≠ 0 for a belt on a foundation).
-fn held_response(
-    mode: &PlateMode,
-    alpha: f64,
-    belt_velocity: f64,
-    e: &[[Complex64; 2]; 2],
-) -> [Complex64; 2] {
+fn held_response(mode: &PlateMode, alpha: f64, belt_velocity: f64, e: &[[Complex64; 2]; 2]) -> [Complex64; 2] {
     let ku = mode.k_circ_per_m * belt_velocity;
     let a = Complex64::new(alpha, 2.0 * ku);
     let b = Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku);
-    [
-        (Complex64::new(1.0, 0.0) - e[1][1] - a * e[0][1]) / b,
-        e[0][1],
-    ]
+    [(Complex64::new(1.0, 0.0) - e[1][1] - a * e[0][1]) / b, e[0][1]]
+}
+
+/// The constant parts of a mode's damping integral over a step: its roots
+/// λ = −a/2 ± β, b, iku_b, and ∫₀^δt e^{μτ} dτ for μ = λᵢ + λⱼ* and λⱼ*.
+#[derive(Debug, Clone, Copy)]
+struct StepIntegrals {
+    lam: [Complex64; 2],
+    b: Complex64,
+    iku: Complex64,
+    pair: [[Complex64; 2]; 2],
+    single: [Complex64; 2],
+}
+
+impl StepIntegrals {
+    fn new(mode: &PlateMode, alpha: f64, belt_velocity: f64, dt: f64) -> Option<Self> {
+        let ku = mode.k_circ_per_m * belt_velocity;
+        let a = Complex64::new(alpha, 2.0 * ku);
+        let b = Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku);
+        let beta = (a * a / 4.0 - b).sqrt();
+        if (beta * dt).norm() < 1e-6 {
+            return None;
+        }
+        let lam = [-a / 2.0 + beta, -a / 2.0 - beta];
+        let integral = |mu: Complex64| {
+            if (mu * dt).norm() < 1e-8 {
+                Complex64::new(dt, 0.0) * (1.0 + mu * dt / 2.0)
+            } else {
+                ((mu * dt).exp() - 1.0) / mu
+            }
+        };
+        Some(StepIntegrals {
+            lam,
+            b,
+            iku: Complex64::new(0.0, ku),
+            pair: [0, 1].map(|i| [0, 1].map(|j| integral(lam[i] + lam[j].conj()))),
+            single: [0, 1].map(|j| integral(lam[j].conj())),
+        })
+    }
+}
+
+/// (a, b, ku) of a mode's equation Ẅ + aẆ + bW = P.
+fn w_fallback(mode: &PlateMode, alpha: f64, belt_velocity: f64) -> (Complex64, Complex64, f64) {
+    let ku = mode.k_circ_per_m * belt_velocity;
+    (
+        Complex64::new(alpha, 2.0 * ku),
+        Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku),
+        ku,
+    )
 }
 
 /// ∫ Re[(Ṡ + iku S) Ṡ*] over a step by Simpson's rule on 64 intervals, for
 /// the (rare) critically damped mode where the closed form degenerates.
-fn simpson_mode_power(
-    _e: &[[Complex64; 2]; 2],
-    s: &[Complex64; 2],
-    p: &Complex64,
-    b: Complex64,
-    ku: f64,
-    dt: f64,
-    alpha: f64,
-) -> f64 {
-    let a = Complex64::new(alpha, 2.0 * ku);
+fn simpson_mode_power(s: &[Complex64; 2], p: &Complex64, (a, b, ku): (Complex64, Complex64, f64), dt: f64) -> f64 {
     let parts = 64;
     let h = dt / parts as f64;
     let (mut x, mut v) = (s[0], s[1]);
@@ -134,6 +163,9 @@ pub struct BeltModes {
     /// Response Γ = ∫₀^δt e^{Aτ} e₂ dτ of each mode's state to a unit modal
     /// force held over the step.
     hold: Vec<[Complex64; 2]>,
+    /// Per-mode constants of the closed-form damping integral (None for a
+    /// critically damped mode).
+    step_integrals: Vec<Option<StepIntegrals>>,
 
     n_max: usize,
     q_max: usize,
@@ -181,12 +213,7 @@ impl BeltModes {
             })
             .collect();
         let lateral = (1..=q_max as u32)
-            .map(|q| {
-                grid.column_y_m
-                    .iter()
-                    .map(|&y| lateral_shape(tyre, q, y))
-                    .collect()
-            })
+            .map(|q| grid.column_y_m.iter().map(|&y| lateral_shape(tyre, q, y)).collect())
             .collect();
         let alpha = tyre.damping_alpha_per_s;
         let propagator: Vec<_> = modes
@@ -199,6 +226,10 @@ impl BeltModes {
             .zip(&propagator)
             .map(|(m, e)| held_response(m, alpha, belt_velocity, e))
             .collect();
+        let step_integrals = modes
+            .iter()
+            .map(|m| StepIntegrals::new(m, alpha, belt_velocity, dt_s))
+            .collect();
 
         BeltModes {
             modes,
@@ -206,6 +237,7 @@ impl BeltModes {
             lateral,
             propagator,
             hold,
+            step_integrals,
             n_max,
             q_max,
             rows: grid.rows(),
@@ -275,10 +307,7 @@ impl BeltModes {
                 let lat: Vec<Complex64> = (0..=self.n_max)
                     .map(|n| {
                         (1..=self.q_max)
-                            .map(|q| {
-                                coeffs[self.index(n, q)]
-                                    * (self.lateral[q - 1][ci] * self.lateral[q - 1][cj])
-                            })
+                            .map(|q| coeffs[self.index(n, q)] * (self.lateral[q - 1][ci] * self.lateral[q - 1][cj]))
                             .sum()
                     })
                     .collect();
@@ -317,9 +346,7 @@ impl BeltModes {
     /// g_ij(t), m/(N·s): displacement at node i per unit impulse at node j.
     pub fn green(&self, i: usize, j: usize, t_s: f64) -> f64 {
         let (alpha, u) = (self.alpha_per_s, self.belt_velocity_m_per_s);
-        self.pair_sum(i, j, |k| {
-            mode_impulse_response(&self.modes[k], alpha, u, t_s)
-        })
+        self.pair_sum(i, j, |k| mode_impulse_response(&self.modes[k], alpha, u, t_s))
     }
 
     /// Static compliance of the rolling belt, C_ij = ∫₀^∞ g_ij dt, m/N: the
@@ -355,8 +382,7 @@ impl BeltModes {
                 }
                 let ku = sign * m.k_circ_per_m * self.belt_velocity_m_per_s;
                 let w = omega_rad_s + ku;
-                let denom =
-                    Complex64::new(m.omega_static_rad_s.powi(2) - w * w, self.alpha_per_s * w);
+                let denom = Complex64::new(m.omega_static_rad_s.powi(2) - w * w, self.alpha_per_s * w);
                 let ph = if sign > 0.0 { phase } else { phase.conj() };
                 sum += ph * shape / denom;
             }
@@ -383,9 +409,7 @@ impl BeltModes {
         let mut per_column = vec![Complex64::new(0.0, 0.0); self.columns];
         let mut p = vec![Complex64::new(0.0, 0.0); self.modes.len()];
         for n in 0..=self.n_max {
-            per_column
-                .iter_mut()
-                .for_each(|v| *v = Complex64::new(0.0, 0.0));
+            per_column.iter_mut().for_each(|v| *v = Complex64::new(0.0, 0.0));
             for (r, phase) in self.row_phase[n].iter().enumerate() {
                 let conj = phase.conj();
                 let row = &forces_n[r * self.columns..(r + 1) * self.columns];
@@ -433,12 +457,7 @@ impl BeltModes {
             .modal
             .iter()
             .zip(&self.propagator)
-            .map(|(s, e)| {
-                [
-                    e[0][0] * s[0] + e[0][1] * s[1],
-                    e[1][0] * s[0] + e[1][1] * s[1],
-                ]
-            })
+            .map(|(s, e)| [e[0][0] * s[0] + e[0][1] * s[1], e[1][0] * s[0] + e[1][1] * s[1]])
             .collect();
         BeltState { modal }
     }
@@ -446,12 +465,7 @@ impl BeltModes {
     /// Adds the step's own modal impulses δt P (the second term of
     /// S(N) = E S(N−1) + δt E e₂ P(N)) to a propagated state.
     pub fn add_impulse(&self, propagated: &mut BeltState, modal_force_n: &[Complex64]) {
-        for ((s, e), p) in propagated
-            .modal
-            .iter_mut()
-            .zip(&self.propagator)
-            .zip(modal_force_n)
-        {
+        for ((s, e), p) in propagated.modal.iter_mut().zip(&self.propagator).zip(modal_force_n) {
             let dp = p * self.dt_s;
             s[0] += e[0][1] * dp;
             s[1] += e[1][1] * dp;
@@ -467,12 +481,7 @@ impl BeltModes {
     /// above the step's Nyquist frequency even for a constant force, which
     /// does no work in continuous time and none here.
     pub fn add_held_force(&self, propagated: &mut BeltState, modal_force_n: &[Complex64]) {
-        for ((s, g), p) in propagated
-            .modal
-            .iter_mut()
-            .zip(&self.hold)
-            .zip(modal_force_n)
-        {
+        for ((s, g), p) in propagated.modal.iter_mut().zip(&self.hold).zip(modal_force_n) {
             s[0] += g[0] * p;
             s[1] += g[1] * p;
         }
@@ -485,27 +494,15 @@ impl BeltModes {
     /// (z_p = (P/b, 0) the held force's static response, λ = −a/2 ± β,
     /// v = (1, λ)), so the power is a sum of exponentials e^{(λᵢ + λⱼ*)τ} and
     /// e^{λⱼ*τ}, each integrated exactly. Returns the end state as well.
-    pub fn damping_energy_over_step(
-        &self,
-        start: &BeltState,
-        modal_force_n: &[Complex64],
-    ) -> (f64, BeltState) {
-        let dt = self.dt_s;
-        let integral = |mu: Complex64, e_mu: Complex64| {
-            if (mu * dt).norm() < 1e-8 {
-                Complex64::new(dt, 0.0) * (1.0 + mu * dt / 2.0)
-            } else {
-                (e_mu - 1.0) / mu
-            }
-        };
+    pub fn damping_energy_over_step(&self, start: &BeltState, modal_force_n: &[Complex64]) -> (f64, BeltState) {
         let mut energy = 0.0;
         let mut end = Vec::with_capacity(start.modal.len());
-        for (k, (((m, s), p), (e, g))) in self
-            .modes
+        for (k, (((s, p), (e, g)), w)) in start
+            .modal
             .iter()
-            .zip(&start.modal)
             .zip(modal_force_n)
             .zip(self.propagator.iter().zip(&self.hold))
+            .zip(&self.step_integrals)
             .enumerate()
         {
             end.push([
@@ -513,34 +510,30 @@ impl BeltModes {
                 e[1][0] * s[0] + e[1][1] * s[1] + g[1] * p,
             ]);
             let n = k / self.q_max;
-            let ku = m.k_circ_per_m * self.belt_velocity_m_per_s;
-            let a = Complex64::new(self.alpha_per_s, 2.0 * ku);
-            let b = Complex64::new(m.omega_static_rad_s.powi(2), self.alpha_per_s * ku);
-            let beta = (a * a / 4.0 - b).sqrt();
-            if (beta * dt).norm() < 1e-6 {
-                // Critically damped: Simpson on a fine subdivision instead.
+            let Some(w) = w else {
                 energy += Self::weight(n) * self.alpha_per_s / self.modal_mass_kg
-                    * simpson_mode_power(e, s, p, b, ku, dt, self.alpha_per_s);
+                    * simpson_mode_power(
+                        s,
+                        p,
+                        w_fallback(&self.modes[k], self.alpha_per_s, self.belt_velocity_m_per_s),
+                        self.dt_s,
+                    );
                 continue;
-            }
-            let lam = [-a / 2.0 + beta, -a / 2.0 - beta];
-            let zp = *p / b;
+            };
+            let zp = *p / w.b;
             let (d0, d1) = (s[0] - zp, s[1]);
-            let c2 = (d1 - lam[0] * d0) / (lam[1] - lam[0]);
+            let c2 = (d1 - w.lam[0] * d0) / (w.lam[1] - w.lam[0]);
             let c = [d0 - c2, c2];
-            let iku = Complex64::new(0.0, ku);
-            let big_a = [c[0] * (lam[0] + iku), c[1] * (lam[1] + iku)];
-            let big_b = [c[0] * lam[0], c[1] * lam[1]];
-            let e_lam = [(lam[0] * dt).exp(), (lam[1] * dt).exp()];
+            let big_a = [c[0] * (w.lam[0] + w.iku), c[1] * (w.lam[1] + w.iku)];
+            let big_b = [c[0] * w.lam[0], c[1] * w.lam[1]];
             let mut acc = Complex64::new(0.0, 0.0);
-            for i in 0..2 {
-                for j in 0..2 {
-                    let mu = lam[i] + lam[j].conj();
-                    acc += big_a[i] * big_b[j].conj() * integral(mu, e_lam[i] * e_lam[j].conj());
+            for (a_i, pair_i) in big_a.iter().zip(&w.pair) {
+                for (b_j, integral) in big_b.iter().zip(pair_i) {
+                    acc += a_i * b_j.conj() * integral;
                 }
             }
-            for j in 0..2 {
-                acc += iku * zp * big_b[j].conj() * integral(lam[j].conj(), e_lam[j].conj());
+            for (b_j, integral) in big_b.iter().zip(&w.single) {
+                acc += w.iku * zp * b_j.conj() * integral;
             }
             energy += Self::weight(n) * self.alpha_per_s * acc.re / self.modal_mass_kg;
         }
@@ -577,9 +570,7 @@ impl BeltModes {
         let mut e = 0.0;
         for (k, (m, s)) in self.modes.iter().zip(&state.modal).enumerate() {
             let n = k / self.q_max;
-            e += Self::weight(n)
-                * 0.5
-                * (s[1].norm_sqr() + m.omega_static_rad_s.powi(2) * s[0].norm_sqr());
+            e += Self::weight(n) * 0.5 * (s[1].norm_sqr() + m.omega_static_rad_s.powi(2) * s[0].norm_sqr());
         }
         e / self.modal_mass_kg
     }

@@ -99,12 +99,7 @@ impl TyreParams {
         check_range("tyre.radius_m", self.radius_m, 0.15, 0.6)?;
         check_range("tyre.inflation_pa", self.inflation_pa, 0.5e5, 5.0e5)?;
         check_range("tyre.belt_width_m", self.belt_width_m, 0.08, 0.4)?;
-        check_range(
-            "tyre.areal_mass_kg_per_m2",
-            self.areal_mass_kg_per_m2,
-            2.0,
-            60.0,
-        )?;
+        check_range("tyre.areal_mass_kg_per_m2", self.areal_mass_kg_per_m2, 2.0, 60.0)?;
         check_range(
             "tyre.max_width_radius_m",
             self.max_width_radius_m,
@@ -114,12 +109,7 @@ impl TyreParams {
         check_range("tyre.sidewall_height_m", self.sidewall_height_m, 0.03, 0.3)?;
         check_range("tyre.bending_circ_nm", self.bending_circ_nm, 0.01, 1000.0)?;
         check_range("tyre.bending_lat_nm", self.bending_lat_nm, 0.01, 1000.0)?;
-        check_range(
-            "tyre.damping_alpha_per_s",
-            self.damping_alpha_per_s,
-            0.0,
-            5000.0,
-        )?;
+        check_range("tyre.damping_alpha_per_s", self.damping_alpha_per_s, 0.0, 5000.0)?;
         Ok(())
     }
 }
@@ -205,22 +195,12 @@ impl Default for GridParams {
 
 impl GridParams {
     pub fn validate(&self) -> Result<(), Error> {
-        check_range(
-            "grid.element_length_m",
-            self.element_length_m,
-            0.5e-3,
-            10e-3,
-        )?;
+        check_range("grid.element_length_m", self.element_length_m, 0.5e-3, 10e-3)?;
         check_range("grid.column_pitch_m", self.column_pitch_m, 2e-3, 0.05)?;
         check_range("grid.columns", self.columns as f64, 1.0, 32.0)?;
         check_range("grid.nt", self.nt as f64, 1.0, 8.0)?;
         check_range("grid.contact_margin_m", self.contact_margin_m, 0.0, 0.1)?;
-        check_range(
-            "grid.max_circ_order",
-            self.max_circ_order as f64,
-            1.0,
-            2000.0,
-        )?;
+        check_range("grid.max_circ_order", self.max_circ_order as f64, 1.0, 2000.0)?;
         check_range("grid.max_lat_order", self.max_lat_order as f64, 1.0, 200.0)?;
         Ok(())
     }

@@ -88,12 +88,7 @@ pub fn areal_stiffness_n_per_m3(tyre: &TyreParams, k: f64, kappa: f64) -> f64 {
 }
 
 /// The modes 0 ≤ n ≤ n_max, 1 ≤ q ≤ q_max at surface speed V, m/s.
-pub fn plate_modes(
-    tyre: &TyreParams,
-    n_max: usize,
-    q_max: usize,
-    speed_m_per_s: f64,
-) -> Vec<PlateMode> {
+pub fn plate_modes(tyre: &TyreParams, n_max: usize, q_max: usize, speed_m_per_s: f64) -> Vec<PlateMode> {
     let mut modes = Vec::with_capacity((n_max + 1) * q_max);
     for n in 0..=n_max {
         let k = n as f64 / tyre.radius_m;
@@ -159,12 +154,7 @@ pub fn mode_propagator(
 /// Impulse response of one mode's amplitude per unit modal impulse and unit
 /// modal mass, h(t) = e^{−iku_b t} e^{−αt/2} sin(ω_d t)/ω_d (module docs),
 /// for t ≥ 0; 0 before the impulse.
-pub fn mode_impulse_response(
-    mode: &PlateMode,
-    alpha_per_s: f64,
-    belt_velocity_m_per_s: f64,
-    t_s: f64,
-) -> Complex64 {
+pub fn mode_impulse_response(mode: &PlateMode, alpha_per_s: f64, belt_velocity_m_per_s: f64, t_s: f64) -> Complex64 {
     if t_s < 0.0 {
         return Complex64::new(0.0, 0.0);
     }

@@ -44,12 +44,7 @@ const MAX_ITERATIONS: usize = 100;
 /// Solves the flat-road contact for the compliance `c` (nodes × nodes,
 /// row-major), undeformed heights `h0_m`, tread stiffness per node
 /// `k_tread_n_per_m` and the load.
-pub fn solve_flat_contact(
-    c: &[f64],
-    h0_m: &[f64],
-    k_tread_n_per_m: f64,
-    load_n: f64,
-) -> Result<StaticContact, Error> {
+pub fn solve_flat_contact(c: &[f64], h0_m: &[f64], k_tread_n_per_m: f64, load_n: f64) -> Result<StaticContact, Error> {
     let n = h0_m.len();
     // Start from the nodes under the lowest point of the tyre.
     let h_min = h0_m.iter().cloned().fold(f64::INFINITY, f64::min);
@@ -109,7 +104,5 @@ pub fn solve_flat_contact(
 
 fn belt_displacement(c: &[f64], force: &[f64]) -> Vec<f64> {
     let n = force.len();
-    (0..n)
-        .map(|i| (0..n).map(|j| c[i * n + j] * force[j]).sum())
-        .collect()
+    (0..n).map(|i| (0..n).map(|j| c[i * n + j] * force[j]).sum()).collect()
 }

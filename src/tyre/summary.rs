@@ -104,13 +104,16 @@ pub fn green_decay(belt: &BeltModes, node: usize, max_time_s: f64) -> GreenDecay
         largest.push(x.iter().fold(0.0f64, |a, v| a.max(v.abs())) / dt);
         state = belt.propagate(&state);
     }
-    let (peak_idx, peak) = point.iter().enumerate().fold((0, 0.0f64), |acc, (i, v)| {
-        if v.abs() > acc.1 {
-            (i, v.abs())
-        } else {
-            acc
-        }
-    });
+    let (peak_idx, peak) = point.iter().enumerate().fold(
+        (0, 0.0f64),
+        |acc, (i, v)| {
+            if v.abs() > acc.1 {
+                (i, v.abs())
+            } else {
+                acc
+            }
+        },
+    );
     let last_above = largest.iter().rposition(|&v| v > 0.01 * peak).unwrap_or(0);
     GreenDecay {
         decay_1pct_s: (last_above + 1) as f64 * dt,
@@ -134,13 +137,9 @@ pub fn centre_node(model: &TyreModel) -> usize {
 pub fn summarise(model: &TyreModel) -> TyreSummary {
     let spec = &model.spec;
     let grid = &model.grid;
-    let loaded: Vec<usize> = (0..grid.nodes())
-        .filter(|&i| model.f_init_n[i] > 0.0)
-        .collect();
-    let rows_loaded: std::collections::BTreeSet<usize> =
-        loaded.iter().map(|&i| i / grid.columns()).collect();
-    let cols_loaded: std::collections::BTreeSet<usize> =
-        loaded.iter().map(|&i| i % grid.columns()).collect();
+    let loaded: Vec<usize> = (0..grid.nodes()).filter(|&i| model.f_init_n[i] > 0.0).collect();
+    let rows_loaded: std::collections::BTreeSet<usize> = loaded.iter().map(|&i| i / grid.columns()).collect();
+    let cols_loaded: std::collections::BTreeSet<usize> = loaded.iter().map(|&i| i % grid.columns()).collect();
     let dx = grid.element_length_m;
     let patch_length = rows_loaded.len() as f64 * dx;
     let patch_width = cols_loaded.len() as f64 * grid.column_pitch_m;

@@ -45,8 +45,7 @@ pub fn json_close(a: &Value, b: &Value, rel: f64, path: &str) -> Result<(), Stri
 }
 
 /// The shared real profile (../shared/data), as bytes compiled into the test.
-pub const CAPTIF_STATION1: &[u8] =
-    include_bytes!("../../../shared/data/captif_slp_chipseal_station1.dat");
+pub const CAPTIF_STATION1: &[u8] = include_bytes!("../../../shared/data/captif_slp_chipseal_station1.dat");
 
 /// Native texture metrics of it, committed; see tests/reference_profile.rs.
 pub const CAPTIF_STATION1_GOLDEN: &str = include_str!("../golden/captif_station1_metrics.json");

@@ -75,11 +75,7 @@ fn print_table(file: &std::path::Path, r: &MetricsReport) {
         "  read: {} ({} delimited{}), units {} ({}), {} rows",
         r.read.format,
         r.read.delimiter,
-        if r.read.decimal_comma {
-            ", decimal comma"
-        } else {
-            ""
-        },
+        if r.read.decimal_comma { ", decimal comma" } else { "" },
         serde_json::to_string(&r.read.units)
             .unwrap_or_default()
             .trim_matches('"'),
@@ -119,12 +115,7 @@ fn print_table(file: &std::path::Path, r: &MetricsReport) {
     println!("  Lme   {:>9} dB re 1 µm", fmt_opt(r.lme_db, 1));
     println!();
     println!("  1/3-octave texture spectrum (ISO 13473-4):");
-    for (l, d) in r
-        .spectrum
-        .centre_wavelength_mm
-        .iter()
-        .zip(&r.spectrum.level_db)
-    {
+    for (l, d) in r.spectrum.centre_wavelength_mm.iter().zip(&r.spectrum.level_db) {
         println!("    {l:>7} mm  {d:>6.1} dB");
     }
 }
@@ -154,13 +145,9 @@ fn run(cli: Cli) -> Result<(), String> {
             request.texture.envelope = envelope.then_some(EnvelopeOptions {
                 max_curvature_per_m: envelope_curvature_per_m,
             });
-            let report =
-                analyse_file(&bytes, &request).map_err(|e| format!("{}: {e}", file.display()))?;
+            let report = analyse_file(&bytes, &request).map_err(|e| format!("{}: {e}", file.display()))?;
             if json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
-                );
+                println!("{}", serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?);
             } else {
                 print_table(&file, &report);
             }

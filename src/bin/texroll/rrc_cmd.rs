@@ -54,8 +54,7 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     let bytes = std::fs::read(&args.file).map_err(|e| format!("{}: {e}", args.file.display()))?;
     let fail = |e: texroll::Error| format!("{}: {e}", args.file.display());
     let metrics = analyse_file(&bytes, &AnalysisRequest::default()).map_err(fail)?;
-    let profile =
-        texroll::profile::read_profile(&bytes, &Default::default()).map_err(|e| fail(e.into()))?;
+    let profile = texroll::profile::read_profile(&bytes, &Default::default()).map_err(|e| fail(e.into()))?;
     let mut spec = TyreSpec::default();
     spec.operating_point.speed_kmh = args.speed_kmh;
     spec.operating_point.load_n = args.load_n;
@@ -121,10 +120,7 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
                 obj.insert(key.into(), v);
             }
         }
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?
-        );
+        println!("{}", serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?);
     } else {
         print_result(&args.file, &result, metrics.rms_mm, metrics.mpd_mm);
     }
@@ -145,10 +141,7 @@ fn print_result(file: &std::path::Path, r: &RunResult, rms_mm: f64, mpd_mm: Opti
     );
     println!();
     println!("  RRC total    {:.5}", r.rrc_total);
-    println!(
-        "  RRC texture  {:.5}   (P_dis = {:.2} W)",
-        r.rrc_texture, r.power_w
-    );
+    println!("  RRC texture  {:.5}   (P_dis = {:.2} W)", r.rrc_texture, r.power_w);
     println!("  RRC smooth   {:.5}   (parameter)", r.rrc_smooth);
     println!();
     println!(

@@ -48,30 +48,18 @@ pub fn run(args: TyreArgs) -> Result<(), String> {
     let model = build_tyre(&spec).map_err(|e| e.to_string())?;
     let summary = summarise(&model);
     let convergence = args.convergence.then(|| {
-        let truncations = [
-            (20, 3),
-            (40, 5),
-            (80, 9),
-            (120, 12),
-            (160, 15),
-            (240, 21),
-            (400, 31),
-        ];
+        let truncations = [(20, 3), (40, 5), (80, 9), (120, 12), (160, 15), (240, 21), (400, 31)];
         modal_convergence(&spec, &truncations)
     });
     if let Some(path) = &args.out {
-        std::fs::write(path, asset::encode(&model))
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        std::fs::write(path, asset::encode(&model)).map_err(|e| format!("{}: {e}", path.display()))?;
     }
     if args.json {
         let mut value = serde_json::to_value(&summary).map_err(|e| e.to_string())?;
         if let Some(c) = &convergence {
             value["convergence"] = serde_json::to_value(c).map_err(|e| e.to_string())?;
         }
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?
-        );
+        println!("{}", serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?);
     } else {
         print_summary(&summary);
         if let Some(rows) = convergence {
@@ -143,10 +131,7 @@ fn print_summary(s: &TyreSummary) {
     );
     println!(
         "  modes kept: {} (|n| ≤ {}, q ≤ {}); point static compliance {:.4e} m/N",
-        s.modes_kept,
-        s.spec.grid.max_circ_order,
-        s.spec.grid.max_lat_order,
-        s.point_static_compliance_m_per_n
+        s.modes_kept, s.spec.grid.max_circ_order, s.spec.grid.max_lat_order, s.point_static_compliance_m_per_n
     );
     println!(
         "  point Green's function: peak {:.4e} m/(N·s) at {:.3} ms, below 1 % of it after {:.2} ms ({} steps)",
