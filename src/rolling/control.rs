@@ -306,7 +306,13 @@ pub fn run(
     }
     let smooth_tread_w = smooth_tread_dissipation_w(tyre, params)?;
     run.st.offset_m = initial_offset(tyre, road);
-    let centre_col = cols / 2;
+    // Histories follow the column that carries most of the smooth-road load.
+    let centre_col = (0..cols)
+        .max_by(|&a, &b| {
+            let load = |c: usize| (0..rows).map(|r| tyre.f_init_n[r * cols + c]).sum::<f64>();
+            load(a).total_cmp(&load(b))
+        })
+        .unwrap_or(cols / 2);
     let centre_row = (0..rows)
         .max_by(|&a, &b| tyre.f_init_n[a * cols + centre_col].total_cmp(&tyre.f_init_n[b * cols + centre_col]))
         .unwrap_or(rows / 2);

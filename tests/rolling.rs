@@ -1,0 +1,201 @@
+//! The contact core and the texture rolling resistance (issue 4): numbers
+//! from closed forms, balances and invariants.
+
+mod common;
+
+use texroll::contact::{ContactLaw, ElementLaw, StepProblem, StepSolver, TreadParams};
+use texroll::profile::{read_profile, Profile, ReadOptions};
+use texroll::rolling::{simulate, RunParams, RunResult};
+use texroll::tyre::{tyre_for, TyreModel, TyreSpec};
+
+fn tyre(nt: usize) -> TyreModel {
+    let mut spec = TyreSpec::default();
+    spec.grid.nt = nt;
+    tyre_for(&spec).unwrap()
+}
+
+fn run(profile: &Profile, tyre: &TyreModel, void_elements: usize) -> RunResult {
+    let params = RunParams {
+        tread: TreadParams {
+            void_elements,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let r = simulate(profile, tyre, &params, &mut |_| true).unwrap();
+    assert!(
+        r.converged,
+        "run did not converge: {} bad steps, load {:?}",
+        r.unconverged_steps, r.load_converged
+    );
+    assert!(((r.mean_contact_force_n - r.load_n) / r.load_n).abs() <= 0.005);
+    r
+}
+
+fn sine(wavelength_m: f64, amplitude_m: f64, length_m: f64) -> Profile {
+    let mut p = Profile::flat(2e-4, length_m);
+    for (i, z) in p.heights_m.iter_mut().enumerate() {
+        *z = amplitude_m * (std::f64::consts::TAU * i as f64 * 2e-4 / wavelength_m).sin();
+    }
+    p
+}
+
+fn captif() -> Profile {
+    read_profile(common::CAPTIF_STATION1, &ReadOptions::default()).unwrap()
+}
+
+#[test]
+fn one_node_linear_contact_solves_in_closed_form() {
+    // A flat element's law is linear, F = k_c δ, on one node with compliance
+    // m: F = k_c e / (1 + k_c m).
+    let law = ElementLaw::from_texture(&[0.0; 8], 2e-3, 0.02, 0.006, 0.6e6, ContactLaw::Tabulated);
+    let (_, k_c) = law.force_and_slope(1e-5);
+    let (g1, a, e) = (2e-6, 5e-6, 2e-5);
+    let solver = StepSolver::new(vec![g1], 1, 1e-14);
+    let problem = StepProblem {
+        nodes: &[0],
+        e_m: &[e],
+        tread_compliance_m_per_n: &[a],
+        laws: &[&law],
+    };
+    let sol = solver.solve(&problem, &[0.0]);
+    assert!(sol.converged);
+    let expected = k_c * e / (1.0 + k_c * (g1 + a));
+    assert!(
+        (sol.force_n[0] - expected).abs() < 1e-9 * expected,
+        "{} vs {expected}",
+        sol.force_n[0]
+    );
+    // No contact when the road is below the tip.
+    let below = StepProblem { e_m: &[-e], ..problem };
+    assert_eq!(solver.solve(&below, &[0.0]).force_n[0], 0.0);
+}
+
+#[test]
+fn contact_law_is_monotone_and_stiffens_to_full_indentation() {
+    // A rough element: few points touch first.
+    let z: Vec<f64> = (0..12)
+        .map(|k| if k == 5 { 1e-3 } else { -(k as f64) * 1e-4 })
+        .collect();
+    let law = ElementLaw::from_texture(&z, 2.1e-3, 0.02, 0.006, 0.6e6, ContactLaw::Tabulated);
+    let mut last = (0.0, 0.0);
+    for k in 1..100 {
+        let d = k as f64 * 5e-5;
+        let (f, s) = law.force_and_slope(d);
+        assert!(f > last.0 && s >= 0.0, "not monotone at {d}");
+        if k > 1 {
+            assert!(s >= last.1 * 0.999, "softening at {d}");
+        }
+        last = (f, s);
+        assert!((law.indentation_for(f) - d).abs() < 1e-9);
+    }
+    // Soft at first touch: the first 0.1 mm is stiffer on a flat element.
+    let flat = ElementLaw::from_texture(&[0.0; 12], 2.1e-3, 0.02, 0.006, 0.6e6, ContactLaw::Tabulated);
+    assert!(law.force_and_slope(1e-4).0 < 0.5 * flat.force_and_slope(1e-4).0);
+    // The fifth-power fit goes through the origin like d⁵.
+    let fifth = ElementLaw::from_texture(&z, 2.1e-3, 0.02, 0.006, 0.6e6, ContactLaw::FifthPower);
+    let (f1, _) = fifth.force_and_slope(1e-3);
+    let (f2, _) = fifth.force_and_slope(2e-3);
+    assert!((f2 / f1 - 32.0).abs() < 1e-9);
+}
+
+#[test]
+fn flat_road_slick_tread_has_no_texture_loss_and_the_pattern_its_own() {
+    let t = tyre(1);
+    let flat = Profile::flat(2e-4, 2.8);
+    let slick = run(&flat, &t, 0);
+    // Tolerance: 1e-6 of RRC, a thousandth of the smallest texture part
+    // reported in the README.
+    assert!(slick.rrc_texture.abs() < 1e-6, "slick on flat: {}", slick.rrc_texture);
+    assert!(slick.energy.belt_damping_w.abs() < 1e-3, "{:?}", slick.energy);
+    let patterned = run(&flat, &t, 2);
+    let rough = run(&captif(), &t, 2);
+    println!(
+        "flat road: slick {:.3e}, patterned {:.3e}; CAPTIF chip seal patterned {:.3e}",
+        slick.rrc_texture, patterned.rrc_texture, rough.rrc_texture
+    );
+    assert!(
+        patterned.rrc_texture > 1e-6,
+        "the pattern dissipates: {}",
+        patterned.rrc_texture
+    );
+    assert!(patterned.rrc_texture < 0.5 * rough.rrc_texture);
+    // Energy balance of the belt on the rough road (issue 4: within 2 %).
+    let e = &rough.energy;
+    assert!(e.belt_relative_error.abs() < 0.02, "{e:?}");
+    assert!(e.belt_damping_w > 0.0 && e.tread_damping_w > e.tread_smooth_road_w);
+    let parts = e.belt_damping_w + e.tread_damping_w - e.tread_smooth_road_w;
+    assert!((rough.power_w - parts).abs() < 1e-9 * parts);
+    assert!((rough.rrc_texture - rough.power_w / (rough.load_n * 80.0 / 3.6)).abs() < 1e-12);
+    assert!((rough.rrc_total - rough.rrc_smooth - rough.rrc_texture).abs() < 1e-15);
+}
+
+#[test]
+fn texture_loss_grows_as_amplitude_squared_on_a_sine() {
+    let t = tyre(1);
+    let (l, a1) = (0.04, 0.15e-3);
+    let r1 = run(&sine(l, a1, 2.8), &t, 0);
+    let r2 = run(&sine(l, 2.0 * a1, 2.8), &t, 0);
+    let exponent = (r2.rrc_texture / r1.rrc_texture).log2();
+    println!(
+        "sine 40 mm: A = 0.15 mm: {:.4e}, 0.30 mm: {:.4e}, exponent {exponent:.3}",
+        r1.rrc_texture, r2.rrc_texture
+    );
+    assert!(r1.rrc_texture > 0.0);
+    assert!((exponent - 2.0).abs() < 0.3, "exponent {exponent}");
+}
+
+#[test]
+fn doubling_the_time_step_changes_the_belt_little() {
+    // Seed fig. 3.10: n_t = 2 changes the belt displacement little.
+    let p = captif();
+    let r1 = run(&p, &tyre(1), 2);
+    let r2 = run(&p, &tyre(2), 2);
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let rms = |v: &[f64]| {
+        let m = mean(v);
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / v.len() as f64).sqrt()
+    };
+    let (m1, m2) = (mean(&r1.histories.node_belt_m), mean(&r2.histories.node_belt_m));
+    let (s1, s2) = (rms(&r1.histories.node_belt_m), rms(&r2.histories.node_belt_m));
+    println!(
+        "n_t = 1: belt mean {:.4} mm rms {:.4} mm, RRC_tex {:.4e}; n_t = 2: {:.4} mm, {:.4} mm, {:.4e}",
+        m1 * 1e3,
+        s1 * 1e3,
+        r1.rrc_texture,
+        m2 * 1e3,
+        s2 * 1e3,
+        r2.rrc_texture
+    );
+    assert!((m1 - m2).abs() < 0.03 * m1.abs(), "mean belt displacement {m1} vs {m2}");
+    assert!((s1 - s2).abs() < 0.3 * s1, "belt vibration {s1} vs {s2}");
+    assert!((r2.time_step_s / r1.time_step_s - 2.0).abs() < 1e-12);
+}
+
+#[test]
+fn tread_block_is_compressed_suddenly_at_entry() {
+    // Seed fig. 3.12 (O'Boy and Dowling): the block force jumps as the block
+    // enters the patch ("sudden compression"), then follows the patch.
+    // texroll's plate model has no leading-edge pressure peak on the smooth
+    // road, so what it shows is the jump (a shoulder), not a separate first
+    // maximum (README, "What the model does not reproduce").
+    let r = run(&captif(), &tyre(1), 2);
+    let f = &r.histories.block_force_n;
+    assert_eq!(f.len(), r.histories.block_t_over_trev.len());
+    let loaded: Vec<usize> = (0..f.len()).filter(|&k| f[k] > 0.0).collect();
+    let first = loaded[0];
+    let (peak_at, peak) = f
+        .iter()
+        .enumerate()
+        .fold((0, 0.0), |a, (k, &v)| if v > a.1 { (k, v) } else { a });
+    let mean_rise = peak / (peak_at - first + 1) as f64;
+    let entry_rise = (first..first + 4).map(|k| f[k + 1] - f[k]).fold(0.0, f64::max);
+    println!(
+        "block: peak {peak:.1} N after {} steps, entry rise {entry_rise:.1} N/step, mean rise {mean_rise:.1} N/step",
+        peak_at - first
+    );
+    assert!(
+        entry_rise > 2.0 * mean_rise,
+        "entry rise {entry_rise} vs mean {mean_rise}"
+    );
+}
