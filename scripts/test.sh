@@ -13,7 +13,10 @@ cargo test --profile ci
 export TEXROLL_BIN="$PWD/target/ci/texroll"
 
 echo "== the core as WebAssembly in headless Chromium"
-CHROMEDRIVER=$(command -v chromedriver) wasm-pack test --headless --chrome -- --test wasm
+# Profile "ci" here too: the rolling-resistance run is too slow unoptimised
+# for the runner's default 20 s per test.
+WASM_BINDGEN_TEST_TIMEOUT=300 CHROMEDRIVER=$(command -v chromedriver) \
+  wasm-pack test --headless --chrome -- --test wasm --profile ci
 
 echo "== the page in headless Chromium"
 node --test tests/page/

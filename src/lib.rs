@@ -1,7 +1,10 @@
 //! texroll: road texture metrics and texture-induced rolling resistance.
 //!
 //! The pipeline, one module a stage: [`profile`] (bytes → profile) →
-//! [`texture`] (profile → ISO 13473 metrics) → [`report`] (what the CLI and
+//! [`texture`] (profile → ISO 13473 metrics) → [`tyre`] (the rolling tyre's
+//! modes, Green's functions and smooth-road contact) → [`contact`] (contact
+//! laws, tread, the per-step equilibrium) → [`rolling`] (one simulation:
+//! load control, dissipation, RRC, histories) → [`report`] (what the CLI and
 //! the page show). The wasm façade (`wasm`) and the CLI (`src/bin/texroll.rs`)
 //! only translate to and from these stages.
 
@@ -17,4 +20,6 @@ pub mod tyre;
 pub mod wasm;
 
 pub use error::Error;
-pub use report::{analyse_file, AnalysisRequest, MetricsReport};
+pub use report::{
+    analyse_file, rolling_resistance, rolling_resistance_with, AnalysisRequest, MetricsReport, RrcReport, RrcRequest,
+};

@@ -6,7 +6,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::profile::{read_profile, Profile, ReadOptions, ReadReport};
+use crate::rolling::{simulate, Progress, RunParams, RunResult};
 use crate::texture::{analyse_texture, Segment, TextureOptions};
+use crate::tyre::{tyre_for, TyreModel, TyreSpec};
 
 /// Everything the analysis of one file needs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
@@ -131,4 +133,66 @@ pub fn metrics_report(profile: &Profile, request: &AnalysisRequest) -> Result<Me
 pub fn analyse_file(bytes: &[u8], request: &AnalysisRequest) -> Result<MetricsReport, Error> {
     let profile = read_profile(bytes, &request.read)?;
     metrics_report(&profile, request)
+}
+
+/// Everything a rolling-resistance run of one file needs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default)]
+pub struct RrcRequest {
+    /// How to read the file and which metrics to report with the RRC.
+    pub analysis: AnalysisRequest,
+    /// Tyre, operating point and grid. Its element length is set from the
+    /// tread (block length / elements per block).
+    pub tyre: TyreSpec,
+    pub run: RunParams,
+}
+
+/// The texture metrics and the rolling resistance of one file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RrcReport {
+    pub metrics: MetricsReport,
+    pub result: RunResult,
+}
+
+/// Reads a profile file, computes its metrics, builds (or takes the bundled)
+/// tyre model for the request's operating point and runs the contact
+/// simulation: the whole of `texroll rrc` and of the page's computation.
+/// `progress` is called now and then; returning false cancels.
+pub fn rolling_resistance(
+    bytes: &[u8],
+    request: &RrcRequest,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RrcReport, Error> {
+    let profile = read_profile(bytes, &request.analysis.read)?;
+    let metrics = metrics_report(&profile, &request.analysis)?;
+    let mut spec = request.tyre.clone();
+    spec.grid.element_length_m = request.run.tread.element_length_m();
+    let tyre = tyre_for(&spec)?;
+    let result = simulate(&profile, &tyre, &request.run, progress)?;
+    Ok(RrcReport { metrics, result })
+}
+
+/// [`rolling_resistance`] with a given tyre model (modal data from a file).
+/// The request's speed and load must be the model's.
+pub fn rolling_resistance_with(
+    bytes: &[u8],
+    request: &RrcRequest,
+    tyre: &TyreModel,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RrcReport, Error> {
+    let (want, have) = (&request.tyre.operating_point, &tyre.spec.operating_point);
+    if (want.speed_kmh - have.speed_kmh).abs() > 1e-9 || (want.load_n - have.load_n).abs() > 1e-9 {
+        return Err(Error::parameter(
+            "speed_kmh/load_n",
+            format!("{} km/h, {} N", want.speed_kmh, want.load_n),
+            format!(
+                "the tyre model belongs to {} km/h and {} N; its Green's functions do not hold at another operating point",
+                have.speed_kmh, have.load_n
+            ),
+        ));
+    }
+    let profile = read_profile(bytes, &request.analysis.read)?;
+    let metrics = metrics_report(&profile, &request.analysis)?;
+    let result = simulate(&profile, tyre, &request.run, progress)?;
+    Ok(RrcReport { metrics, result })
 }

@@ -5,7 +5,7 @@
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::report::AnalysisRequest;
+use crate::report::{AnalysisRequest, RrcRequest};
 
 #[wasm_bindgen(start)]
 pub fn start() {
@@ -31,6 +31,43 @@ pub fn analyse(bytes: &[u8], options: JsValue) -> Result<JsValue, JsValue> {
     let request = request_from(options)?;
     let report = crate::analyse_file(bytes, &request).map_err(|e| JsValue::from_str(&e.to_string()))?;
     to_js(&report)
+}
+
+/// Texture metrics and rolling resistance of a profile file (`texroll rrc`).
+/// `progress`, if a function, is called with {revolutions, max_revolutions,
+/// phase}; a `false` return cancels the run.
+#[wasm_bindgen]
+pub fn rrc(bytes: &[u8], request: JsValue, progress: JsValue) -> Result<JsValue, JsValue> {
+    let request: RrcRequest = if request.is_undefined() || request.is_null() {
+        RrcRequest::default()
+    } else {
+        serde_wasm_bindgen::from_value(request).map_err(|e| JsValue::from_str(&format!("request: {e}")))?
+    };
+    let callback = progress.dyn_into::<js_sys::Function>().ok();
+    let mut report_progress = |p: crate::rolling::Progress| match (&callback, to_js(&p)) {
+        (Some(f), Ok(v)) => f
+            .call1(&JsValue::NULL, &v)
+            .map(|r| r.as_bool() != Some(false))
+            .unwrap_or(true),
+        _ => true,
+    };
+    let started = js_sys::Date::now();
+    let mut report = crate::rolling_resistance(bytes, &request, &mut report_progress)
+        .map_err(|e| JsValue::from_str(&e.to_string()))?;
+    report.result.wall_time_s = (js_sys::Date::now() - started) / 1e3;
+    to_js(&report)
+}
+
+/// The summary of the tyre model for an operating point (`texroll tyre`).
+#[wasm_bindgen]
+pub fn tyre_summary(spec: JsValue) -> Result<JsValue, JsValue> {
+    let spec: crate::tyre::TyreSpec = if spec.is_undefined() || spec.is_null() {
+        Default::default()
+    } else {
+        serde_wasm_bindgen::from_value(spec).map_err(|e| JsValue::from_str(&format!("tyre: {e}")))?
+    };
+    let model = crate::tyre::tyre_for(&spec).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    to_js(&crate::tyre::summary::summarise(&model))
 }
 
 /// The crate version, shown in the page footer.

@@ -188,7 +188,7 @@ fn causal_and_decayed_within_the_record() {
     let c = summarise(&model);
     assert_eq!(belt.green(10, 10, -1e-6), 0.0);
     assert_eq!(belt.green(10, 10, 0.0), 0.0);
-    let d = green_decay(belt, 10, 0.05);
+    let d = green_decay(belt.plate().unwrap(), 10, 0.05);
     assert!(d.decay_1pct_samples > 20 && d.decay_1pct_samples < 400, "{d:?}");
     // Beyond the record, every pair stays below 1 % of the point peak.
     let t_end = d.decay_1pct_s;
@@ -369,4 +369,80 @@ fn bundled_asset_is_the_default_model() {
     assert!(rel(m50.dt_s, other.grid.element_length_m / (50.0 / 3.6)) < 1e-12);
     assert!(asset::decode(&bytes[..bytes.len() - 3]).is_err());
     assert!(asset::decode(b"not an asset").is_err());
+}
+
+mod common;
+
+#[test]
+fn modal_file_round_trip_reproduces_the_plate() {
+    use texroll::rolling::{simulate, RunParams};
+    use texroll::tyre::fe::{export_modal, model_from_file, read_modal_file};
+    let mut spec = TyreSpec::default();
+    spec.grid.max_circ_order = 24;
+    spec.grid.max_lat_order = 4;
+    let plate = build_tyre(&spec).unwrap();
+    let bytes = serde_json::to_vec(&export_modal(&plate).unwrap()).unwrap();
+    let file = read_modal_file(&bytes).unwrap();
+    let imported = model_from_file(&file, 1, 1.5e5).unwrap();
+    assert_eq!(imported.grid.row_x_m, plate.grid.row_x_m);
+    assert_eq!(imported.grid.column_y_m, plate.grid.column_y_m);
+    for (i, j, t) in [(0, 0, 1e-4), (17, 40, 3e-4), (100, 3, 2e-3)] {
+        let (a, b) = (plate.belt.green(i, j, t), imported.belt.green(i, j, t));
+        assert!((a - b).abs() < 1e-9 * a.abs().max(1e-3), "g({i},{j},{t}): {a} vs {b}");
+    }
+    let (ga, gb) = (
+        plate.belt.instantaneous_compliance(),
+        imported.belt.instantaneous_compliance(),
+    );
+    let scale = ga.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(ga.iter().zip(&gb).all(|(a, b)| (a - b).abs() < 1e-9 * scale));
+    // The same run through both belts. Slick tread: the window of whole road
+    // periods then returns the belt to its start state, which the imported
+    // belt (no damping law of its own: dissipation = input − storage) needs.
+    let profile = texroll::profile::read_profile(common::RANDOM_MACRO, &Default::default()).unwrap();
+    let mut params = RunParams::default();
+    params.tread.void_elements = 0;
+    let a = simulate(&profile, &plate, &params, &mut |_| true).unwrap();
+    let b = simulate(&profile, &imported, &params, &mut |_| true).unwrap();
+    assert!(b.energy.belt_damping_from_balance && !a.energy.belt_damping_from_balance);
+    assert!(rel(b.energy.belt_input_w, a.energy.belt_input_w) < 1e-8);
+    assert!(
+        rel(b.rrc_texture, a.rrc_texture) < 1e-4,
+        "{} vs {}",
+        b.rrc_texture,
+        a.rrc_texture
+    );
+    assert!(rel(b.mean_contact_force_n, a.mean_contact_force_n) < 1e-9);
+}
+
+#[test]
+fn real_fe_modes_give_the_damped_oscillator_and_bad_files_are_named() {
+    use texroll::tyre::fe::{first_order_belt, read_modal_file};
+    let good = r#"{"format":"texroll-modal-1","speed_kmh":80,"load_n":4100,"radius_m":0.316,
+        "rayleigh_alpha_per_s":500,"element_length_m":0.002,"row_x_m":[0.0],"column_y_m":[0.09],
+        "f_init_n":[10.0],"real":{"frequencies_hz":[129.0],"shapes":[[0.3]]}}"#;
+    let file = read_modal_file(good.as_bytes()).unwrap();
+    let belt = first_order_belt(&file, 1e-4);
+    let w = TAU * 129.0;
+    let wd = (w * w - 250.0f64 * 250.0).sqrt();
+    for k in 1..100 {
+        let t = k as f64 * 1e-4;
+        let expected = 0.09 * (-250.0 * t).exp() * (wd * t).sin() / wd;
+        assert!((belt.green(0, 0, t) - expected).abs() < 1e-12 * expected.abs().max(1e-6));
+    }
+    assert!(rel(belt.static_compliance(0, 0), 0.09 / (w * w)) < 1e-12);
+    let cases = [
+        (good.replace("texroll-modal-1", "other"), "`format`"),
+        (
+            good.replace("[10.0]", "[10.0, 2.0]"),
+            "`f_init_n`: 2 values for 1 nodes",
+        ),
+        (good.replace("[[0.3]]", "[[0.3, 1.0]]"), "`real.shapes`: mode 0"),
+        (good.replace("129.0", "-1"), "`real.frequencies_hz`"),
+        (good.replace("\"f_init_n\"", "\"f_init\""), "line"),
+    ];
+    for (text, expected) in cases {
+        let err = read_modal_file(text.as_bytes()).unwrap_err().to_string();
+        assert!(err.contains(expected), "{err} should name {expected}");
+    }
 }

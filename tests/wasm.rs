@@ -39,3 +39,20 @@ fn facade_reports_errors_as_messages() {
         "parameter `spike_alpha` = -1: must lie between 0.5 and 100"
     );
 }
+
+#[wasm_bindgen_test]
+fn rolling_resistance_in_wasm_equals_native_to_1e_9() {
+    let golden: serde_json::Value = serde_json::from_str(common::RANDOM_MACRO_RRC_GOLDEN).unwrap();
+    let report = texroll::rolling_resistance(common::RANDOM_MACRO, &Default::default(), &mut |_| true).unwrap();
+    json_close(&common::rrc_digest(&report.result), &golden, 1e-9, "").unwrap();
+    // And through the JavaScript façade.
+    let value = texroll::wasm::rrc(common::RANDOM_MACRO, JsValue::UNDEFINED, JsValue::UNDEFINED).unwrap();
+    let js: serde_json::Value = serde_wasm_bindgen::from_value(value).unwrap();
+    json_close(
+        &js["result"]["rrc_texture"],
+        &golden["rrc_texture"],
+        1e-9,
+        "rrc_texture",
+    )
+    .unwrap();
+}

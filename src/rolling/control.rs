@@ -131,7 +131,7 @@ fn window(
     let (mut seed, mut belt_in, mut belt, mut tread, mut force_sum) = (0.0, 0.0, 0.0, 0.0, 0.0);
     let belt_energy = |st: &Stepper| {
         let init: f64 = tyre.f_init_n.iter().zip(&st.belt_m).map(|(f, x)| f * x).sum();
-        st.belt_modes().fixed_frame_energy_j(st.belt_state()) + init
+        st.belt_modes().fixed_frame_energy_j(st.belt_state()).unwrap_or(0.0) + init
     };
     let e_start = belt_energy(&run.st);
     // The block whose first element enters row 0 first after the start.
@@ -290,7 +290,9 @@ pub fn run(
     let settle = rows / nt + (2.0 * 100f64.ln() / alpha / dt).ceil() as usize;
     // Windows: whole periods of road and tread pattern together (the state
     // depends on both through the material index N n_t − r), in steps
-    // lcm(elements, pattern, n_t)/n_t; whole road periods if that is too long.
+    // lcm(elements, pattern, n_t)/n_t, if that is at most 1.5 revolutions;
+    // else whole road periods (the texture power is a dissipation and does
+    // not need the tread state to match; the belt balance shows the rest).
     let elements = road.elements();
     let lcm = |a: usize, b: usize| a / gcd(a, b) * b;
     let whole = |period_elements: usize| {
@@ -298,7 +300,7 @@ pub fn run(
         period_steps * (steps_per_rev / period_steps as f64).ceil() as usize
     };
     let mut steps = whole(lcm(elements, params.tread.period_elements()));
-    if steps as f64 > 3.0 * steps_per_rev {
+    if steps as f64 > 1.5 * steps_per_rev {
         steps = whole(elements);
     }
     if steps as f64 > 3.0 * steps_per_rev {
@@ -354,6 +356,17 @@ pub fn run(
     // take beyond their smooth-road share. Dissipations, so a window whose
     // end state differs from its start does not count stored energy as loss.
     let tread_texture_w = w.tread_damping_w - smooth_tread_w;
+    // Modal data from a file carries no damping law of its own: its belt
+    // dissipation is its input over the window (whole periods: no storage).
+    let modelled = tyre.belt.plate().is_some();
+    let w = if modelled {
+        w
+    } else {
+        Window {
+            belt_damping_w: w.belt_input_w - w.belt_storage_w,
+            ..w
+        }
+    };
     let power = w.belt_damping_w + tread_texture_w;
     let rrc_texture = power / (load * tyre.speed_m_per_s());
     let belt_balance = w.belt_input_w - w.belt_damping_w - w.belt_storage_w;
@@ -392,6 +405,7 @@ pub fn run(
             belt_relative_error: belt_balance / w.belt_input_w.abs().max(1e-12),
             tread_damping_w: w.tread_damping_w,
             tread_smooth_road_w: smooth_tread_w,
+            belt_damping_from_balance: !modelled,
         },
         wall_time_s: 0.0,
         histories: hist,

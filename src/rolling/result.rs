@@ -55,6 +55,9 @@ pub struct EnergyBalance {
     pub belt_relative_error: f64,
     pub tread_damping_w: f64,
     pub tread_smooth_road_w: f64,
+    /// True when the belt model has no damping law (modal data from a
+    /// file): its damping is then input − storage, not an independent sum.
+    pub belt_damping_from_balance: bool,
 }
 
 /// The result of one simulation.

@@ -11,7 +11,7 @@
 //! at p = offset + top of its element. Contact when δ = p − x1 > 0.
 
 use crate::contact::{StepProblem, StepSolver, TreadParams};
-use crate::tyre::{BeltModes, BeltState, TyreModel};
+use crate::tyre::{Belt, BeltState, TyreModel};
 
 use super::{Road, RunParams};
 
@@ -118,7 +118,7 @@ impl<'a> Stepper<'a> {
     pub fn belt_state(&self) -> &BeltState {
         &self.belt
     }
-    pub fn belt_modes(&self) -> &BeltModes {
+    pub fn belt_modes(&self) -> &Belt {
         &self.tyre.belt
     }
 
@@ -150,7 +150,7 @@ impl<'a> Stepper<'a> {
         let belt = &self.tyre.belt;
         let mut propagated = belt.propagate(&self.belt);
         let mut history = vec![0.0; self.nodes];
-        belt.evaluate(&BeltModes::displacement_amplitudes(&propagated), &mut history);
+        belt.evaluate(&propagated, &mut history);
         // 3. The step's equilibrium on the solid nodes.
         let dt = self.tyre.dt_s;
         let (k, d) = (self.tread.stiffness_n_per_m, self.tread.damping_ns_per_m);
@@ -196,7 +196,7 @@ impl<'a> Stepper<'a> {
         let fb: Vec<f64> = force.iter().zip(&self.tyre.f_init_n).map(|(f, f0)| f - f0).collect();
         let modal_force = belt.project(&fb);
         let belt_damping_j = if energy {
-            belt.damping_energy_over_step(&self.belt, &modal_force).0
+            belt.damping_energy_over_step(&self.belt, &modal_force).unwrap_or(0.0)
         } else {
             0.0
         };

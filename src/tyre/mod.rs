@@ -8,12 +8,15 @@
 //! [`asset`] stores the result compactly; [`summary`] describes it.
 
 pub mod asset;
+pub mod belt;
+pub mod fe;
 pub mod modal;
 pub mod params;
 pub mod plate;
 pub mod statics;
 pub mod summary;
 
+pub use belt::Belt;
 pub use modal::{BeltModes, BeltState, ContactGrid};
 pub use params::{GridParams, OperatingPoint, TyreParams};
 pub use statics::StaticContact;
@@ -83,7 +86,7 @@ pub struct TyreModel {
     pub undeformed_height_m: Vec<f64>,
     /// Smooth-road tyre deflection, m.
     pub deflection_m: f64,
-    pub belt: BeltModes,
+    pub belt: Belt,
 }
 
 pub(crate) fn column_positions(tyre: &TyreParams, grid: &GridParams) -> Vec<f64> {
@@ -159,7 +162,7 @@ pub fn build_tyre(spec: &TyreSpec) -> Result<TyreModel, Error> {
         undeformed_height_m: pick(&h0),
         deflection_m: st.deflection_m,
         grid,
-        belt,
+        belt: Belt::Plate(belt),
     })
 }
 

@@ -574,4 +574,37 @@ impl BeltModes {
         }
         e / self.modal_mass_kg
     }
+
+    /// The same Green's functions as first-order modes in the fixed frame,
+    /// g_ij(t) = Σ_k 2 Re(r_k,i l_k,j e^{λ_k t}) (the `"complex"` form of
+    /// [`super::fe`]): each stored (n, q) gives its two roots λ = −a/2 ± β
+    /// with r = φ(i) and l = ±w_n φ*(j) / (2M(λ₁ − λ₂)), from
+    /// h = (e^{λ₁t} − e^{λ₂t})/(λ₁ − λ₂). A critically damped mode has no
+    /// such split and is refused.
+    #[allow(clippy::type_complexity)]
+    pub fn first_order_form(&self) -> Result<(Vec<Complex64>, Vec<Vec<Complex64>>, Vec<Vec<Complex64>>), String> {
+        let nodes = self.nodes();
+        let (mut lambda, mut right, mut left) = (Vec::new(), Vec::new(), Vec::new());
+        for (k, m) in self.modes.iter().enumerate() {
+            let (n, q) = (k / self.q_max, k % self.q_max);
+            let ku = m.k_circ_per_m * self.belt_velocity_m_per_s;
+            let a = Complex64::new(self.alpha_per_s, 2.0 * ku);
+            let b = Complex64::new(m.omega_static_rad_s.powi(2), self.alpha_per_s * ku);
+            let beta = (a * a / 4.0 - b).sqrt();
+            if beta.norm() < 1e-9 * b.norm().sqrt() {
+                return Err(format!("mode n = {}, q = {} is critically damped", m.n, m.q));
+            }
+            let roots = [-a / 2.0 + beta, -a / 2.0 - beta];
+            let scale = Self::weight(n) / (2.0 * self.modal_mass_kg * (roots[0] - roots[1]));
+            let shape: Vec<Complex64> = (0..nodes)
+                .map(|i| self.row_phase[n][i / self.columns] * self.lateral[q][i % self.columns])
+                .collect();
+            for (root, sign) in roots.into_iter().zip([1.0, -1.0]) {
+                lambda.push(root);
+                right.push(shape.clone());
+                left.push(shape.iter().map(|s| s.conj() * scale * sign).collect());
+            }
+        }
+        Ok((lambda, right, left))
+    }
 }

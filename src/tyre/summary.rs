@@ -4,8 +4,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::fe::FirstOrderBelt;
 use super::modal::{BeltModes, ContactGrid};
 use super::plate::plate_modes;
+use super::Belt;
 use super::{TyreModel, TyreSpec};
 
 /// One natural frequency of the belt, in the static and the rolling tyre.
@@ -123,6 +125,31 @@ pub fn green_decay(belt: &BeltModes, node: usize, max_time_s: f64) -> GreenDecay
     }
 }
 
+/// [`green_decay`] for modal data from a file, by direct sampling.
+pub fn sampled_decay(belt: &FirstOrderBelt, node: usize, max_time_s: f64) -> GreenDecay {
+    let dt = belt.dt_s();
+    let samples = (max_time_s / dt).ceil() as usize;
+    let point: Vec<f64> = (1..=samples).map(|m| belt.green(node, node, m as f64 * dt)).collect();
+    let (peak_idx, peak) = point.iter().enumerate().fold(
+        (0, 0.0f64),
+        |acc, (i, v)| if v.abs() > acc.1 { (i, v.abs()) } else { acc },
+    );
+    let last_above = (0..belt.nodes())
+        .filter_map(|i| {
+            (1..=samples)
+                .rev()
+                .find(|&m| belt.green(i, node, m as f64 * dt).abs() > 0.01 * peak)
+        })
+        .max()
+        .map_or(0, |m| m - 1);
+    GreenDecay {
+        decay_1pct_s: (last_above + 1) as f64 * dt,
+        decay_1pct_samples: last_above + 1,
+        point_peak_m_per_ns: peak,
+        point_peak_time_s: (peak_idx + 1) as f64 * dt,
+    }
+}
+
 /// The node with the largest smooth-road force (centre of the patch).
 pub fn centre_node(model: &TyreModel) -> usize {
     model
@@ -151,7 +178,10 @@ pub fn summarise(model: &TyreModel) -> TyreSummary {
         tension_lat_n_per_m: spec.tyre.tension_lat_n_per_m(),
         foundation_n_per_m3: spec.tyre.foundation_n_per_m3(),
         lowest_modes: lowest_modes(spec, 8),
-        modes_kept: model.belt.modes.len() * 2 - spec.grid.max_lat_order,
+        modes_kept: match &model.belt {
+            Belt::Plate(b) => b.modes.len() * 2 - b.q_max(),
+            Belt::Modal(b) => b.modes(),
+        },
         time_step_s: model.dt_s,
         rows: grid.rows(),
         columns: grid.columns(),
@@ -164,7 +194,10 @@ pub fn summarise(model: &TyreModel) -> TyreSummary {
         load_sum_n: load,
         mean_pressure_kpa: load / (patch_length * patch_width) / 1e3,
         point_static_compliance_m_per_n: model.belt.static_compliance(centre, centre),
-        green: green_decay(&model.belt, centre, 0.1),
+        green: match &model.belt {
+            Belt::Plate(b) => green_decay(b, centre, 0.1),
+            Belt::Modal(b) => sampled_decay(b, centre, 0.1),
+        },
     }
 }
 

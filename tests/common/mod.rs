@@ -49,3 +49,29 @@ pub const CAPTIF_STATION1: &[u8] = include_bytes!("../../../shared/data/captif_s
 
 /// Native texture metrics of it, committed; see tests/reference_profile.rs.
 pub const CAPTIF_STATION1_GOLDEN: &str = include_str!("../golden/captif_station1_metrics.json");
+
+/// A generated macrotexture sample of the page (www/samples), for the
+/// rolling-resistance golden file.
+pub const RANDOM_MACRO: &[u8] = include_bytes!("../../www/samples/generated_random_macrotexture.txt");
+
+/// Native rolling resistance of it, committed; see tests/rolling.rs.
+pub const RANDOM_MACRO_RRC_GOLDEN: &str = include_str!("../golden/random_macro_rrc.json");
+
+/// The numbers of a run that the native and wasm cores must agree on.
+#[allow(dead_code)]
+pub fn rrc_digest(r: &texroll::rolling::RunResult) -> serde_json::Value {
+    serde_json::json!({
+        "rrc_total": r.rrc_total,
+        "rrc_texture": r.rrc_texture,
+        "power_w": r.power_w,
+        "seed_fixed_node_power_w": r.seed_fixed_node_power_w,
+        "mean_contact_force_n": r.mean_contact_force_n,
+        "revolutions": r.revolutions,
+        "measured_steps": r.measured_steps,
+        "final_offset_m": r.final_offset_m,
+        "belt_input_w": r.energy.belt_input_w,
+        "belt_damping_w": r.energy.belt_damping_w,
+        "tread_damping_w": r.energy.tread_damping_w,
+        "tread_smooth_road_w": r.energy.tread_smooth_road_w,
+    })
+}

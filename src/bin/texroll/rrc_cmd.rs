@@ -5,9 +5,9 @@ use std::time::Instant;
 
 use clap::Args;
 use texroll::contact::ContactLaw;
-use texroll::rolling::{simulate, RunParams, RunResult};
-use texroll::tyre::{tyre_for, TyreSpec};
-use texroll::{analyse_file, AnalysisRequest};
+use texroll::rolling::RunResult;
+use texroll::tyre::tyre_for;
+use texroll::{rolling_resistance, rolling_resistance_with, RrcRequest};
 
 #[derive(Args)]
 pub struct RrcArgs {
@@ -48,18 +48,20 @@ pub struct RrcArgs {
     /// Write the full run (grid, F_init, modal data, per-node histories) as JSON.
     #[arg(long)]
     dump: Option<PathBuf>,
+    /// Use modal data from this file (format texroll-modal-1, README) in
+    /// place of the built-in tyre; --speed-kmh and --load-n must match it.
+    #[arg(long)]
+    modal: Option<PathBuf>,
 }
 
 pub fn run(args: RrcArgs) -> Result<(), String> {
     let bytes = std::fs::read(&args.file).map_err(|e| format!("{}: {e}", args.file.display()))?;
     let fail = |e: texroll::Error| format!("{}: {e}", args.file.display());
-    let metrics = analyse_file(&bytes, &AnalysisRequest::default()).map_err(fail)?;
-    let profile = texroll::profile::read_profile(&bytes, &Default::default()).map_err(|e| fail(e.into()))?;
-    let mut spec = TyreSpec::default();
-    spec.operating_point.speed_kmh = args.speed_kmh;
-    spec.operating_point.load_n = args.load_n;
-    spec.grid.nt = args.nt;
-    let mut params = RunParams::default();
+    let mut request = RrcRequest::default();
+    request.tyre.operating_point.speed_kmh = args.speed_kmh;
+    request.tyre.operating_point.load_n = args.load_n;
+    request.tyre.grid.nt = args.nt;
+    let params = &mut request.run;
     if let Some(v) = args.void_elements {
         params.tread.void_elements = v;
     }
@@ -82,24 +84,44 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
         params.max_revolutions = v;
     }
     params.keep_node_histories = args.dump.is_some();
-    spec.grid.element_length_m = params.tread.element_length_m();
     let started = Instant::now();
-    let tyre = tyre_for(&spec).map_err(fail)?;
-    let mut result = simulate(&profile, &tyre, &params, &mut |_| true).map_err(fail)?;
+    let modal_model = match &args.modal {
+        Some(path) => {
+            let raw = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let file = texroll::tyre::fe::read_modal_file(&raw).map_err(|e| format!("{}: {e}", path.display()))?;
+            let model = texroll::tyre::fe::model_from_file(&file, args.nt, request.run.tread.stiffness_n_per_m)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            Some(model)
+        }
+        None => None,
+    };
+    let report = match &modal_model {
+        Some(model) => rolling_resistance_with(&bytes, &request, model, &mut |_| true),
+        None => rolling_resistance(&bytes, &request, &mut |_| true),
+    }
+    .map_err(fail)?;
+    let (metrics, mut result) = (report.metrics, report.result);
     result.wall_time_s = started.elapsed().as_secs_f64();
     if let Some(path) = &args.dump {
+        let mut spec = request.tyre.clone();
+        spec.grid.element_length_m = request.run.tread.element_length_m();
+        let tyre = match modal_model {
+            Some(m) => m,
+            None => tyre_for(&spec).map_err(fail)?,
+        };
         let dump = serde_json::json!({
             "tyre": spec,
-            "run": params,
+            "run": request.run,
             "grid": tyre.grid,
             "time_step_s": tyre.dt_s,
             "f_init_n": tyre.f_init_n,
             "belt_static_m": tyre.belt_static_m,
             "undeformed_height_m": tyre.undeformed_height_m,
             "instantaneous_compliance_m_per_n": tyre.belt.instantaneous_compliance(),
-            "modes": tyre.belt.modes.iter().map(|m| serde_json::json!({
-                "n": m.n, "q": m.q, "omega_static_rad_s": m.omega_static_rad_s
-            })).collect::<Vec<_>>(),
+            "modes": tyre.belt.plate().map(|b| b.modes.iter().map(|m| serde_json::json!({
+                "n": m.n, "q": m.q, "omega_static_rad_s": m.omega_static_rad_s,
+                "omega_rotating_rad_s": m.omega_rotating_rad_s
+            })).collect::<Vec<_>>()),
             "result": result,
         });
         std::fs::write(path, serde_json::to_vec(&dump).map_err(|e| e.to_string())?)

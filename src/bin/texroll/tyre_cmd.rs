@@ -32,6 +32,11 @@ pub struct TyreArgs {
     /// Write the model as a binary asset (the format of src/tyre/asset.rs).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Write the model as a modal data file (texroll-modal-1, complex form),
+    /// loadable by `texroll rrc --modal`. Large for the default truncation:
+    /// lower --max-circ-order and --max-lat-order for an example.
+    #[arg(long)]
+    export_modal: Option<PathBuf>,
 }
 
 pub fn run(args: TyreArgs) -> Result<(), String> {
@@ -53,6 +58,11 @@ pub fn run(args: TyreArgs) -> Result<(), String> {
     });
     if let Some(path) = &args.out {
         std::fs::write(path, asset::encode(&model)).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    if let Some(path) = &args.export_modal {
+        let file = texroll::tyre::fe::export_modal(&model).map_err(|e| e.to_string())?;
+        std::fs::write(path, serde_json::to_vec(&file).map_err(|e| e.to_string())?)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
     }
     if args.json {
         let mut value = serde_json::to_value(&summary).map_err(|e| e.to_string())?;
