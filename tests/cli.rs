@@ -102,3 +102,73 @@ fn errors_go_to_stderr_with_a_failure_code() {
         format!("texroll: {SHARED}: parameter `spike_alpha` = 0: must lie between 0.5 and 100")
     );
 }
+
+const RANDOM: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples/generated_random_macrotexture.txt");
+
+#[test]
+fn tyre_json_summarises_the_model_and_writes_the_asset() {
+    let dir = std::env::temp_dir().join(format!("texroll-cli-tyre-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let asset = dir.join("tyre.bin");
+    let out = texroll(&["tyre", "--json", "--out", asset.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let first = v["lowest_modes"][0]["static_hz"].as_f64().unwrap();
+    assert!(first > 70.0 && first < 100.0, "{first}");
+    assert_eq!(v["contact_nodes"].as_u64().unwrap(), v["rows"].as_u64().unwrap() * 8);
+    assert!((v["load_sum_n"].as_f64().unwrap() - 4100.0).abs() < 1e-6);
+    assert!(v["green"]["decay_1pct_samples"].as_u64().unwrap() > 10);
+    // The default written here is the bundled asset.
+    assert_eq!(std::fs::read(&asset).unwrap(), texroll::tyre::asset::DEFAULT_TYRE_ASSET);
+    // Another speed: another time step, another model.
+    let out = texroll(&["tyre", "--json", "--speed-kmh", "40"]);
+    let w: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let ratio = w["time_step_s"].as_f64().unwrap() / v["time_step_s"].as_f64().unwrap();
+    assert!((ratio - 2.0).abs() < 1e-12);
+    let out = texroll(&["tyre", "--speed-kmh", "500"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("speed_kmh"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn rrc_json_has_the_documented_fields_and_modal_files_must_match_the_speed() {
+    let out = texroll(&["rrc", RANDOM, "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in [
+        "rrc_total",
+        "rrc_texture",
+        "rrc_smooth",
+        "power_w",
+        "mean_contact_force_n",
+        "revolutions",
+        "time_step_s",
+        "contact_nodes",
+        "max_residual_m",
+        "wall_time_s",
+        "mpd_mm",
+        "rms_mm",
+        "lma_db",
+    ] {
+        assert!(v[key].is_number(), "{key}: {}", v[key]);
+    }
+    assert_eq!(v["converged"], serde_json::Value::Bool(true));
+    let golden: serde_json::Value =
+        serde_json::from_str(include_str!("golden/random_macro_rrc.json")).unwrap();
+    let (a, b) = (v["rrc_texture"].as_f64().unwrap(), golden["rrc_texture"].as_f64().unwrap());
+    assert!((a - b).abs() < 1e-9 * b.abs());
+    // A modal file of 80 km/h refuses a run at 60 km/h.
+    let dir = std::env::temp_dir().join(format!("texroll-cli-rrc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let modal = dir.join("modal.json");
+    let out = texroll(&["tyre", "--max-circ-order", "10", "--max-lat-order", "2", "--export-modal", modal.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = texroll(&["rrc", RANDOM, "--modal", modal.to_str().unwrap(), "--speed-kmh", "60"]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("80 km/h"), "{err}");
+    let out = texroll(&["rrc", RANDOM, "--tread-damping-ns-per-m=-1"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("tread.damping_ns_per_m"));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -254,3 +254,61 @@ pub fn modal_convergence(spec: &TyreSpec, truncations: &[(usize, usize)]) -> Vec
         })
         .collect()
 }
+
+/// One line of the record-length study: how far the point receptance of a
+/// Green's function cut at `record_s` is from that of the full record.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RecordRow {
+    pub record_s: f64,
+    pub samples: usize,
+    /// Relative error of |H_ii| at [`RECEPTANCE_CHECK_HZ`].
+    pub receptance_error: [f64; 3],
+}
+
+/// The point receptance from the sampled g_ii (H ≈ Σ g(mδt) e^{−iωmδt} δt)
+/// cut at each record length, against a 0.2 s record: what an explicit
+/// convolution of that length would lose. texroll's recursion has no record
+/// length; this shows why the seed's 200 samples were needed.
+pub fn record_length_study(spec: &TyreSpec, records_s: &[f64]) -> Vec<RecordRow> {
+    let v = spec.operating_point.speed_m_per_s();
+    let dt = spec.grid.time_step_s(v);
+    let one_node = ContactGrid {
+        row_x_m: vec![0.0],
+        column_y_m: vec![spec.tyre.belt_width_m / 2.0],
+        element_length_m: spec.grid.element_length_m,
+        column_pitch_m: spec.grid.column_pitch_m,
+    };
+    let belt = BeltModes::new(
+        &spec.tyre,
+        &one_node,
+        spec.grid.max_circ_order,
+        spec.grid.max_lat_order,
+        v,
+        dt,
+    );
+    let full = (0.2 / dt).ceil() as usize;
+    let g: Vec<f64> = (1..=full).map(|m| belt.green(0, 0, m as f64 * dt)).collect();
+    let receptance = |samples: usize, f: f64| {
+        let w = std::f64::consts::TAU * f;
+        let (mut re, mut im) = (0.0, 0.0);
+        for (m, v) in g.iter().take(samples).enumerate() {
+            let ph = w * (m + 1) as f64 * dt;
+            re += v * ph.cos() * dt;
+            im -= v * ph.sin() * dt;
+        }
+        re.hypot(im)
+    };
+    let reference = RECEPTANCE_CHECK_HZ.map(|f| receptance(full, f));
+    records_s
+        .iter()
+        .map(|&t| {
+            let samples = ((t / dt).round() as usize).clamp(1, full);
+            RecordRow {
+                record_s: t,
+                samples,
+                receptance_error: [0, 1, 2]
+                    .map(|k| (receptance(samples, RECEPTANCE_CHECK_HZ[k]) - reference[k]) / reference[k]),
+            }
+        })
+        .collect()
+}

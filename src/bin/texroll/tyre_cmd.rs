@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use texroll::tyre::summary::{modal_convergence, summarise, TyreSummary};
+use texroll::tyre::summary::{modal_convergence, record_length_study, summarise, TyreSummary};
 use texroll::tyre::{asset, build_tyre, TyreSpec};
 
 #[derive(Args)]
@@ -54,7 +54,10 @@ pub fn run(args: TyreArgs) -> Result<(), String> {
     let summary = summarise(&model);
     let convergence = args.convergence.then(|| {
         let truncations = [(20, 3), (40, 5), (80, 9), (120, 12), (160, 15), (240, 21), (400, 31)];
-        modal_convergence(&spec, &truncations)
+        (
+            modal_convergence(&spec, &truncations),
+            record_length_study(&spec, &[0.0025, 0.005, 0.01, 0.02, 0.04]),
+        )
     });
     if let Some(path) = &args.out {
         std::fs::write(path, asset::encode(&model)).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -66,15 +69,18 @@ pub fn run(args: TyreArgs) -> Result<(), String> {
     }
     if args.json {
         let mut value = serde_json::to_value(&summary).map_err(|e| e.to_string())?;
-        if let Some(c) = &convergence {
+        if let Some((c, r)) = &convergence {
             value["convergence"] = serde_json::to_value(c).map_err(|e| e.to_string())?;
+            value["record_length"] = serde_json::to_value(r).map_err(|e| e.to_string())?;
         }
         println!("{}", serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?);
     } else {
         print_summary(&summary);
-        if let Some(rows) = convergence {
+        if let Some((rows, records)) = convergence {
             println!("\n  modal convergence of the point response (centre of the belt):");
-            println!("    n_max q_max   C_static [m/N]      Δ    g(δt) [m/Ns]      Δ   |H| 100 Hz    Δ   |H| 500 Hz    Δ   |H| 2 kHz     Δ");
+            println!(
+                "    n_max q_max   C_static [m/N]      Δ    g(δt) [m/Ns]      Δ   |H| 100 Hz    Δ   |H| 500 Hz    Δ   |H| 2 kHz     Δ"
+            );
             for r in rows {
                 print!(
                     "    {:>5} {:>5}   {:>14.4e} {:>+6.2}%   {:>12.4e} {:>+6.2}%",
@@ -93,6 +99,18 @@ pub fn run(args: TyreArgs) -> Result<(), String> {
                     );
                 }
                 println!();
+            }
+            println!("\n  record length of the sampled point Green's function (an explicit convolution's cut):");
+            println!("    record [ms]  samples   Δ|H| 100 Hz   Δ|H| 500 Hz   Δ|H| 2 kHz");
+            for r in records {
+                println!(
+                    "    {:>10.1}  {:>7}   {:>+10.3}%   {:>+10.3}%   {:>+9.3}%",
+                    r.record_s * 1e3,
+                    r.samples,
+                    100.0 * r.receptance_error[0],
+                    100.0 * r.receptance_error[1],
+                    100.0 * r.receptance_error[2]
+                );
             }
         }
         if let Some(path) = &args.out {
