@@ -103,7 +103,10 @@ fn errors_go_to_stderr_with_a_failure_code() {
     );
 }
 
-const RANDOM: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples/generated_random_macrotexture.txt");
+const RANDOM: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/www/samples/generated_random_macrotexture.txt"
+);
 
 #[test]
 fn tyre_json_summarises_the_model_and_writes_the_asset() {
@@ -154,15 +157,25 @@ fn rrc_json_has_the_documented_fields_and_modal_files_must_match_the_speed() {
         assert!(v[key].is_number(), "{key}: {}", v[key]);
     }
     assert_eq!(v["converged"], serde_json::Value::Bool(true));
-    let golden: serde_json::Value =
-        serde_json::from_str(include_str!("golden/random_macro_rrc.json")).unwrap();
-    let (a, b) = (v["rrc_texture"].as_f64().unwrap(), golden["rrc_texture"].as_f64().unwrap());
+    let golden: serde_json::Value = serde_json::from_str(include_str!("golden/random_macro_rrc.json")).unwrap();
+    let (a, b) = (
+        v["rrc_texture"].as_f64().unwrap(),
+        golden["rrc_texture"].as_f64().unwrap(),
+    );
     assert!((a - b).abs() < 1e-9 * b.abs());
     // A modal file of 80 km/h refuses a run at 60 km/h.
     let dir = std::env::temp_dir().join(format!("texroll-cli-rrc-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let modal = dir.join("modal.json");
-    let out = texroll(&["tyre", "--max-circ-order", "10", "--max-lat-order", "2", "--export-modal", modal.to_str().unwrap()]);
+    let out = texroll(&[
+        "tyre",
+        "--max-circ-order",
+        "10",
+        "--max-lat-order",
+        "2",
+        "--export-modal",
+        modal.to_str().unwrap(),
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let out = texroll(&["rrc", RANDOM, "--modal", modal.to_str().unwrap(), "--speed-kmh", "60"]);
     assert!(!out.status.success());

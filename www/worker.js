@@ -1,17 +1,37 @@
-// The analysis runs here, off the page's thread, so that a large file never
-// freezes the page. Messages: {id, bytes, options} in; {id, ok, report |
-// error} out. The page terminates the worker to cancel.
+// The computations run here, off the page's thread, so that a large file or a
+// long simulation never freezes the page. Messages in:
+//   {id, bytes, options}                       texture metrics (`analyse`)
+//   {id, kind: 'rrc', bytes, request}          metrics and rolling resistance
+//   {id, kind: 'tyre', spec}                   the tyre model's summary
+// out: {id, progress} while a simulation runs, then {id, ok, report | error}.
+// The page terminates the worker to cancel.
 
-import init, { analyse, version } from '../pkg/texroll.js';
+import init, { analyse, rrc, tyre_summary, version } from '../pkg/texroll.js';
 
 const ready = init();
 
+function run({ id, kind, bytes, options, request, spec }) {
+  switch (kind ?? 'metrics') {
+    case 'metrics':
+      return analyse(new Uint8Array(bytes), options);
+    case 'rrc':
+      return rrc(new Uint8Array(bytes), request, (progress) => {
+        self.postMessage({ id, progress });
+        return true;
+      });
+    case 'tyre':
+      return tyre_summary(spec);
+    default:
+      throw new Error(`unknown request kind \`${kind}\``);
+  }
+}
+
 self.onmessage = async ({ data }) => {
-  const { id, bytes, options } = data;
+  const { id } = data;
   try {
     await ready;
     const started = performance.now();
-    const report = analyse(new Uint8Array(bytes), options);
+    const report = run(data);
     self.postMessage({ id, ok: true, report, ms: performance.now() - started, version: version() });
   } catch (e) {
     self.postMessage({ id, ok: false, error: typeof e === 'string' ? e : (e?.message ?? String(e)) });

@@ -130,3 +130,41 @@ test('a malformed file and an out-of-range parameter show clear messages and bre
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+/** `texroll <args> --json` of the native core. */
+function cliJson(...args) {
+  const bin = process.env.TEXROLL_BIN ?? join(root, 'target', 'ci', 'texroll');
+  return JSON.parse(execFileSync(bin, [...args, '--json'], { encoding: 'utf8' }));
+}
+
+test("the page's worker builds a tyre for another speed and runs the rolling resistance, with progress", async () => {
+  const { page, problems } = await openPage();
+  const sample = join(root, 'www', 'samples', 'generated_random_macrotexture.txt');
+  const native = cliJson('rrc', sample, '--speed-kmh', '60');
+  const nativeTyre = cliJson('tyre', '--speed-kmh', '60');
+  const out = await page.evaluate(async () => {
+    const worker = new Worker('/www/worker.js', { type: 'module' });
+    const ask = (message) =>
+      new Promise((resolve) => {
+        const progress = [];
+        worker.onmessage = ({ data }) => (data.progress ? progress.push(data.progress) : resolve({ ...data, progress }));
+        worker.postMessage(message);
+      });
+    const bytes = await (await fetch('/www/samples/generated_random_macrotexture.txt')).arrayBuffer();
+    const tyre = await ask({ id: 1, kind: 'tyre', spec: { operating_point: { speed_kmh: 60, load_n: 4100 } } });
+    const rrc = await ask({ id: 2, kind: 'rrc', bytes, request: { tyre: { operating_point: { speed_kmh: 60, load_n: 4100 } } } });
+    worker.terminate();
+    return { tyre, rrc };
+  });
+  assert.equal(out.tyre.ok, true, out.tyre.error);
+  assert.equal(out.tyre.report.time_step_s, nativeTyre.time_step_s);
+  assert.equal(out.tyre.report.contact_nodes, nativeTyre.contact_nodes);
+  assert.equal(out.rrc.ok, true, out.rrc.error);
+  const r = out.rrc.report.result;
+  assert.equal(r.speed_kmh, 60);
+  assert.ok(Math.abs(r.rrc_texture - native.rrc_texture) <= 1e-9 * Math.abs(native.rrc_texture), `${r.rrc_texture} vs ${native.rrc_texture}`);
+  assert.ok(out.rrc.progress.length > 10, 'progress reported');
+  assert.ok(out.rrc.progress.at(-1).revolutions > out.rrc.progress[0].revolutions);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
