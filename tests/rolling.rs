@@ -133,16 +133,17 @@ fn flat_road_slick_tread_has_no_texture_loss_and_the_pattern_its_own() {
 #[test]
 fn texture_loss_grows_as_amplitude_squared_on_a_sine() {
     let t = tyre(1);
-    let (l, a1) = (0.04, 0.15e-3);
+    let (l, a1) = (0.04, 0.05e-3);
     let r1 = run(&sine(l, a1, 2.8), &t, 0);
     let r2 = run(&sine(l, 2.0 * a1, 2.8), &t, 0);
     let exponent = (r2.rrc_texture / r1.rrc_texture).log2();
     println!(
-        "sine 40 mm: A = 0.15 mm: {:.4e}, 0.30 mm: {:.4e}, exponent {exponent:.3}",
+        "sine 40 mm: A = 0.05 mm: {:.4e}, 0.10 mm: {:.4e}, exponent {exponent:.3}",
         r1.rrc_texture, r2.rrc_texture
     );
     assert!(r1.rrc_texture > 0.0);
-    assert!((exponent - 2.0).abs() < 0.3, "exponent {exponent}");
+    // Small amplitudes, so that contact is kept but at the patch ends: A².
+    assert!((exponent - 2.0).abs() < 0.15, "exponent {exponent}");
 }
 
 #[test]

@@ -34,7 +34,10 @@ fn one_mode_one_node_is_a_damped_oscillator() {
     let alpha = tyre.damping_alpha_per_s;
     let wd = (w0sq - alpha * alpha / 4.0).sqrt();
     let mass = tyre.areal_mass_kg_per_m2 * TAU * tyre.radius_m * tyre.belt_width_m / 2.0;
-    let phi = (kappa * y).sin();
+    // The node is an element of one column pitch (0.02 m) across: its mean of
+    // the mode is sin(κy) sinc(κw/2); n = 0 has no sinc along.
+    let u = kappa * 0.02 / 2.0;
+    let phi = (kappa * y).sin() * u.sin() / u;
     for k in 1..200 {
         let t = k as f64 * 1e-4;
         let expected = phi * phi * (-alpha * t / 2.0).exp() * (wd * t).sin() / (wd * mass);

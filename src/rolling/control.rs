@@ -219,20 +219,35 @@ pub fn smooth_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Resul
     let flat = crate::profile::Profile::flat(dx / 4.0, 64.0 * dx);
     let road = Road::from_profile(&flat, &slick.tread, slick.contact_law)?;
     let mut st = Stepper::new(tyre, &road, &slick);
-    st.offset_m = initial_offset(tyre, &road);
-    let rows = tyre.grid.rows();
-    let nt = tyre.spec.grid.nt;
-    let settle =
-        2 * rows / nt + 2 * (2.0 * 100f64.ln() / tyre.spec.tyre.damping_alpha_per_s.max(1.0) / tyre.dt_s) as usize;
-    for _ in 0..settle {
-        st.advance(false);
+    let load = tyre.spec.operating_point.load_n;
+    let settle = tyre.grid.rows() / tyre.spec.grid.nt
+        + (2.0 * 100f64.ln() / tyre.spec.tyre.damping_alpha_per_s.max(1.0) / tyre.dt_s) as usize;
+    // The steady state at an offset: (mean force, tread dissipation).
+    let steady = |st: &mut Stepper, offset: f64| {
+        st.offset_m = offset;
+        for _ in 0..settle {
+            st.advance(false);
+        }
+        let steps = 32;
+        let (mut force, mut loss) = (0.0, 0.0);
+        for _ in 0..steps {
+            let r = st.advance(false);
+            force += r.total_force_n;
+            loss += r.tread_damping_j;
+        }
+        (force / steps as f64, loss / (steps as f64 * tyre.dt_s))
+    };
+    // Two offsets bracketing the load (a secant step from the first), and the
+    // dissipation interpolated to the load: the reference must carry the
+    // same load as the measured run.
+    let o1 = initial_offset(tyre, &road);
+    let (f1, d1) = steady(&mut st, o1);
+    let o2 = o1 + (load - f1) / (load / tyre.deflection_m.max(1e-4));
+    let (f2, d2) = steady(&mut st, o2);
+    if (f2 - f1).abs() < 1e-9 * load {
+        return Ok(d2);
     }
-    let steps = 64;
-    let mut sum = 0.0;
-    for _ in 0..steps {
-        sum += st.advance(false).tread_damping_j;
-    }
-    Ok(sum / (steps as f64 * tyre.dt_s))
+    Ok(d1 + (d2 - d1) * (load - f1) / (f2 - f1))
 }
 
 /// The road's mean plane where the smooth-road tips are, lifted by the

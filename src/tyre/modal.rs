@@ -12,6 +12,14 @@
 //! Pairs ±n are complex conjugates, so only n ≥ 0 is stored and the sum is
 //! Σ_{n≥0} w_n Re(…), w_0 = 1, w_n = 2.
 //!
+//! A node stands for its tread element, δx long and one column pitch w wide:
+//! its force is a pressure over that area and its displacement the area's
+//! mean (a Galerkin projection on element-constant loads), so each mode
+//! enters with its element mean, the point value times
+//! sinc(k δx/2) sinc(κ w/2). Without it the sum over modes treats the forces
+//! as points, and the dissipation they feed into the belt grows without a
+//! clear limit as modes are added (README, "Modes and record length").
+//!
 //! The seed discretises the belt displacement as the convolution
 //! x2(N) = δt Σ_{m≤N} F_b(m) g((N − m + 1) δt) (seed eq. 3.11, with the zero
 //! sample dropped). Because every mode's g is the first component of the
@@ -156,6 +164,8 @@ pub struct BeltModes {
     pub modes: Vec<PlateMode>,
     /// e^{i k_n x_r}, indexed [n][row] (n = 0..=n_max).
     row_phase: Vec<Vec<Complex64>>,
+    /// The element mean of e^{ikx} relative to its centre value, sinc(kδx/2), per n.
+    row_mean: Vec<f64>,
     /// sin κ_q y_c, indexed [q − 1][column].
     lateral: Vec<Vec<f64>>,
     /// Propagator e^{Aδt} of each mode, in `modes` order.
@@ -203,17 +213,33 @@ impl BeltModes {
         );
         let modes = super::plate::plate_modes(tyre, n_max, q_max, speed_m_per_s);
         let belt_velocity = -speed_m_per_s;
+        // Each node stands for its element (δx along, one column pitch
+        // across): forces act as pressure over it, and its displacement is
+        // the element's mean. The mode's mean over the element is its value
+        // at the centre times sinc(kδx/2) sinc(κw/2).
+        let sinc = |u: f64| if u.abs() < 1e-8 { 1.0 } else { u.sin() / u };
+        let row_mean: Vec<f64> = (0..=n_max)
+            .map(|n| sinc(n as f64 / tyre.radius_m * grid.element_length_m / 2.0))
+            .collect();
         let row_phase = (0..=n_max)
             .map(|n| {
                 let k = n as f64 / tyre.radius_m;
+                let mean = row_mean[n];
                 grid.row_x_m
                     .iter()
-                    .map(|&x| Complex64::from_polar(1.0, k * x))
+                    .map(|&x| Complex64::from_polar(mean, k * x))
                     .collect()
             })
             .collect();
         let lateral = (1..=q_max as u32)
-            .map(|q| grid.column_y_m.iter().map(|&y| lateral_shape(tyre, q, y)).collect())
+            .map(|q| {
+                let kappa = q as f64 * std::f64::consts::PI / tyre.belt_width_m;
+                let mean = sinc(kappa * grid.column_pitch_m / 2.0);
+                grid.column_y_m
+                    .iter()
+                    .map(|&y| mean * lateral_shape(tyre, q, y))
+                    .collect()
+            })
             .collect();
         let alpha = tyre.damping_alpha_per_s;
         let propagator: Vec<_> = modes
@@ -234,6 +260,7 @@ impl BeltModes {
         BeltModes {
             modes,
             row_phase,
+            row_mean,
             lateral,
             propagator,
             hold,
@@ -317,7 +344,8 @@ impl BeltModes {
                     let mut sum = 0.0;
                     for (n, l) in lat.iter().enumerate() {
                         let k = self.modes[self.index(n, 1)].k_circ_per_m;
-                        sum += Self::weight(n) * (Complex64::from_polar(1.0, k * dx) * l).re;
+                        sum += Self::weight(n)
+                            * (Complex64::from_polar(self.row_mean[n] * self.row_mean[n], k * dx) * l).re;
                     }
                     table[(o * cols + ci) * cols + cj] = sum / self.modal_mass_kg;
                 }

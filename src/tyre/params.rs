@@ -184,9 +184,10 @@ impl Default for GridParams {
             columns: 8,
             nt: 1,
             contact_margin_m: 0.015,
-            // Chosen by the convergence study (`texroll tyre --convergence`,
-            // README): the static point compliance and the peak of the point
-            // Green's function change by less than 0.5 % beyond these.
+            // Chosen by convergence (`texroll tyre --convergence`, README):
+            // the point compliance and receptance to 2 kHz are within 0.2 %
+            // of n ≤ 400, q ≤ 31, and RRC_texture within 3 % of n ≤ 240,
+            // q ≤ 21 on the generated macrotexture.
             max_circ_order: 160,
             max_lat_order: 15,
         }
