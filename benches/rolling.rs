@@ -33,7 +33,7 @@ fn profile_2_8m() -> Profile {
 fn rolling(c: &mut Criterion) {
     let mut group = c.benchmark_group("tyre");
     group.sample_size(20);
-    group.bench_function("build the default tyre model (plate, contact solve, 488 nodes)", |b| {
+    group.bench_function("build the default tyre model (plate, smooth-road contact, 464 nodes)", |b| {
         b.iter(|| build_tyre(black_box(&TyreSpec::default())).unwrap())
     });
     group.bench_function("decode the bundled default tyre asset", |b| {
