@@ -2,6 +2,8 @@
 // shows the metrics and plots. No texture computation happens here: every
 // number comes from the Rust core (pkg/, WebAssembly).
 
+import { computeRrc, readRrcRequest, wireRrc } from './rrc.js';
+
 const $ = (id) => document.getElementById(id);
 
 /** Documented limits of the inputs (README, "Limits"); the core checks them too. */
@@ -174,6 +176,11 @@ async function compute() {
     showError('Some parameters are out of range: see the messages beside them.');
     return;
   }
+  const rrcRequest = readRrcRequest(options);
+  if (!rrcRequest) {
+    showError('Some parameters are out of range: see the messages beside them.');
+    return;
+  }
   showError('');
   $('status').textContent = `Computing ${current.name}…`;
   $('compute').disabled = true;
@@ -184,6 +191,8 @@ async function compute() {
     renderPlots(report);
     $('status').textContent = `${current.name}: computed in ${ms.toFixed(0)} ms.`;
     document.body.dataset.state = 'done';
+    // The rolling resistance follows in its own worker; the metrics stay.
+    computeRrc(current.name, current.bytes, rrcRequest);
   } catch (e) {
     const message = e.message === 'cancelled' ? 'Cancelled.' : `${current.name}: ${e.message}`;
     if (e.message !== 'cancelled') showError(message);
@@ -243,4 +252,5 @@ function wire() {
 
 startWorker();
 wire();
+wireRrc();
 loadSample('captif_chipseal_station1.dat');

@@ -168,3 +168,65 @@ test("the page's worker builds a tyre for another speed and runs the rolling res
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+async function rrcOnPage(page) {
+  await page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.rrcState), null, { timeout: 120000 });
+  return page.evaluate(() =>
+    Object.fromEntries([...document.querySelectorAll('td[data-rrc]')].map((td) => [td.dataset.rrc, td.textContent])),
+  );
+}
+
+function assertRrcAsCli(onPage, native) {
+  assert.equal(onPage.rrc_total, native.rrc_total.toFixed(5), 'RRC total on the page vs the CLI');
+  assert.equal(onPage.rrc_texture, native.rrc_texture.toFixed(5), 'RRC texture on the page vs the CLI');
+  assert.equal(onPage.power_w, native.power_w.toFixed(1), 'power on the page vs the CLI');
+  assert.equal(onPage.converged, 'yes');
+}
+
+test('first load shows the rolling resistance of the default sample, as the CLI computes it', async () => {
+  const { page, problems } = await openPage();
+  assertRrcAsCli(await rrcOnPage(page), cliJson('rrc', bundledProfile));
+  for (const id of ['plot-block', 'plot-node', 'plot-total']) {
+    assert.equal(await page.locator(`#${id} .main-svg`).count() > 0, true, `${id} drawn`);
+  }
+  await page.screenshot({ path: join(artifacts, 'rolling-resistance.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('changing the speed changes the rolling resistance, as the CLI does; a bad speed is refused beside the field', async () => {
+  const { page, problems } = await openPage();
+  const at80 = await rrcOnPage(page);
+  await page.setInputFiles('#file', sharedProfile);
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  await page.fill('#speed', '60');
+  // Wait for the upload's run to end, then compute at 60 km/h.
+  await rrcOnPage(page);
+  await page.click('#compute');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  const at60 = await rrcOnPage(page);
+  assertRrcAsCli(at60, cliJson('rrc', sharedProfile, '--speed-kmh', '60'));
+  assert.notEqual(at60.rrc_texture, at80.rrc_texture);
+  await page.fill('#speed', '500');
+  await page.click('#compute');
+  assert.equal(await page.textContent('#speed-msg'), 'Speed must be a number from 5 to 200.');
+  assert.equal(await page.getAttribute('#speed', 'aria-invalid'), 'true');
+  assert.deepEqual(await rrcOnPage(page), at60, 'the last result stays');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('cancel stops a running simulation and the page still works', async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  await page.click('[data-sample="generated_random_macrotexture.txt"]');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  await page.click('#rrc-cancel');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'cancelled');
+  assert.equal(await page.textContent('#rrc-status'), 'Simulation cancelled.');
+  await page.click('#compute');
+  const r = await rrcOnPage(page);
+  assert.equal(r.converged, 'yes');
+  assert.deepEqual(problems, []);
+  await page.close();
+});

@@ -1,0 +1,178 @@
+// The rolling-resistance part of the page: its inputs, its own worker (so
+// that the metrics stay usable while a simulation runs), the progress bar
+// and cancel, and the result table and plots. Every number comes from the
+// Rust core (`rrc` of the wasm façade).
+
+const $ = (id) => document.getElementById(id);
+
+/** Documented limits (README, "Limits"); the core checks them too. */
+export const RRC_LIMITS = {
+  speed: { min: 5, max: 200, label: 'Speed' },
+  load: { min: 500, max: 10000, label: 'Load' },
+  voids: { min: 0, max: 50, label: 'Void length', integer: true },
+  'rrc-smooth': { min: 0, max: 0.05, label: 'Smooth-road RRC' },
+};
+
+let worker = null;
+let pending = null;
+let nextId = 1;
+
+function startWorker() {
+  worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  worker.onmessage = ({ data }) => {
+    if (!pending || data.id !== pending.id) return;
+    if (data.progress) return pending.onProgress(data.progress);
+    const p = pending;
+    pending = null;
+    data.ok ? p.resolve(data) : p.reject(new Error(data.error));
+  };
+  worker.onerror = (e) => {
+    if (pending) pending.reject(new Error(`the simulation stopped: ${e.message ?? 'worker error'}`));
+    pending = null;
+    worker.terminate();
+    startWorker();
+  };
+}
+
+export function cancelRrc() {
+  if (!pending) return;
+  pending.reject(new Error('cancelled'));
+  pending = null;
+  worker.terminate();
+  startWorker();
+}
+
+function field(id) {
+  const input = $(id);
+  const msg = $(`${id}-msg`);
+  const lim = RRC_LIMITS[id];
+  const v = Number(input.value.trim());
+  msg.textContent = '';
+  input.removeAttribute('aria-invalid');
+  if (input.value.trim() === '' || !Number.isFinite(v) || v < lim.min || v > lim.max || (lim.integer && !Number.isInteger(v))) {
+    msg.textContent = `${lim.label} must be ${lim.integer ? 'a whole number' : 'a number'} from ${lim.min} to ${lim.max}.`;
+    input.setAttribute('aria-invalid', 'true');
+    return { ok: false };
+  }
+  return { ok: true, value: v };
+}
+
+/** The request of the inputs, or null (with messages beside the fields). */
+export function readRrcRequest(analysis) {
+  const f = Object.fromEntries(Object.keys(RRC_LIMITS).map((id) => [id, field(id)]));
+  if (Object.values(f).some((x) => !x.ok)) return null;
+  return {
+    analysis: { ...analysis, preview_points: 0 },
+    tyre: { operating_point: { speed_kmh: f.speed.value, load_n: f.load.value } },
+    run: { tread: { void_elements: f.voids.value }, rrc_smooth: f['rrc-smooth'].value },
+  };
+}
+
+const fmt = (v, digits) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits));
+
+function renderTable(r) {
+  const set = (key, text) => {
+    document.querySelector(`[data-rrc="${key}"]`).textContent = text;
+  };
+  set('rrc_total', fmt(r.rrc_total, 5));
+  set('rrc_texture', fmt(r.rrc_texture, 5));
+  set('rrc_smooth', fmt(r.rrc_smooth, 4));
+  set('power_w', fmt(r.power_w, 1));
+  set('mean_contact_force_n', fmt(r.mean_contact_force_n, 0));
+  set('revolutions', `${fmt(r.revolutions, 2)} (${fmt(r.measured_revolutions, 2)} measured)`);
+  set('time_step_ms', fmt(r.time_step_s * 1e3, 4));
+  set('converged', r.converged ? 'yes' : `no: ${r.unconverged_steps} steps, load ${r.load_converged ? 'met' : 'missed'}`);
+}
+
+function renderPlots(r) {
+  if (!window.Plotly) return;
+  const cfg = { responsive: true, displaylogo: false };
+  const layout = (title, x, y) => ({
+    title: { text: title, font: { size: 15 } },
+    margin: { l: 60, r: 15, t: 40, b: 50 },
+    xaxis: { title: { text: x } },
+    yaxis: { title: { text: y } },
+    hovermode: 'closest',
+  });
+  const h = r.histories;
+  Plotly.react(
+    'plot-block',
+    [{ x: h.block_t_over_trev, y: h.block_force_n, type: 'scatter', mode: 'lines', name: 'block',
+       hovertemplate: 't/T = %{x:.4f}<br>F = %{y:.1f} N<extra></extra>' }],
+    layout('Contact force of one tread block through the patch', 't / T_rev [–]', 'force [N]'),
+    cfg,
+  );
+  const t0 = h.measured_time_s[0] ?? 0;
+  const ms = h.measured_time_s.map((t) => (t - t0) * 1e3);
+  Plotly.react(
+    'plot-node',
+    [
+      { x: ms, y: h.node_belt_m.map((v) => v * 1e3), type: 'scatter', mode: 'lines', name: 'belt x₂' },
+      { x: ms, y: h.node_tip_m.map((v) => v * 1e3), type: 'scatter', mode: 'lines', name: 'tread tip x₁' },
+    ],
+    layout('Belt and tread displacement at the patch centre', 'time in the measured window [ms]', 'height [mm]'),
+    cfg,
+  );
+  Plotly.react(
+    'plot-total',
+    [{ x: h.time_s.map((t) => t * 1e3), y: h.total_force_n, type: 'scatter', mode: 'lines', name: 'ΣF' }],
+    layout('Total contact force (load control, then the measured window)', 'time [ms]', 'force [N]'),
+    cfg,
+  );
+}
+
+/** Runs the simulation of `bytes` with `request` in the worker, showing progress. */
+export async function computeRrc(name, bytes, request) {
+  // A new surface replaces a simulation still running.
+  cancelRrc();
+  const bar = $('rrc-progress');
+  const status = $('rrc-status');
+  const error = $('rrc-error');
+  error.hidden = true;
+  document.body.dataset.rrcState = 'running';
+  bar.value = 0;
+  bar.hidden = false;
+  $('rrc-cancel').hidden = false;
+  status.textContent = `${name}: simulating…`;
+  try {
+    const data = await new Promise((resolve, reject) => {
+      const id = nextId++;
+      pending = {
+        id,
+        resolve,
+        reject,
+        onProgress: (p) => {
+          bar.value = p.revolutions / p.max_revolutions;
+          status.textContent = `${name}: ${p.phase.replace('_', ' ')}, revolution ${p.revolutions.toFixed(2)}…`;
+        },
+      };
+      const copy = bytes.slice().buffer;
+      worker.postMessage({ id, kind: 'rrc', bytes: copy, request }, [copy]);
+    });
+    const r = data.report.result;
+    renderTable(r);
+    renderPlots(r);
+    $('rrc-source').textContent = `— ${name}, ${r.speed_kmh} km/h, ${r.load_n} N`;
+    status.textContent = `${name}: simulated in ${data.ms.toFixed(0)} ms.`;
+    document.body.dataset.rrcState = 'done';
+  } catch (e) {
+    if (e.message === 'cancelled') {
+      status.textContent = 'Simulation cancelled.';
+      document.body.dataset.rrcState = 'cancelled';
+    } else {
+      error.textContent = `${name}: ${e.message}`;
+      error.hidden = false;
+      status.textContent = 'The simulation failed.';
+      document.body.dataset.rrcState = 'error';
+    }
+  } finally {
+    bar.hidden = true;
+    $('rrc-cancel').hidden = true;
+  }
+}
+
+export function wireRrc() {
+  startWorker();
+  $('rrc-cancel').addEventListener('click', cancelRrc);
+  for (const id of Object.keys(RRC_LIMITS)) $(id).addEventListener('input', () => field(id));
+}
