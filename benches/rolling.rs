@@ -33,9 +33,10 @@ fn profile_2_8m() -> Profile {
 fn rolling(c: &mut Criterion) {
     let mut group = c.benchmark_group("tyre");
     group.sample_size(20);
-    group.bench_function("build the default tyre model (plate, smooth-road contact, 464 nodes)", |b| {
-        b.iter(|| build_tyre(black_box(&TyreSpec::default())).unwrap())
-    });
+    group.bench_function(
+        "build the default tyre model (plate, smooth-road contact, 464 nodes)",
+        |b| b.iter(|| build_tyre(black_box(&TyreSpec::default())).unwrap()),
+    );
     group.bench_function("decode the bundled default tyre asset", |b| {
         b.iter(|| asset::decode(black_box(asset::DEFAULT_TYRE_ASSET)).unwrap())
     });

@@ -185,3 +185,32 @@ fn rrc_json_has_the_documented_fields_and_modal_files_must_match_the_speed() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("tread.damping_ns_per_m"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn batch_writes_one_row_per_surface_and_names_failures() {
+    let dir = std::env::temp_dir().join(format!("texroll-cli-batch-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out_csv = dir.join("rows.csv");
+    let missing = dir.join("missing.txt");
+    let out = texroll(&[
+        "batch",
+        RANDOM,
+        missing.to_str().unwrap(),
+        "--csv",
+        out_csv.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("1 of 2 surfaces failed"));
+    let text = std::fs::read_to_string(&out_csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 3);
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let first: Vec<&str> = lines[1].split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let golden: serde_json::Value = serde_json::from_str(include_str!("golden/random_macro_rrc.json")).unwrap();
+    let rrc: f64 = first[col("rrc_texture")].parse().unwrap();
+    assert!((rrc - golden["rrc_texture"].as_f64().unwrap()).abs() < 1e-9 * rrc);
+    assert_eq!(first[col("converged")], "true");
+    assert!(lines[2].contains("missing.txt") && lines[2].contains("No such file"));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -267,6 +267,22 @@ fn initial_offset(tyre: &TyreModel, road: &Road) -> f64 {
     tyre.deflection_m - mean_top + mean_indent
 }
 
+/// Runs `side` and `main` at once where threads exist, else one after the other.
+#[cfg(not(target_arch = "wasm32"))]
+fn beside<A: Send, B>(side: impl FnOnce() -> A + Send, main: impl FnOnce() -> B) -> (A, B) {
+    std::thread::scope(|scope| {
+        let handle = scope.spawn(side);
+        let b = main();
+        (handle.join().expect("the smooth-road reference run panicked"), b)
+    })
+}
+
+#[cfg(target_arch = "wasm32")]
+fn beside<A, B>(side: impl FnOnce() -> A, main: impl FnOnce() -> B) -> (A, B) {
+    let a = side();
+    (a, main())
+}
+
 pub fn run(
     st: Stepper,
     tyre: &TyreModel,
@@ -321,7 +337,6 @@ pub fn run(
     if steps as f64 > 3.0 * steps_per_rev {
         steps = steps_per_rev.ceil() as usize;
     }
-    let smooth_tread_w = smooth_tread_dissipation_w(tyre, params)?;
     run.st.offset_m = initial_offset(tyre, road);
     // Histories follow the column that carries most of the smooth-road load.
     let centre_col = (0..cols)
@@ -340,31 +355,41 @@ pub fn run(
         history_node: centre_row * cols + centre_col,
     };
 
-    let mut stiffness = load / tyre.deflection_m.max(1e-4);
-    let mut last: Option<(f64, f64)> = None;
-    let (w, load_ok) = loop {
-        for _ in 0..settle {
-            run.step(Phase::Settling, progress)?;
-        }
-        let remaining = run.max_steps - run.st.step;
-        let w = window(&mut run, road, steps, &layout, progress)?;
-        let error = (w.mean_force_n - load) / load;
-        if error.abs() <= params.load_tolerance {
-            break (w, true);
-        }
-        if remaining < 2 * (steps + settle) as i64 {
-            break (w, false);
-        }
-        let offset = run.st.offset_m;
-        if let Some((o0, f0)) = last {
-            let secant = (w.mean_force_n - f0) / (offset - o0);
-            if secant.is_finite() && secant > 0.0 {
-                stiffness = secant.clamp(0.2 * stiffness, 5.0 * stiffness);
-            }
-        }
-        last = Some((offset, w.mean_force_n));
-        run.st.offset_m += (load - w.mean_force_n) / stiffness;
-    };
+    // The smooth-road reference of the tread runs beside the textured run:
+    // on the second core natively, before it in wasm (no threads there).
+    let (smooth, measured) = beside(
+        || smooth_tread_dissipation_w(tyre, params),
+        || -> Result<(Window, bool), Error> {
+            let mut stiffness = load / tyre.deflection_m.max(1e-4);
+            let mut last: Option<(f64, f64)> = None;
+            let found = loop {
+                for _ in 0..settle {
+                    run.step(Phase::Settling, progress)?;
+                }
+                let remaining = run.max_steps - run.st.step;
+                let w = window(&mut run, road, steps, &layout, progress)?;
+                let error = (w.mean_force_n - load) / load;
+                if error.abs() <= params.load_tolerance {
+                    break (w, true);
+                }
+                if remaining < 2 * (steps + settle) as i64 {
+                    break (w, false);
+                }
+                let offset = run.st.offset_m;
+                if let Some((o0, f0)) = last {
+                    let secant = (w.mean_force_n - f0) / (offset - o0);
+                    if secant.is_finite() && secant > 0.0 {
+                        stiffness = secant.clamp(0.2 * stiffness, 5.0 * stiffness);
+                    }
+                }
+                last = Some((offset, w.mean_force_n));
+                run.st.offset_m += (load - w.mean_force_n) / stiffness;
+            };
+            Ok(found)
+        },
+    );
+    let smooth_tread_w = smooth?;
+    let (w, load_ok) = measured?;
 
     // Texture power: what the belt's damping dissipates of the vibration the
     // contact forces feed in at the fixed nodes, plus what the tread dampers

@@ -1,6 +1,7 @@
 //! The native command-line façade of texroll: parses arguments, calls the
 //! core, prints a table or JSON. No computation lives here.
 
+mod batch_cmd;
 mod rrc_cmd;
 mod tyre_cmd;
 
@@ -63,6 +64,8 @@ enum Command {
     /// Rolling resistance of a profile: texture part from the contact
     /// model plus the smooth-road part.
     Rrc(rrc_cmd::RrcArgs),
+    /// Metrics and rolling resistance of many surfaces, one CSV row each.
+    Batch(batch_cmd::BatchArgs),
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
@@ -155,6 +158,7 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Tyre(args) => tyre_cmd::run(args),
         Command::Rrc(args) => rrc_cmd::run(args),
+        Command::Batch(args) => batch_cmd::run(args),
     }
 }
 

@@ -24,6 +24,10 @@ pub struct RrcArgs {
     /// Void (groove) length between blocks, elements (0: slick).
     #[arg(long)]
     void_elements: Option<usize>,
+    /// Spring-dampers per 15 mm tread block; sets the element length δx
+    /// (default 7: δx = 2.14 mm). A refined grid for convergence studies.
+    #[arg(long)]
+    elements_per_block: Option<usize>,
     /// Tread element stiffness k_l, N/m.
     #[arg(long)]
     tread_stiffness_n_per_m: Option<f64>,
@@ -62,6 +66,12 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     request.tyre.operating_point.load_n = args.load_n;
     request.tyre.grid.nt = args.nt;
     let params = &mut request.run;
+    if let Some(v) = args.elements_per_block {
+        // Keep the void's length in mm when the elements get shorter.
+        let voids_mm = params.tread.void_elements as f64 * params.tread.element_length_m();
+        params.tread.elements_per_block = v;
+        params.tread.void_elements = (voids_mm / params.tread.element_length_m()).round() as usize;
+    }
     if let Some(v) = args.void_elements {
         params.tread.void_elements = v;
     }

@@ -1,0 +1,129 @@
+//! `texroll batch`: one row per surface (texture metrics and RRC), the
+//! surfaces run in parallel on the machine's cores.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+use clap::Args;
+use texroll::{rolling_resistance, RrcReport, RrcRequest};
+
+#[derive(Args)]
+pub struct BatchArgs {
+    /// Profile files.
+    #[arg(required = true)]
+    files: Vec<PathBuf>,
+    /// Vehicle speed, km/h.
+    #[arg(long, default_value_t = 80.0)]
+    speed_kmh: f64,
+    /// Wheel load, N.
+    #[arg(long, default_value_t = 4100.0)]
+    load_n: f64,
+    /// Write the table as CSV to this file (default: standard output).
+    #[arg(long)]
+    csv: Option<PathBuf>,
+}
+
+const HEADER: [&str; 17] = [
+    "surface",
+    "mpd_mm",
+    "etd_mm",
+    "rms_mm",
+    "ra_mm",
+    "rsk",
+    "rku",
+    "lmi_db",
+    "lma_db",
+    "lme_db",
+    "rrc_total",
+    "rrc_texture",
+    "rrc_smooth",
+    "power_w",
+    "converged",
+    "wall_time_s",
+    "error",
+];
+
+fn row(name: &str, outcome: &Result<(RrcReport, f64), String>) -> Vec<String> {
+    let num = |v: Option<f64>| v.filter(|x| x.is_finite()).map_or(String::new(), |x| format!("{x}"));
+    match outcome {
+        Ok((r, secs)) => {
+            let (m, x) = (&r.metrics, &r.result);
+            vec![
+                name.to_string(),
+                num(m.mpd_mm),
+                num(m.etd_mm),
+                num(Some(m.rms_mm)),
+                num(Some(m.ra_mm)),
+                num(Some(m.rsk)),
+                num(Some(m.rku)),
+                num(m.lmi_db),
+                num(m.lma_db),
+                num(m.lme_db),
+                num(Some(x.rrc_total)),
+                num(Some(x.rrc_texture)),
+                num(Some(x.rrc_smooth)),
+                num(Some(x.power_w)),
+                x.converged.to_string(),
+                num(Some(*secs)),
+                String::new(),
+            ]
+        }
+        Err(e) => {
+            let mut v = vec![name.to_string()];
+            v.extend(std::iter::repeat_n(String::new(), HEADER.len() - 2));
+            v.push(e.clone());
+            v
+        }
+    }
+}
+
+pub fn run(args: BatchArgs) -> Result<(), String> {
+    let mut request = RrcRequest::default();
+    request.tyre.operating_point.speed_kmh = args.speed_kmh;
+    request.tyre.operating_point.load_n = args.load_n;
+    let files = &args.files;
+    let results: Mutex<Vec<Option<Result<(RrcReport, f64), String>>>> = Mutex::new(vec![None; files.len()]);
+    let next = AtomicUsize::new(0);
+    let workers = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(files.len());
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|| loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                if k >= files.len() {
+                    break;
+                }
+                let started = std::time::Instant::now();
+                let outcome = std::fs::read(&files[k])
+                    .map_err(|e| e.to_string())
+                    .and_then(|bytes| rolling_resistance(&bytes, &request, &mut |_| true).map_err(|e| e.to_string()))
+                    .map(|r| (r, started.elapsed().as_secs_f64()));
+                results.lock().expect("no thread panicked holding the lock")[k] = Some(outcome);
+            });
+        }
+    });
+    let results = results.into_inner().map_err(|e| e.to_string())?;
+    let out: Box<dyn std::io::Write> = match &args.csv {
+        Some(path) => Box::new(std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?),
+        None => Box::new(std::io::stdout()),
+    };
+    let mut w = csv::Writer::from_writer(out);
+    w.write_record(HEADER).map_err(|e| e.to_string())?;
+    let mut failed = 0;
+    for (file, outcome) in files.iter().zip(results) {
+        let outcome = outcome.unwrap_or_else(|| Err("not run".into()));
+        failed += usize::from(outcome.is_err());
+        w.write_record(row(&file.display().to_string(), &outcome))
+            .map_err(|e| e.to_string())?;
+    }
+    w.flush().map_err(|e| e.to_string())?;
+    if failed > 0 {
+        eprintln!(
+            "texroll: {failed} of {} surfaces failed; see the error column",
+            files.len()
+        );
+    }
+    Ok(())
+}
