@@ -44,7 +44,10 @@ const HEADER: [&str; 17] = [
     "error",
 ];
 
-fn row(name: &str, outcome: &Result<(RrcReport, f64), String>) -> Vec<String> {
+/// A surface's report and its wall time, s, or the error that stopped it.
+type Outcome = Result<(RrcReport, f64), String>;
+
+fn row(name: &str, outcome: &Outcome) -> Vec<String> {
     let num = |v: Option<f64>| v.filter(|x| x.is_finite()).map_or(String::new(), |x| format!("{x}"));
     match outcome {
         Ok((r, secs)) => {
@@ -83,7 +86,7 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
     request.tyre.operating_point.speed_kmh = args.speed_kmh;
     request.tyre.operating_point.load_n = args.load_n;
     let files = &args.files;
-    let results: Mutex<Vec<Option<Result<(RrcReport, f64), String>>>> = Mutex::new(vec![None; files.len()]);
+    let results: Mutex<Vec<Option<Outcome>>> = Mutex::new(vec![None; files.len()]);
     let next = AtomicUsize::new(0);
     let workers = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
