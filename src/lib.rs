@@ -13,6 +13,7 @@ pub mod error;
 pub mod profile;
 pub mod report;
 pub mod rolling;
+pub mod stats;
 pub mod texture;
 pub mod tyre;
 

@@ -70,6 +70,13 @@ pub fn tyre_summary(spec: JsValue) -> Result<JsValue, JsValue> {
     to_js(&crate::tyre::summary::summarise(&model))
 }
 
+/// Least-squares line through (x, y) with R² and the t of the slope.
+#[wasm_bindgen]
+pub fn linear_fit(x: &[f64], y: &[f64]) -> Result<JsValue, JsValue> {
+    let fit = crate::stats::linear_fit(x, y).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    to_js(&fit)
+}
+
 /// The crate version, shown in the page footer.
 #[wasm_bindgen]
 pub fn version() -> String {

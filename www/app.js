@@ -3,6 +3,7 @@
 // number comes from the Rust core (pkg/, WebAssembly).
 
 import { computeRrc, readRrcRequest, wireRrc } from './rrc.js';
+import { wireCompare } from './compare.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -169,22 +170,25 @@ function renderPlots(r) {
   );
 }
 
+/** Metrics, then the rolling resistance in its own worker; resolves when the
+ * simulation has ended (true) or was cancelled (false). */
 async function compute() {
-  if (!current) return;
+  if (!current) return false;
   const options = readOptions();
   if (!options) {
     showError('Some parameters are out of range: see the messages beside them.');
-    return;
+    return false;
   }
   const rrcRequest = readRrcRequest(options);
   if (!rrcRequest) {
     showError('Some parameters are out of range: see the messages beside them.');
-    return;
+    return false;
   }
   showError('');
   $('status').textContent = `Computing ${current.name}…`;
   $('compute').disabled = true;
   $('cancel').hidden = false;
+  let simulation = Promise.resolve(false);
   try {
     const { report, ms } = await runInWorker(current.bytes, options);
     renderMetrics(current.name, report);
@@ -192,7 +196,7 @@ async function compute() {
     $('status').textContent = `${current.name}: computed in ${ms.toFixed(0)} ms.`;
     document.body.dataset.state = 'done';
     // The rolling resistance follows in its own worker; the metrics stay.
-    computeRrc(current.name, current.bytes, rrcRequest);
+    simulation = computeRrc(current.name, current.bytes, rrcRequest, report);
   } catch (e) {
     const message = e.message === 'cancelled' ? 'Cancelled.' : `${current.name}: ${e.message}`;
     if (e.message !== 'cancelled') showError(message);
@@ -201,6 +205,28 @@ async function compute() {
   } finally {
     $('compute').disabled = false;
     $('cancel').hidden = true;
+  }
+  return simulation;
+}
+
+const SAMPLES = ['captif_chipseal_station1.dat', 'generated_random_macrotexture.txt', 'generated_sine_10mm.csv'];
+let batchStopped = false;
+
+/** Every bundled sample in turn, into the comparison; cancel stops the batch. */
+async function computeAll() {
+  batchStopped = false;
+  $('compare-all').disabled = true;
+  try {
+    for (const [k, name] of SAMPLES.entries()) {
+      if (batchStopped) break;
+      $('compare-progress').textContent = `surface ${k + 1} of ${SAMPLES.length}: ${name}`;
+      const response = await fetch(`samples/${name}`);
+      current = { name, bytes: new Uint8Array(await response.arrayBuffer()) };
+      if (!(await compute())) break;
+    }
+    $('compare-progress').textContent = batchStopped ? 'Batch cancelled.' : 'All samples computed.';
+  } finally {
+    $('compare-all').disabled = false;
   }
 }
 
@@ -246,6 +272,10 @@ function wire() {
     b.addEventListener('click', () => loadSample(b.dataset.sample));
   }
   $('compute').addEventListener('click', compute);
+  $('compare-all').addEventListener('click', computeAll);
+  $('rrc-cancel').addEventListener('click', () => {
+    batchStopped = true;
+  });
   $('cancel').addEventListener('click', cancel);
   for (const id of ['alpha', 'kappa', 'spacing']) $(id).addEventListener('input', () => numberField(id));
 }
@@ -253,4 +283,5 @@ function wire() {
 startWorker();
 wire();
 wireRrc();
+wireCompare();
 loadSample('captif_chipseal_station1.dat');

@@ -3,6 +3,8 @@
 // and cancel, and the result table and plots. Every number comes from the
 // Rust core (`rrc` of the wasm façade).
 
+import { recordSurface } from './compare.js';
+
 const $ = (id) => document.getElementById(id);
 
 /** Documented limits (README, "Limits"); the core checks them too. */
@@ -122,7 +124,7 @@ function renderPlots(r) {
 }
 
 /** Runs the simulation of `bytes` with `request` in the worker, showing progress. */
-export async function computeRrc(name, bytes, request) {
+export async function computeRrc(name, bytes, request, metrics) {
   // A new surface replaces a simulation still running.
   cancelRrc();
   const bar = $('rrc-progress');
@@ -154,16 +156,21 @@ export async function computeRrc(name, bytes, request) {
     renderPlots(r);
     $('rrc-source').textContent = `— ${name}, ${r.speed_kmh} km/h, ${r.load_n} N`;
     status.textContent = `${name}: simulated in ${data.ms.toFixed(0)} ms.`;
+    recordSurface(name, metrics, r);
     document.body.dataset.rrcState = 'done';
+    return true;
   } catch (e) {
     if (e.message === 'cancelled') {
       status.textContent = 'Simulation cancelled.';
       document.body.dataset.rrcState = 'cancelled';
+      return false;
     } else {
       error.textContent = `${name}: ${e.message}`;
       error.hidden = false;
       status.textContent = 'The simulation failed.';
+      recordSurface(name, metrics, null, `failed: ${e.message}`);
       document.body.dataset.rrcState = 'error';
+      return true;
     }
   } finally {
     bar.hidden = true;

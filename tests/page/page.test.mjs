@@ -230,3 +230,52 @@ test('cancel stops a running simulation and the page still works', async () => {
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('three surfaces compared: the table, the scatter and the CSV export agree, and the fit is the core\'s', async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  await page.click('#compare-all');
+  await page.waitForFunction(() => document.getElementById('compare-progress').textContent === 'All samples computed.', null, { timeout: 180000 });
+  const table = await page.evaluate(() =>
+    [...document.querySelectorAll('#compare-body tr')].map((tr) =>
+      Object.fromEntries([...tr.children].map((td) => [td.dataset.col, td.textContent]))),
+  );
+  assert.equal(table.length, 3);
+  const scatter = await page.evaluate(() => {
+    const gd = document.getElementById('plot-compare');
+    return { x: gd.data[0].x, y: gd.data[0].y, names: gd.data[0].text };
+  });
+  const download = page.waitForEvent('download');
+  await page.click('#compare-csv');
+  const csvPath = join(artifacts, 'comparison.csv');
+  await (await download).saveAs(csvPath);
+  const { readFileSync } = await import('node:fs');
+  const [header, ...lines] = readFileSync(csvPath, 'utf8').trim().split('\n');
+  const cols = header.split(',');
+  const csv = lines.map((l) => Object.fromEntries(l.split(',').map((v, k) => [cols[k], v])));
+  assert.equal(csv.length, 3);
+  for (const row of table) {
+    const c = csv.find((r) => r.name === row.name);
+    const k = scatter.names.indexOf(row.name);
+    assert.ok(c && k >= 0, `${row.name} in the CSV and the scatter`);
+    assert.equal(Number(c.rrc_total).toFixed(5), row.rrc_total);
+    assert.equal(Number(c.rms_mm).toFixed(3), row.rms_mm);
+    assert.equal(scatter.y[k], Number(c.rrc_total));
+    assert.equal(scatter.x[k], Number(c.rms_mm));
+  }
+  // The CLI gives the same RRC for each surface.
+  for (const row of csv) {
+    const native = cliJson('rrc', join(root, 'www', 'samples', row.name));
+    assert.equal(Number(row.rrc_total).toFixed(9), native.rrc_total.toFixed(9), row.name);
+  }
+  const slope = Number(await page.getAttribute('#compare-fit', 'data-slope'));
+  const xs = csv.map((r) => Number(r.rms_mm));
+  const ys = csv.map((r) => Number(r.rrc_total));
+  const mx = xs.reduce((a, b) => a + b) / 3;
+  const my = ys.reduce((a, b) => a + b) / 3;
+  const expected = xs.reduce((s, x, k) => s + (x - mx) * (ys[k] - my), 0) / xs.reduce((s, x) => s + (x - mx) ** 2, 0);
+  assert.ok(Math.abs(slope - expected) < 1e-12 * Math.abs(expected), `fit slope ${slope} vs ${expected}`);
+  await page.screenshot({ path: join(artifacts, 'comparison.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await page.close();
+});

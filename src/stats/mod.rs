@@ -1,0 +1,6 @@
+//! Stage: statistics across surfaces (regressions; band studies and sweeps
+//! to come, issue 6).
+
+pub mod regression;
+
+pub use regression::{linear_fit, LinearFit};
