@@ -3,7 +3,9 @@
 // number comes from the Rust core (pkg/, WebAssembly).
 
 import { computeRrc, readRrcRequest, wireRrc } from './rrc.js';
-import { wireCompare } from './compare.js';
+import { comparisonRows, wireCompare } from './compare.js';
+import { lastRrcResult } from './rrc.js';
+import { applyParams, collectParams, download, paramsFromUrl, paramsToUrl } from './params.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -185,6 +187,7 @@ async function compute() {
     return false;
   }
   showError('');
+  paramsToUrl();
   $('status').textContent = `Computing ${current.name}…`;
   $('compute').disabled = true;
   $('cancel').hidden = false;
@@ -273,6 +276,25 @@ function wire() {
   }
   $('compute').addEventListener('click', compute);
   $('compare-all').addEventListener('click', computeAll);
+  $('save-params').addEventListener('click', () =>
+    download('texroll-parameters.json', JSON.stringify(collectParams(), null, 2) + '\n', 'application/json'));
+  $('load-params').addEventListener('change', async (e) => {
+    const file = e.target.files[0];
+    if (!file) return;
+    try {
+      applyParams(JSON.parse(await file.text()));
+      showError('');
+      await compute();
+    } catch (err) {
+      showError(`${file.name}: ${err.message}`);
+    }
+  });
+  $('export-json').addEventListener('click', () =>
+    download('texroll-results.json', JSON.stringify({
+      parameters: collectParams(),
+      comparison: comparisonRows(),
+      last_run: lastRrcResult(),
+    }) + '\n', 'application/json'));
   $('rrc-cancel').addEventListener('click', () => {
     batchStopped = true;
   });
@@ -282,6 +304,11 @@ function wire() {
 
 startWorker();
 wire();
+try {
+  paramsFromUrl();
+} catch (e) {
+  showError(`URL: ${e.message}`);
+}
 wireRrc();
 wireCompare();
 loadSample('captif_chipseal_station1.dat');

@@ -144,6 +144,11 @@ function render() {
   renderScatter();
 }
 
+/** The rows of the comparison, as shown (sorted), full precision. */
+export function comparisonRows() {
+  return rows();
+}
+
 /** The comparison as CSV: every surface, full precision. */
 export function comparisonCsv() {
   const quote = (v) => (/[",\n]/.test(String(v)) ? `"${String(v).replaceAll('"', '""')}"` : String(v));

@@ -115,11 +115,40 @@ function renderPlots(r) {
     layout('Belt and tread displacement at the patch centre', 'time in the measured window [ms]', 'height [mm]'),
     cfg,
   );
+  renderForceMap(r, 0);
   Plotly.react(
     'plot-total',
     [{ x: h.time_s.map((t) => t * 1e3), y: h.total_force_n, type: 'scatter', mode: 'lines', name: 'ΣF' }],
     layout('Total contact force (load control, then the measured window)', 'time [ms]', 'force [N]'),
     cfg,
+  );
+}
+
+let lastResult = null;
+
+/** The contact-force map of the patch at snapshot k of the measured window. */
+function renderForceMap(r, k) {
+  lastResult = r;
+  const h = r.histories;
+  const slider = $('map-instant');
+  slider.max = Math.max(0, h.force_maps_n.length - 1);
+  slider.value = k;
+  if (!h.force_maps_n.length || !window.Plotly) return;
+  const [rows, columns] = [r.contact_rows, r.contact_columns];
+  const z = Array.from({ length: columns }, (_, c) => Array.from({ length: rows }, (_, row) => h.force_maps_n[k][row * columns + c]));
+  const t = (h.force_map_time_s[k] - h.measured_time_s[0]) * 1e3;
+  $('map-label').textContent = `t = ${t.toFixed(1)} ms into the measured window`;
+  Plotly.react(
+    'plot-map',
+    [{ z, type: 'heatmap', colorscale: 'Viridis', zmin: 0, colorbar: { title: { text: 'F [N]' } },
+       hovertemplate: 'row %{x} (from the leading edge)<br>column %{y}<br>F = %{z:.1f} N<extra></extra>' }],
+    {
+      title: { text: 'Contact force of each node of the patch', font: { size: 15 } },
+      margin: { l: 60, r: 15, t: 40, b: 50 },
+      xaxis: { title: { text: 'row (leading edge at 0, the road moves to the right)' } },
+      yaxis: { title: { text: 'column across the tread' } },
+    },
+    { responsive: true, displaylogo: false },
   );
 }
 
@@ -178,8 +207,14 @@ export async function computeRrc(name, bytes, request, metrics) {
   }
 }
 
+/** The last result of a simulation (for the JSON export). */
+export function lastRrcResult() {
+  return lastResult;
+}
+
 export function wireRrc() {
   startWorker();
+  $('map-instant').addEventListener('input', (e) => lastResult && renderForceMap(lastResult, Number(e.target.value)));
   $('rrc-cancel').addEventListener('click', cancelRrc);
   for (const id of Object.keys(RRC_LIMITS)) $(id).addEventListener('input', () => field(id));
 }

@@ -430,6 +430,8 @@ pub fn run(
         time_step_s: dt,
         nt,
         contact_nodes: run.st.nodes(),
+        contact_rows: rows,
+        contact_columns: cols,
         converged: run.unconverged == 0 && load_ok,
         load_converged: load_ok,
         unconverged_steps: run.unconverged,

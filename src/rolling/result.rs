@@ -81,6 +81,9 @@ pub struct RunResult {
     pub time_step_s: f64,
     pub nt: usize,
     pub contact_nodes: usize,
+    /// The node grid: rows along (row 0 at the leading edge) × columns.
+    pub contact_rows: usize,
+    pub contact_columns: usize,
     /// Every step converged, the load was met within its tolerance.
     pub converged: bool,
     pub load_converged: bool,

@@ -279,3 +279,49 @@ test('three surfaces compared: the table, the scatter and the CSV export agree, 
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('parameters travel in the URL and in a file; results export as JSON; the force map has a time slider', async () => {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 900 } });
+  const problems = [];
+  page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.goto(`${base}/www/?speed_kmh=60&void_elements=0`);
+  assert.equal(await page.inputValue('#speed'), '60');
+  const at60 = await rrcOnPage(page);
+  assertRrcAsCli(at60, cliJson('rrc', bundledProfile, '--speed-kmh', '60', '--void-elements', '0'));
+  assert.match(page.url(), /speed_kmh=60/);
+  // The force map and its slider.
+  assert.equal(await page.locator('#plot-map .main-svg').count() > 0, true);
+  const before = await page.textContent('#map-label');
+  await page.fill('#map-instant', '3');
+  await page.dispatchEvent('#map-instant', 'input');
+  assert.notEqual(await page.textContent('#map-label'), before);
+  // Save the parameters, change a field, load them back.
+  const saved = page.waitForEvent('download');
+  await page.click('#save-params');
+  const paramsPath = join(artifacts, 'parameters.json');
+  await (await saved).saveAs(paramsPath);
+  const { readFileSync } = await import('node:fs');
+  const params = JSON.parse(readFileSync(paramsPath, 'utf8'));
+  assert.equal(params.speed_kmh, '60');
+  await page.fill('#speed', '100');
+  await page.setInputFiles('#load-params', paramsPath);
+  await page.waitForFunction(() => document.getElementById('speed').value === '60');
+  // A bad parameter file is refused by name.
+  const bad = join(artifacts, 'bad-parameters.json');
+  writeFileSync(bad, JSON.stringify({ speed_kmh: 60, tyre_colour: 'black' }));
+  await page.setInputFiles('#load-params', bad);
+  await page.waitForSelector('#error:not([hidden])');
+  assert.equal(await page.textContent('#error'), 'bad-parameters.json: unknown parameter: tyre_colour');
+  // JSON export: parameters, comparison and the last run.
+  await rrcOnPage(page);
+  const exported = page.waitForEvent('download');
+  await page.click('#export-json');
+  const jsonPath = join(artifacts, 'results.json');
+  await (await exported).saveAs(jsonPath);
+  const results = JSON.parse(readFileSync(jsonPath, 'utf8'));
+  assert.ok(results.comparison.length >= 1);
+  assert.equal(results.last_run.rrc_total.toFixed(5), (await rrcOnPage(page)).rrc_total);
+  assert.deepEqual(problems, []);
+  await page.close();
+});

@@ -1,0 +1,61 @@
+// The run parameters as a shareable set: read from and written to the form,
+// the URL (?speed_kmh=60&…) and a JSON file that can be loaded back.
+
+const $ = (id) => document.getElementById(id);
+
+/** Form field of each parameter, and how to read it. */
+const FIELDS = {
+  units: ['units', 'select'],
+  spacing_mm: ['spacing', 'number'],
+  trim_plates: ['trim-plates', 'check'],
+  spike_alpha: ['alpha', 'number'],
+  envelope: ['envelope', 'check'],
+  envelope_curvature_per_m: ['kappa', 'number'],
+  speed_kmh: ['speed', 'number'],
+  load_n: ['load', 'number'],
+  void_elements: ['voids', 'number'],
+  rrc_smooth: ['rrc-smooth', 'number'],
+};
+
+export function collectParams() {
+  const out = { format: 'texroll-parameters-1' };
+  for (const [key, [id, kind]] of Object.entries(FIELDS)) {
+    const el = $(id);
+    out[key] = kind === 'check' ? el.checked : el.value;
+  }
+  return out;
+}
+
+/** Sets the form from a parameter set; unknown keys are named in the error. */
+export function applyParams(p) {
+  const unknown = Object.keys(p).filter((k) => k !== 'format' && !(k in FIELDS));
+  if (unknown.length) throw new Error(`unknown parameter${unknown.length > 1 ? 's' : ''}: ${unknown.join(', ')}`);
+  for (const [key, value] of Object.entries(p)) {
+    if (key === 'format') continue;
+    const [id, kind] = FIELDS[key];
+    const el = $(id);
+    if (kind === 'check') el.checked = value === true || value === 'true';
+    else el.value = String(value);
+    el.dispatchEvent(new Event('input'));
+  }
+}
+
+export function paramsFromUrl() {
+  const q = new URLSearchParams(location.search);
+  if ([...q.keys()].length === 0) return;
+  applyParams(Object.fromEntries(q.entries()));
+}
+
+export function paramsToUrl() {
+  const p = collectParams();
+  delete p.format;
+  history.replaceState(null, '', `?${new URLSearchParams(Object.entries(p).map(([k, v]) => [k, String(v)]))}`);
+}
+
+export function download(name, text, type) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.download = name;
+  a.click();
+  URL.revokeObjectURL(a.href);
+}
