@@ -50,6 +50,25 @@ try {
     };
   });
   figures.wasm_bytes = statSync(wasm).size;
+  // The page itself: first view (the metrics of the default sample shown),
+  // and the time from pressing Compute to the rolling resistance shown.
+  const view = await browser.newPage({ viewport: { width: 1366, height: 900 } });
+  const t0 = Date.now();
+  await view.goto(`${base}/`);
+  await view.waitForFunction(() => document.body.dataset.state === 'done', null, { timeout: 60000 });
+  figures.page_first_view_ms = Date.now() - t0;
+  await view.waitForFunction(() => document.body.dataset.rrcState === 'done', null, { timeout: 120000 });
+  figures.page_first_rrc_ms = Date.now() - t0;
+  const presses = [];
+  for (let k = 0; k < 3; k++) {
+    const t = Date.now();
+    await view.click('#compute');
+    await view.waitForFunction(() => document.body.dataset.rrcState === 'running', null, { timeout: 60000 });
+    await view.waitForFunction(() => document.body.dataset.rrcState === 'done', null, { timeout: 120000 });
+    presses.push(Date.now() - t);
+  }
+  presses.sort((a, b) => a - b);
+  figures.page_compute_to_rrc_ms = presses[1];
   console.log(JSON.stringify(figures, null, 2));
 } finally {
   await browser.close();
