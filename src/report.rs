@@ -141,8 +141,9 @@ pub fn analyse_file(bytes: &[u8], request: &AnalysisRequest) -> Result<MetricsRe
 pub struct RrcRequest {
     /// How to read the file and which metrics to report with the RRC.
     pub analysis: AnalysisRequest,
-    /// Tyre, operating point and grid. Its element length is set from the
-    /// tread (block length / elements per block).
+    /// Tyre, operating point and grid. Its element length and column pitch
+    /// are set from the tread (block length / elements per block, and the
+    /// block width).
     pub tyre: TyreSpec,
     pub run: RunParams,
 }
@@ -167,6 +168,7 @@ pub fn rolling_resistance(
     let metrics = metrics_report(&profile, &request.analysis)?;
     let mut spec = request.tyre.clone();
     spec.grid.element_length_m = request.run.tread.element_length_m();
+    spec.grid.column_pitch_m = request.run.tread.block_width_m;
     let tyre = tyre_for(&spec)?;
     let result = simulate(&profile, &tyre, &request.run, progress)?;
     Ok(RrcReport { metrics, result })

@@ -236,10 +236,21 @@ async function computeAll() {
 async function loadFile(file) {
   if (file.size > MAX_FILE_BYTES) {
     showError(`${file.name}: the file is ${file.size} bytes; the limit is ${MAX_FILE_BYTES} bytes (64 MiB).`);
-    return;
+    return false;
   }
   current = { name: file.name, bytes: new Uint8Array(await file.arrayBuffer()) };
-  await compute();
+  return compute();
+}
+
+/** Several files one after the other (each into the comparison). */
+async function loadFiles(files) {
+  batchStopped = false;
+  for (const [k, file] of [...files].entries()) {
+    if (batchStopped) break;
+    if (files.length > 1) $('compare-progress').textContent = `surface ${k + 1} of ${files.length}: ${file.name}`;
+    if (!(await loadFile(file)) && batchStopped) break;
+  }
+  if (files.length > 1) $('compare-progress').textContent = batchStopped ? 'Batch cancelled.' : 'All files computed.';
 }
 
 async function loadSample(name) {
@@ -253,7 +264,7 @@ async function loadSample(name) {
 }
 
 function wire() {
-  $('file').addEventListener('change', (e) => e.target.files[0] && loadFile(e.target.files[0]));
+  $('file').addEventListener('change', (e) => e.target.files.length && loadFiles(e.target.files));
   const drop = $('drop');
   drop.addEventListener('dragover', (e) => {
     e.preventDefault();
@@ -263,7 +274,7 @@ function wire() {
   drop.addEventListener('drop', (e) => {
     e.preventDefault();
     drop.classList.remove('over');
-    if (e.dataTransfer.files[0]) loadFile(e.dataTransfer.files[0]);
+    if (e.dataTransfer.files.length) loadFiles(e.dataTransfer.files);
   });
   drop.addEventListener('keydown', (e) => {
     if (e.key === 'Enter' || e.key === ' ') {

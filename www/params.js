@@ -13,8 +13,17 @@ const FIELDS = {
   envelope_curvature_per_m: ['kappa', 'number'],
   speed_kmh: ['speed', 'number'],
   load_n: ['load', 'number'],
+  block_length_mm: ['block-length', 'number'],
+  elements_per_block: ['block-elements', 'number'],
+  block_width_mm: ['block-width', 'number'],
+  block_height_mm: ['block-height', 'number'],
   void_elements: ['voids', 'number'],
+  tread_stiffness_n_per_m: ['tread-k', 'number'],
+  tread_damping_ns_per_m: ['tread-d', 'number'],
+  shear_modulus_mpa: ['tread-g', 'number'],
   rrc_smooth: ['rrc-smooth', 'number'],
+  nt: ['nt', 'number'],
+  max_revolutions: ['revolutions', 'number'],
 };
 
 export function collectParams() {

@@ -11,8 +11,17 @@ const $ = (id) => document.getElementById(id);
 export const RRC_LIMITS = {
   speed: { min: 5, max: 200, label: 'Speed' },
   load: { min: 500, max: 10000, label: 'Load' },
+  'block-length': { min: 2, max: 100, label: 'Block length' },
+  'block-elements': { min: 1, max: 50, label: 'Elements per block', integer: true },
+  'block-width': { min: 2, max: 22, label: 'Block width' },
+  'block-height': { min: 1, max: 20, label: 'Block height' },
   voids: { min: 0, max: 50, label: 'Void length', integer: true },
+  'tread-k': { min: 1e3, max: 1e8, label: 'Element stiffness k_l' },
+  'tread-d': { min: 0, max: 1e4, label: 'Element damping d' },
+  'tread-g': { min: 0.01, max: 1000, label: 'Shear modulus G' },
   'rrc-smooth': { min: 0, max: 0.05, label: 'Smooth-road RRC' },
+  nt: { min: 1, max: 8, label: 'Elements per step n_t', integer: true },
+  revolutions: { min: 1, max: 50, label: 'Revolutions at most' },
 };
 
 let worker = null;
@@ -65,8 +74,21 @@ export function readRrcRequest(analysis) {
   if (Object.values(f).some((x) => !x.ok)) return null;
   return {
     analysis: { ...analysis, preview_points: 0 },
-    tyre: { operating_point: { speed_kmh: f.speed.value, load_n: f.load.value } },
-    run: { tread: { void_elements: f.voids.value }, rrc_smooth: f['rrc-smooth'].value },
+    tyre: { operating_point: { speed_kmh: f.speed.value, load_n: f.load.value }, grid: { nt: f.nt.value } },
+    run: {
+      tread: {
+        block_length_m: f['block-length'].value / 1e3,
+        elements_per_block: f['block-elements'].value,
+        block_width_m: f['block-width'].value / 1e3,
+        block_height_m: f['block-height'].value / 1e3,
+        void_elements: f.voids.value,
+        stiffness_n_per_m: f['tread-k'].value,
+        damping_ns_per_m: f['tread-d'].value,
+        shear_modulus_pa: f['tread-g'].value * 1e6,
+      },
+      rrc_smooth: f['rrc-smooth'].value,
+      max_revolutions: f.revolutions.value,
+    },
   };
 }
 

@@ -91,6 +91,9 @@ test('uploading the shared real profile shows the MPD of the CLI, at both spike 
   assertSameAsCli(onPage, native);
   // The reference of ../shared/data/README.md: captif-slp gives 2.822 mm.
   assert.ok(Math.abs(Number(onPage.mpd_mm) / 2.822 - 1) < 0.02, onPage.mpd_mm);
+  // And its rolling resistance, as `texroll rrc --json` gives it.
+  await page.waitForFunction(() => /captif_slp_chipseal_station1\.dat: simulated/.test(document.getElementById('rrc-status').textContent), null, { timeout: 120000 });
+  assertRrcAsCli(await rrcOnPage(page), cliJson('rrc', sharedProfile));
 
   await page.fill('#alpha', '6');
   await page.click('#compute');
@@ -207,6 +210,16 @@ test('changing the speed changes the rolling resistance, as the CLI does; a bad 
   const at60 = await rrcOnPage(page);
   assertRrcAsCli(at60, cliJson('rrc', sharedProfile, '--speed-kmh', '60'));
   assert.notEqual(at60.rrc_texture, at80.rrc_texture);
+  await page.fill('#load', '3000');
+  await page.click('#compute');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  const light = await rrcOnPage(page);
+  assertRrcAsCli(light, cliJson('rrc', sharedProfile, '--speed-kmh', '60', '--load-n', '3000'));
+  assert.notEqual(light.rrc_texture, at60.rrc_texture);
+  await page.fill('#load', '4100');
+  await page.click('#compute');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  assert.deepEqual(await rrcOnPage(page), at60);
   await page.fill('#speed', '500');
   await page.click('#compute');
   assert.equal(await page.textContent('#speed-msg'), 'Speed must be a number from 5 to 200.');
@@ -322,6 +335,25 @@ test('parameters travel in the URL and in a file; results export as JSON; the fo
   const results = JSON.parse(readFileSync(jsonPath, 'utf8'));
   assert.ok(results.comparison.length >= 1);
   assert.equal(results.last_run.rrc_total.toFixed(5), (await rrcOnPage(page)).rrc_total);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('cancel stops a running batch; several files upload into the comparison', async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  const rowsBefore = await page.locator('#compare-body tr').count();
+  await page.click('#compare-all');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  await page.click('#rrc-cancel');
+  await page.waitForFunction(() => document.getElementById('compare-progress').textContent === 'Batch cancelled.', null, { timeout: 60000 });
+  assert.equal(await page.locator('#compare-body tr').count(), rowsBefore, 'no surface added by the cancelled batch');
+  const sine = join(root, 'www', 'samples', 'generated_sine_10mm.csv');
+  const random = join(root, 'www', 'samples', 'generated_random_macrotexture.txt');
+  await page.setInputFiles('#file', [sine, random]);
+  await page.waitForFunction(() => document.getElementById('compare-progress').textContent === 'All files computed.', null, { timeout: 180000 });
+  const names = await page.locator('#compare-body th').allTextContents();
+  assert.ok(names.includes('generated_sine_10mm.csv') && names.includes('generated_random_macrotexture.txt'), names.join());
   assert.deepEqual(problems, []);
   await page.close();
 });
