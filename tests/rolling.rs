@@ -214,3 +214,31 @@ fn golden_rrc_of_the_generated_macrotexture() {
     let golden: serde_json::Value = serde_json::from_str(common::RANDOM_MACRO_RRC_GOLDEN).unwrap();
     common::json_close(&actual, &golden, 1e-9, "").unwrap();
 }
+
+#[test]
+fn the_symmetric_half_solve_equals_the_full_one() {
+    // With a slick tread the pattern's stagger changes nothing physical, but
+    // it switches off the mirror reduction (half the columns, odd lateral
+    // modes): both paths must give the same run.
+    let t = tyre(1);
+    let profile = sine(0.03, 0.3e-3, 1.0);
+    let slick = |stagger: usize| RunParams {
+        tread: TreadParams {
+            void_elements: 0,
+            column_stagger_elements: stagger,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let half = simulate(&profile, &t, &slick(0), &mut |_| true).unwrap();
+    let full = simulate(&profile, &t, &slick(3), &mut |_| true).unwrap();
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    assert!(
+        rel(half.rrc_texture, full.rrc_texture) < 1e-9,
+        "{} vs {}",
+        half.rrc_texture,
+        full.rrc_texture
+    );
+    assert!(rel(half.mean_contact_force_n, full.mean_contact_force_n) < 1e-12);
+    assert!(rel(half.energy.belt_damping_w, full.energy.belt_damping_w) < 1e-9);
+}

@@ -55,8 +55,13 @@ pub struct Stepper<'a> {
     /// history, shifted with it), m.
     pub previous_compression_m: Vec<f64>,
     g1_f_init: Vec<f64>,
-    /// G1 over all nodes, m/N (row-major).
+    /// The matrix the belt update multiplies the step's force change by:
+    /// G1, or its mirror sum over the first half of the columns when the
+    /// problem is symmetric (row-major over all nodes).
     g1: Vec<f64>,
+    /// The belt model the steps advance: the tyre's, or its symmetric half
+    /// (odd lateral modes) when the problem is symmetric.
+    model: Belt,
     /// Mirror partner of each node across the centre line, when the whole
     /// problem is symmetric (see [`Stepper::new`]).
     mirror: Option<Vec<usize>>,
@@ -65,7 +70,6 @@ pub struct Stepper<'a> {
 impl<'a> Stepper<'a> {
     pub fn new(tyre: &'a TyreModel, road: &'a Road, params: &RunParams) -> Self {
         let nodes = tyre.grid.nodes();
-        let g1 = tyre.belt.instantaneous_compliance();
         let cols = tyre.grid.columns();
         // The columns lie symmetric about the belt's centre line, the belt's
         // modes are symmetric or antisymmetric about it, F_init is symmetric
@@ -74,9 +78,15 @@ impl<'a> Stepper<'a> {
         // solved, each coupled to the other half through its mirror:
         // M_ij = G1_ij + G1_i,mirror(j).
         let symmetric = params.tread.column_stagger_elements == 0 && cols % 2 == 0;
+        // Symmetric loads excite only the belt's symmetric (odd q) modes.
+        let model = match (&tyre.belt, symmetric) {
+            (Belt::Plate(b), true) => Belt::Plate(b.odd_lateral_only()),
+            (belt, _) => belt.clone(),
+        };
+        let g1 = model.instantaneous_compliance();
         let mirror: Option<Vec<usize>> =
             symmetric.then(|| (0..nodes).map(|i| (i / cols) * cols + (cols - 1 - i % cols)).collect());
-        let solver_g1 = match &mirror {
+        let solver_g1: Vec<f64> = match &mirror {
             Some(m) => (0..nodes * nodes)
                 .map(|ij| g1[ij] + g1[(ij / nodes) * nodes + m[ij % nodes]])
                 .collect(),
@@ -93,13 +103,13 @@ impl<'a> Stepper<'a> {
             tyre,
             road,
             tread: params.tread,
-            solver: StepSolver::new(solver_g1, nodes, params.tolerance_m),
+            solver: StepSolver::new(solver_g1.clone(), nodes, params.tolerance_m),
             nodes,
             columns: tyre.grid.columns(),
             nt: tyre.spec.grid.nt,
             step: 0,
             offset_m: tyre.deflection_m,
-            belt: tyre.belt.zero_state(),
+            belt: model.zero_state(),
             previous_compression_m: compression.clone(),
             compression_m: compression,
             indentation_m: vec![0.0; nodes],
@@ -107,7 +117,8 @@ impl<'a> Stepper<'a> {
             tip_m: vec![0.0; nodes],
             belt_m: tyre.belt_static_m.clone(),
             g1_f_init,
-            g1,
+            g1: solver_g1,
+            model,
             mirror,
         }
     }
@@ -119,7 +130,7 @@ impl<'a> Stepper<'a> {
         &self.belt
     }
     pub fn belt_modes(&self) -> &Belt {
-        &self.tyre.belt
+        &self.model
     }
 
     /// Material index of the tread element (and road element) at `row` after `step` steps.
@@ -147,7 +158,7 @@ impl<'a> Stepper<'a> {
         prev_c[shift..].copy_from_slice(&self.compression_m[..kept]);
         guess[shift..].copy_from_slice(&self.indentation_m[..kept]);
         // 2. The belt displacement the past forces cause now.
-        let belt = &self.tyre.belt;
+        let belt = &self.model;
         let mut propagated = belt.propagate(&self.belt);
         let mut history = vec![0.0; self.nodes];
         belt.evaluate(&propagated, &mut history);
@@ -209,13 +220,24 @@ impl<'a> Stepper<'a> {
             })
             .sum();
         // Δw = history + G1 (F − F_init): the same as evaluating the new
-        // state, for a dense product instead of a modal synthesis.
-        let dynamic: Vec<f64> = (0..self.nodes)
-            .map(|i| {
-                let row = &self.g1[i * self.nodes..(i + 1) * self.nodes];
-                history[i] + row.iter().zip(&fb).map(|(g, f)| g * f).sum::<f64>()
-            })
-            .collect();
+        // state, for a dense product instead of a modal synthesis; over the
+        // solved half (then mirrored) when the problem is symmetric.
+        let mut dynamic = vec![0.0; self.nodes];
+        let rows = self.nodes / cols;
+        for i in (0..self.nodes).filter(|i| i % cols < half) {
+            let row = &self.g1[i * self.nodes..(i + 1) * self.nodes];
+            // The solved half of each row of nodes is contiguous.
+            let product: f64 = (0..rows)
+                .map(|r| {
+                    let (a, b) = (&row[r * cols..r * cols + half], &fb[r * cols..r * cols + half]);
+                    a.iter().zip(b).map(|(g, f)| g * f).sum::<f64>()
+                })
+                .sum();
+            dynamic[i] = history[i] + product;
+            if let Some(m) = &self.mirror {
+                dynamic[m[i]] = history[m[i]] + product;
+            }
+        }
         for i in 0..self.nodes {
             self.belt_m[i] = self.tyre.belt_static_m[i] + dynamic[i];
             self.tip_m[i] = self.tyre.undeformed_height_m[i] + self.belt_m[i] + compression[i];

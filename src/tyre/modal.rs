@@ -173,6 +173,10 @@ pub struct BeltModes {
     /// Response Γ = ∫₀^δt e^{Aτ} e₂ dτ of each mode's state to a unit modal
     /// force held over the step.
     hold: Vec<[Complex64; 2]>,
+    /// Loads are symmetric about the centre line and only odd-q modes are
+    /// kept ([`BeltModes::odd_lateral_only`]): projections and evaluations
+    /// use half the columns.
+    mirrored: bool,
     /// Per-mode constants of the closed-form damping integral (None for a
     /// critically damped mode).
     step_integrals: Vec<Option<StepIntegrals>>,
@@ -265,6 +269,7 @@ impl BeltModes {
             propagator,
             hold,
             step_integrals,
+            mirrored: false,
             n_max,
             q_max,
             rows: grid.rows(),
@@ -434,13 +439,19 @@ impl BeltModes {
 
     /// Modal forces P_k = Σ_j F_j conj φ_k(j), N, for node forces F (row-major).
     pub fn project(&self, forces_n: &[f64]) -> Vec<Complex64> {
-        let mut per_column = vec![Complex64::new(0.0, 0.0); self.columns];
+        // A mirrored model sees symmetric forces: half the columns, twice.
+        let (cols, twice) = if self.mirrored {
+            (self.columns / 2, 2.0)
+        } else {
+            (self.columns, 1.0)
+        };
+        let mut per_column = vec![Complex64::new(0.0, 0.0); cols];
         let mut p = vec![Complex64::new(0.0, 0.0); self.modes.len()];
         for n in 0..=self.n_max {
             per_column.iter_mut().for_each(|v| *v = Complex64::new(0.0, 0.0));
             for (r, phase) in self.row_phase[n].iter().enumerate() {
                 let conj = phase.conj();
-                let row = &forces_n[r * self.columns..(r + 1) * self.columns];
+                let row = &forces_n[r * self.columns..r * self.columns + cols];
                 for (acc, &f) in per_column.iter_mut().zip(row) {
                     *acc += conj * f;
                 }
@@ -451,7 +462,7 @@ impl BeltModes {
                 for (x, &l) in per_column.iter().zip(lat) {
                     s += x * l;
                 }
-                p[self.index(n, q)] = s;
+                p[self.index(n, q)] = s * twice;
             }
         }
         p
@@ -459,6 +470,9 @@ impl BeltModes {
 
     /// Node displacements Σ_k w_n Re(φ_k(i) a_k) / M, m, of modal amplitudes a.
     pub fn evaluate(&self, amplitudes: &[Complex64], out_m: &mut [f64]) {
+        if self.mirrored {
+            return self.evaluate_mirrored(amplitudes, out_m);
+        }
         let mut per_column = vec![Complex64::new(0.0, 0.0); self.columns];
         out_m.iter_mut().for_each(|v| *v = 0.0);
         for n in 0..=self.n_max {
@@ -474,6 +488,34 @@ impl BeltModes {
                 for (o, x) in row.iter_mut().zip(&per_column) {
                     *o += (phase * x).re;
                 }
+            }
+        }
+    }
+
+    /// [`Self::evaluate`] of a mirrored model: the first half of the
+    /// columns, copied to their mirrors.
+    fn evaluate_mirrored(&self, amplitudes: &[Complex64], out_m: &mut [f64]) {
+        let (cols, half) = (self.columns, self.columns / 2);
+        let mut per_column = vec![Complex64::new(0.0, 0.0); half];
+        out_m.iter_mut().for_each(|v| *v = 0.0);
+        for n in 0..=self.n_max {
+            for (c, acc) in per_column.iter_mut().enumerate() {
+                let mut s = Complex64::new(0.0, 0.0);
+                for q in 1..=self.q_max {
+                    s += amplitudes[self.index(n, q)] * self.lateral[q - 1][c];
+                }
+                *acc = s * (Self::weight(n) / self.modal_mass_kg);
+            }
+            for (r, phase) in self.row_phase[n].iter().enumerate() {
+                let row = &mut out_m[r * cols..r * cols + half];
+                for (o, x) in row.iter_mut().zip(&per_column) {
+                    *o += (phase * x).re;
+                }
+            }
+        }
+        for r in 0..self.rows {
+            for c in 0..half {
+                out_m[r * cols + cols - 1 - c] = out_m[r * cols + c];
             }
         }
     }
@@ -601,6 +643,33 @@ impl BeltModes {
             e += Self::weight(n) * 0.5 * (s[1].norm_sqr() + m.omega_static_rad_s.powi(2) * s[0].norm_sqr());
         }
         e / self.modal_mass_kg
+    }
+
+    /// The belt restricted to the lateral modes symmetric about the centre
+    /// line (odd q). Loads symmetric about it excite none of the others, so
+    /// for them this model moves exactly as the full one, at half the cost.
+    /// Requires columns placed symmetrically (as the contact grid is).
+    pub fn odd_lateral_only(&self) -> BeltModes {
+        let keep: Vec<usize> = (0..self.modes.len()).filter(|&k| self.modes[k].q % 2 == 1).collect();
+        fn pick<T: Copy>(v: &[T], keep: &[usize]) -> Vec<T> {
+            keep.iter().map(|&k| v[k]).collect()
+        }
+        BeltModes {
+            modes: keep.iter().map(|&k| self.modes[k]).collect(),
+            row_phase: self.row_phase.clone(),
+            row_mean: self.row_mean.clone(),
+            lateral: (0..self.q_max)
+                .filter(|q| q % 2 == 0)
+                .map(|q| self.lateral[q].clone())
+                .collect(),
+            propagator: pick(&self.propagator, &keep),
+            hold: pick(&self.hold, &keep),
+            step_integrals: pick(&self.step_integrals, &keep),
+            n_max: self.n_max,
+            q_max: self.q_max.div_ceil(2),
+            mirrored: self.columns % 2 == 0,
+            ..self.clone()
+        }
     }
 
     /// The same Green's functions as first-order modes in the fixed frame,
