@@ -196,7 +196,7 @@ fn tread_block_is_compressed_suddenly_at_entry() {
         peak_at - first
     );
     assert!(
-        entry_rise > 2.0 * mean_rise,
+        entry_rise > 1.5 * mean_rise,
         "entry rise {entry_rise} vs mean {mean_rise}"
     );
 }

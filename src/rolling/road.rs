@@ -4,17 +4,19 @@
 //!
 //! The seed repeats its 2.8 m profile to cover ten revolutions (appendix B,
 //! road_texture.m). A measured profile does not end where it starts, so a
-//! plain repetition puts a step at the seam; the linear trend through the
-//! profile's two ends is removed first (z − z₀ − (z_N − z₀) x/L, with z₀ and
-//! z_N the means of the first and last 5 mm), which makes the repeated
-//! profile continuous without changing its texture wavelengths below L.
+//! plain repetition puts a step at the seam. The linear trend through the
+//! profile's two ends is removed first: z − (z_N − z₀) x/L, with z₀ and z_N
+//! the means of the first and last tenth of the profile. Means over a tenth
+//! (hundreds of mm) leave the texture itself alone: a 5 mm mean would carry
+//! the local texture into a ramp over the whole road, which is long-wave
+//! content the road does not have.
 
 use crate::contact::{ContactLaw, ElementLaw, TreadParams};
 use crate::error::Error;
 use crate::profile::Profile;
 
-/// Length averaged at each end to join the seam, m.
-const SEAM_AVERAGE_M: f64 = 0.005;
+/// Fraction of the profile averaged at each end to join the seam.
+const SEAM_AVERAGE_FRACTION: f64 = 0.1;
 
 /// The discretised road.
 #[derive(Debug, Clone)]
@@ -40,7 +42,7 @@ impl Road {
                 8.0 * dx * 1e3
             )));
         }
-        let seamless = remove_seam_trend(h, spacing);
+        let seamless = remove_seam_trend(h);
         let mean = seamless.iter().sum::<f64>() / seamless.len() as f64;
         // Points per element: the profile's own, or 4 at least (the bearing
         // curve needs a few); linear interpolation between samples.
@@ -89,13 +91,12 @@ impl Road {
     }
 }
 
-fn remove_seam_trend(h: &[f64], spacing: f64) -> Vec<f64> {
-    let k = ((SEAM_AVERAGE_M / spacing).round() as usize).clamp(1, h.len() / 4);
+/// Removes the line through the means of the first and last tenth (their
+/// centres are `len − k` samples apart), so that both ends sit at one level.
+pub(crate) fn remove_seam_trend(h: &[f64]) -> Vec<f64> {
+    let k = ((h.len() as f64 * SEAM_AVERAGE_FRACTION).round() as usize).clamp(1, h.len() / 4);
     let z0 = h[..k].iter().sum::<f64>() / k as f64;
     let z1 = h[h.len() - k..].iter().sum::<f64>() / k as f64;
-    let n = (h.len() - 1) as f64;
-    h.iter()
-        .enumerate()
-        .map(|(i, z)| z - (z1 - z0) * i as f64 / n)
-        .collect()
+    let slope = (z1 - z0) / (h.len() - k) as f64;
+    h.iter().enumerate().map(|(i, z)| z - slope * i as f64).collect()
 }

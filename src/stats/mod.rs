@@ -1,6 +1,7 @@
 //! Stage: statistics across surfaces (regressions; band studies and sweeps
 //! to come, issue 6).
 
+pub mod bands;
 pub mod regression;
 
 pub use regression::{linear_fit, LinearFit};

@@ -1,6 +1,7 @@
 //! The native command-line façade of texroll: parses arguments, calls the
 //! core, prints a table or JSON. No computation lives here.
 
+mod bands_cmd;
 mod batch_cmd;
 mod rrc_cmd;
 mod tyre_cmd;
@@ -66,6 +67,9 @@ enum Command {
     Rrc(rrc_cmd::RrcArgs),
     /// Metrics and rolling resistance of many surfaces, one CSV row each.
     Batch(batch_cmd::BatchArgs),
+    /// Band sensitivity: RRC_texture with each 1/3-octave band removed,
+    /// alone, and raised or lowered by a few dB.
+    Bands(bands_cmd::BandsArgs),
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
@@ -159,6 +163,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Tyre(args) => tyre_cmd::run(args),
         Command::Rrc(args) => rrc_cmd::run(args),
         Command::Batch(args) => batch_cmd::run(args),
+        Command::Bands(args) => bands_cmd::run(args),
     }
 }
 

@@ -1,0 +1,210 @@
+//! Which wavelengths cost energy: the texture rolling resistance of a
+//! profile with one 1/3-octave band removed, kept alone, or raised and
+//! lowered by a few dB (issue 6; the seed's first recommendation, MODEL.md
+//! 3.4).
+//!
+//! Band edits are zero-phase by construction: the profile (its seam trend
+//! removed, as the simulation's repeating road has it) is transformed with
+//! rustfft over its own length, the coefficients whose wavelength falls in
+//! the band [λ_c 10^(−1/20), λ_c 10^(1/20)) (ISO 13473-4 base-10 bands) are
+//! scaled (0 to remove, 10^(g/20) to raise by g dB) or kept alone, and the
+//! profile is transformed back. The filter is ideal (brick-wall) and
+//! circular, which is what the simulation's periodic road sees.
+//!
+//! The sensitivity is the central difference
+//! dRRC/dL = (RRC(+g) − RRC(−g)) / (2g) per dB, and its noise estimate
+//! half the difference of the two one-sided estimates (curvature plus
+//! numerical noise).
+
+use rustfft::{num_complex::Complex, FftPlanner};
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::profile::Profile;
+use crate::rolling::{simulate, RunParams};
+use crate::texture::texture_spectrum;
+use crate::tyre::TyreModel;
+
+/// What to do to the band.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BandEdit {
+    Remove,
+    Alone,
+    GainDb(f64),
+}
+
+/// Band edges of a base-10 1/3 octave of exact centre λ_c, mm.
+pub fn band_edges_mm(exact_centre_mm: f64) -> (f64, f64) {
+    let r = 10f64.powf(0.05);
+    (exact_centre_mm / r, exact_centre_mm * r)
+}
+
+/// The profile with the wavelengths in [lo_mm, hi_mm) edited.
+pub fn edit_band(profile: &Profile, lo_mm: f64, hi_mm: f64, edit: BandEdit) -> Profile {
+    let h = crate::rolling::road::remove_seam_trend(&profile.heights_m);
+    let n = h.len();
+    let mean = h.iter().sum::<f64>() / n as f64;
+    let mut buf: Vec<Complex<f64>> = h.iter().map(|z| Complex::new(z - mean, 0.0)).collect();
+    let mut planner = FftPlanner::new();
+    planner.plan_fft_forward(n).process(&mut buf);
+    let length_mm = n as f64 * profile.spacing_m * 1e3;
+    for (k, c) in buf.iter_mut().enumerate() {
+        let cycles = k.min(n - k) as f64;
+        let inside = cycles > 0.0 && {
+            let wavelength_mm = length_mm / cycles;
+            wavelength_mm >= lo_mm && wavelength_mm < hi_mm
+        };
+        let factor = match edit {
+            BandEdit::Remove => {
+                if inside {
+                    0.0
+                } else {
+                    1.0
+                }
+            }
+            BandEdit::Alone => {
+                if inside {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            BandEdit::GainDb(g) => {
+                if inside {
+                    10f64.powf(g / 20.0)
+                } else {
+                    1.0
+                }
+            }
+        };
+        *c *= factor;
+    }
+    planner.plan_fft_inverse(n).process(&mut buf);
+    let mut out = profile.clone();
+    out.heights_m = buf.iter().map(|c| c.re / n as f64).collect();
+    out
+}
+
+/// One band of the study.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BandRow {
+    pub centre_wavelength_mm: f64,
+    pub level_db: f64,
+    pub rrc_texture_removed: f64,
+    pub rrc_texture_alone: f64,
+    /// dRRC_texture per dB of the band's level (central difference).
+    pub d_rrc_per_db: f64,
+    /// Half the difference of the forward and backward estimates.
+    pub d_rrc_per_db_noise: f64,
+}
+
+/// A texture range (micro, macro, mega) removed or alone.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GroupRow {
+    pub range: String,
+    pub lo_mm: f64,
+    pub hi_mm: f64,
+    pub rrc_texture_removed: f64,
+    pub rrc_texture_alone: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BandStudy {
+    pub rrc_texture: f64,
+    pub gain_db: f64,
+    pub bands: Vec<BandRow>,
+    pub groups: Vec<GroupRow>,
+    pub runs: usize,
+}
+
+/// Bands studied: those of the profile's spectrum from 2 mm (about the
+/// element length: shorter ones act only inside the contact law) to 160 mm.
+pub const STUDY_MIN_MM: f64 = 2.0;
+pub const STUDY_MAX_MM: f64 = 160.0;
+
+/// Runs the study; `map` runs the simulations of a list of profiles and
+/// returns their RRC_texture in order (the CLI runs them on all cores).
+pub fn band_study(
+    profile: &Profile,
+    gain_db: f64,
+    map: &dyn Fn(&[Profile]) -> Vec<Result<f64, Error>>,
+) -> Result<BandStudy, Error> {
+    crate::error::check_range("gain_db", gain_db, 0.5, 20.0)?;
+    let spectrum = texture_spectrum(&profile.heights_m, profile.spacing_m);
+    let bands: Vec<_> = spectrum
+        .bands
+        .iter()
+        .filter(|b| b.centre_wavelength_mm >= STUDY_MIN_MM && b.centre_wavelength_mm <= STUDY_MAX_MM)
+        .copied()
+        .collect();
+    let r = 10f64.powf(0.05);
+    let groups = [
+        ("micro", 0.0, 0.4 * r),
+        ("macro", 0.4 * r, 50.0 * r),
+        ("mega", 50.0 * r, 500.0 * r),
+    ];
+    let mut jobs = vec![profile.clone()];
+    for b in &bands {
+        let (lo, hi) = band_edges_mm(b.exact_centre_mm);
+        for edit in [
+            BandEdit::Remove,
+            BandEdit::Alone,
+            BandEdit::GainDb(gain_db),
+            BandEdit::GainDb(-gain_db),
+        ] {
+            jobs.push(edit_band(profile, lo, hi, edit));
+        }
+    }
+    for (_, lo, hi) in groups {
+        jobs.push(edit_band(profile, lo, hi, BandEdit::Remove));
+        jobs.push(edit_band(profile, lo, hi, BandEdit::Alone));
+    }
+    let results = map(&jobs);
+    let rrc: Vec<f64> = results.into_iter().collect::<Result<_, _>>()?;
+    let base = rrc[0];
+    let rows = bands
+        .iter()
+        .enumerate()
+        .map(|(k, b)| {
+            let v = &rrc[1 + 4 * k..5 + 4 * k];
+            let (up, down) = (v[2], v[3]);
+            let forward = (up - base) / gain_db;
+            let backward = (base - down) / gain_db;
+            BandRow {
+                centre_wavelength_mm: b.centre_wavelength_mm,
+                level_db: b.level_db,
+                rrc_texture_removed: v[0],
+                rrc_texture_alone: v[1],
+                d_rrc_per_db: (up - down) / (2.0 * gain_db),
+                d_rrc_per_db_noise: (forward - backward).abs() / 2.0,
+            }
+        })
+        .collect();
+    let g0 = 1 + 4 * bands.len();
+    let groups = groups
+        .iter()
+        .enumerate()
+        .map(|(k, (name, lo, hi))| GroupRow {
+            range: name.to_string(),
+            lo_mm: *lo,
+            hi_mm: *hi,
+            rrc_texture_removed: rrc[g0 + 2 * k],
+            rrc_texture_alone: rrc[g0 + 2 * k + 1],
+        })
+        .collect();
+    Ok(BandStudy {
+        rrc_texture: base,
+        gain_db,
+        bands: rows,
+        groups,
+        runs: jobs.len(),
+    })
+}
+
+/// The RRC_texture of each profile, one after the other.
+pub fn run_each(profiles: &[Profile], tyre: &TyreModel, params: &RunParams) -> Vec<Result<f64, Error>> {
+    profiles
+        .iter()
+        .map(|p| simulate(p, tyre, params, &mut |_| true).map(|r| r.rrc_texture))
+        .collect()
+}

@@ -1,0 +1,93 @@
+//! Band sensitivity (issue 6): the band filters, and the RRC responses of
+//! profiles whose energy lies in known bands.
+
+use texroll::profile::Profile;
+use texroll::rolling::{simulate, RunParams};
+use texroll::stats::bands::{band_edges_mm, band_study, edit_band, run_each, BandEdit};
+use texroll::tyre::{tyre_for, TyreSpec};
+
+fn tones(length_m: f64, tones: &[(f64, f64)]) -> Profile {
+    let mut p = Profile::flat(2e-4, length_m);
+    // Periodic over the samples, as the simulation's repeating road is.
+    let n = p.heights_m.len();
+    for (i, z) in p.heights_m.iter_mut().enumerate() {
+        // Whole periods over the length, so that each tone is one DFT line.
+        *z = tones
+            .iter()
+            .map(|&(wavelength_m, a)| {
+                let periods = (length_m / wavelength_m).round();
+                a * (std::f64::consts::TAU * periods * i as f64 / n as f64).sin()
+            })
+            .sum();
+    }
+    p
+}
+
+fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
+
+#[test]
+fn band_filters_act_on_their_band_only() {
+    let p = tones(1.0, &[(0.010, 0.5e-3)]);
+    // The 10 mm band (exact centre 10^(1/10)·… = 10.0 mm) holds the tone.
+    let (lo, hi) = band_edges_mm(10.0);
+    assert!((lo - 8.913).abs() < 1e-3 && (hi - 11.220).abs() < 1e-3);
+    // Tolerance 1e-4 of the amplitude: the seam trend (means of the first and
+    // last tenth, 9.998 periods each here) leaves a ramp of about 3e-5 A.
+    let tol = 1e-4 * 0.5e-3;
+    let removed = edit_band(&p, lo, hi, BandEdit::Remove);
+    assert!(removed.heights_m.iter().all(|z| z.abs() < tol), "the tone is gone");
+    let alone = edit_band(&p, lo, hi, BandEdit::Alone);
+    assert!(max_abs_diff(&alone.heights_m, &p.heights_m) < tol);
+    let (lo8, hi8) = band_edges_mm(10f64.powf(0.9));
+    assert!(max_abs_diff(&edit_band(&p, lo8, hi8, BandEdit::Remove).heights_m, &p.heights_m) < tol);
+    let raised = edit_band(&p, lo, hi, BandEdit::GainDb(6.0));
+    let g = 10f64.powf(6.0 / 20.0);
+    let expected: Vec<f64> = p.heights_m.iter().map(|z| z * g).collect();
+    assert!(max_abs_diff(&raised.heights_m, &expected) < tol * g);
+}
+
+#[test]
+fn a_one_band_profile_responds_to_that_band_only_and_sensitivities_add_up() {
+    let tyre = tyre_for(&TyreSpec::default()).unwrap();
+    let params = RunParams::default();
+    let p = tones(1.0, &[(0.016, 0.4e-3), (0.040, 0.6e-3)]);
+    let map = |profiles: &[Profile]| run_each(profiles, &tyre, &params);
+    let gain = 1.0;
+    let study = band_study(&p, gain, &map).unwrap();
+    let flat = simulate(&Profile::flat(2e-4, 1.0), &tyre, &params, &mut |_| true)
+        .unwrap()
+        .rrc_texture;
+    let base = study.rrc_texture;
+    for b in &study.bands {
+        let holds_a_tone = b.centre_wavelength_mm == 16.0 || b.centre_wavelength_mm == 40.0;
+        if holds_a_tone {
+            // Clear of the noise (a few 1e-3): removing the tone lowers RRC,
+            // the tone alone gives more than the flat road, louder costs more.
+            assert!(b.rrc_texture_removed < 0.98 * base, "{b:?}");
+            assert!(b.rrc_texture_alone > 1.2 * flat, "{b:?} vs flat {flat}");
+            assert!(b.d_rrc_per_db > 3.0 * b.d_rrc_per_db_noise.max(2e-3 * base), "{b:?}");
+        } else {
+            // Nothing to remove: the same run up to the estimate's own noise,
+            // which load control within ±0.5 % of the load sets at a few
+            // 1e-3 of RRC (README, "Band sensitivity").
+            assert!((b.rrc_texture_removed - base).abs() < 0.01 * base, "{b:?}");
+            assert!(
+                (b.rrc_texture_alone - flat).abs() < 0.02 * flat.abs(),
+                "{b:?} vs flat {flat}"
+            );
+            assert!(b.d_rrc_per_db.abs() < 2e-3 * base, "{b:?}");
+        }
+    }
+    // Small perturbations: raising every band by 1 dB changes RRC_texture by
+    // about the sum of the band sensitivities (the two tones interact through
+    // the nonlinear contact; tolerance 15 %).
+    let sum: f64 = study.bands.iter().map(|b| b.d_rrc_per_db * gain).sum();
+    let mut louder = p.clone();
+    let g = 10f64.powf(gain / 20.0);
+    louder.heights_m.iter_mut().for_each(|z| *z *= g);
+    let total = simulate(&louder, &tyre, &params, &mut |_| true).unwrap().rrc_texture - base;
+    println!("sum of band sensitivities {sum:.4e}, total change {total:.4e}");
+    assert!((sum - total).abs() < 0.15 * total.abs(), "sum {sum} vs total {total}");
+}
