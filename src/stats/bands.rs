@@ -117,6 +117,9 @@ pub struct BandStudy {
     pub runs: usize,
 }
 
+/// Runs the simulations of a list of profiles, giving each RRC_texture.
+pub type RunMany<'a> = dyn Fn(&[Profile]) -> Vec<Result<f64, Error>> + 'a;
+
 /// Bands studied: those of the profile's spectrum from 2 mm (about the
 /// element length: shorter ones act only inside the contact law) to 160 mm.
 pub const STUDY_MIN_MM: f64 = 2.0;
@@ -124,11 +127,7 @@ pub const STUDY_MAX_MM: f64 = 160.0;
 
 /// Runs the study; `map` runs the simulations of a list of profiles and
 /// returns their RRC_texture in order (the CLI runs them on all cores).
-pub fn band_study(
-    profile: &Profile,
-    gain_db: f64,
-    map: &dyn Fn(&[Profile]) -> Vec<Result<f64, Error>>,
-) -> Result<BandStudy, Error> {
+pub fn band_study(profile: &Profile, gain_db: f64, map: &RunMany) -> Result<BandStudy, Error> {
     crate::error::check_range("gain_db", gain_db, 0.5, 20.0)?;
     let spectrum = texture_spectrum(&profile.heights_m, profile.spacing_m);
     let bands: Vec<_> = spectrum
