@@ -214,3 +214,52 @@ fn batch_writes_one_row_per_surface_and_names_failures() {
     assert!(lines[2].contains("missing.txt") && lines[2].contains("No such file"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn regress_fits_the_table_excludes_categories_and_correlates_bands() {
+    let dir = std::env::temp_dir().join(format!("texroll-cli-regress-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let samples = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples");
+    for f in [
+        "generated_random_macrotexture.txt",
+        "generated_sine_10mm.csv",
+        "captif_chipseal_station1.dat",
+    ] {
+        std::fs::copy(format!("{samples}/{f}"), dir.join(f)).unwrap();
+    }
+    let table = dir.join("surfaces.csv");
+    std::fs::write(
+        &table,
+        "name,profile,measured_rrc,category\n\
+         random,generated_random_macrotexture.txt,0.0093,DAC\n\
+         sine,generated_sine_10mm.csv,0.0088,ISO\n\
+         chip seal,captif_chipseal_station1.dat,0.0105,DRESSING\n",
+    )
+    .unwrap();
+    let out = texroll(&["regress", table.to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // The fit is the least-squares line through the rows' own numbers.
+    let rows = v["surfaces"].as_array().unwrap();
+    let xs: Vec<f64> = rows.iter().map(|r| r["x"].as_f64().unwrap()).collect();
+    let ys: Vec<f64> = rows.iter().map(|r| r["measured_rrc"].as_f64().unwrap()).collect();
+    let fit = texroll::stats::linear_fit(&xs, &ys).unwrap();
+    assert!((v["regression"]["fit"]["slope"].as_f64().unwrap() - fit.slope).abs() < 1e-12 * fit.slope.abs());
+    assert_eq!(v["regression"]["fit"]["n"], 3);
+    // The correlation matrix has a unit diagonal.
+    let m = v["band_correlation"]["matrix"].as_array().unwrap();
+    assert!(!m.is_empty());
+    for (i, row) in m.iter().enumerate() {
+        assert!((row[i].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    }
+    // Leaving out the dressing leaves two surfaces.
+    let out = texroll(&["regress", table.to_str().unwrap(), "--json", "--exclude", "dressing"]);
+    let w: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(w["regression"]["fit"]["n"], 2);
+    // A bad table names its line.
+    std::fs::write(&table, "name,profile,measured_rrc\nx,generated_sine_10mm.csv,abc\n").unwrap();
+    let out = texroll(&["regress", table.to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("line 2: measured_rrc `abc`"));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -27,6 +27,25 @@ fn anscombe_first_set() {
     assert!((f.slope_std_error.unwrap() - 0.1179).abs() < 5e-4);
     assert!((f.t_slope.unwrap() - 4.24).abs() < 0.01);
     assert_eq!(f.n, 11);
+    // p = 0.00217 (the same data in any statistics package).
+    assert!((f.p_slope.unwrap() - 0.00217).abs() < 2e-5, "{:?}", f.p_slope);
+    let [lo, hi] = f.slope_ci95.unwrap();
+    assert!((lo - 0.2333).abs() < 5e-4 && (hi - 0.7669).abs() < 5e-4, "{lo} {hi}");
+}
+
+#[test]
+fn the_seeds_interval_follows_from_its_slope_and_t() {
+    // M+P report / seed: slope 0.78e-3 per mm, t = 15.7 with 28 degrees of
+    // freedom, 95 % interval [0.68, 0.88]e-3: slope ± t₀.₉₇₅(28) · slope / t.
+    let tq = texroll::stats::regression::t_quantile_975(28);
+    assert!((tq - 2.0484).abs() < 1e-4, "{tq}");
+    let se = 0.78e-3 / 15.7;
+    let (lo, hi) = (0.78e-3 - tq * se, 0.78e-3 + tq * se);
+    assert!(
+        (lo - 0.68e-3).abs() < 0.005e-3 && (hi - 0.88e-3).abs() < 0.005e-3,
+        "{lo} {hi}"
+    );
+    assert!(texroll::stats::regression::t_p_value(15.7, 28) < 1e-14);
 }
 
 #[test]

@@ -3,5 +3,6 @@
 
 pub mod bands;
 pub mod regression;
+pub mod table;
 
 pub use regression::{linear_fit, LinearFit};

@@ -1,6 +1,7 @@
 //! Ordinary least-squares line y = a + b x, with the statistics the seed's
 //! measurement report quotes for it (M+P report ch. 5: slope, intercept, R²,
-//! the t statistic of the slope with n − 2 degrees of freedom).
+//! the t statistic of the slope with n − 2 degrees of freedom, its p-value
+//! and 95 % intervals; Student's t from statrs).
 
 use serde::{Deserialize, Serialize};
 
@@ -18,6 +19,28 @@ pub struct LinearFit {
     pub slope_std_error: Option<f64>,
     /// t = slope / its standard error (n − 2 degrees of freedom).
     pub t_slope: Option<f64>,
+    /// Two-sided p-value of the slope against zero (Student's t, n − 2).
+    pub p_slope: Option<f64>,
+    /// 95 % confidence interval of the slope, slope ± t₀.₉₇₅ · s.e.
+    pub slope_ci95: Option<[f64; 2]>,
+    /// Standard error of the intercept, s √(1/n + x̄²/Sxx), and its 95 % interval.
+    pub intercept_std_error: Option<f64>,
+    pub intercept_ci95: Option<[f64; 2]>,
+}
+
+/// The two-sided 95 % quantile of Student's t with `dof` degrees of freedom.
+pub fn t_quantile_975(dof: usize) -> f64 {
+    use statrs::distribution::{ContinuousCDF, StudentsT};
+    StudentsT::new(0.0, 1.0, dof as f64)
+        .expect("dof ≥ 1 gives a valid distribution")
+        .inverse_cdf(0.975)
+}
+
+/// Two-sided p-value of a t statistic with `dof` degrees of freedom.
+pub fn t_p_value(t: f64, dof: usize) -> f64 {
+    use statrs::distribution::{ContinuousCDF, StudentsT};
+    let d = StudentsT::new(0.0, 1.0, dof as f64).expect("dof ≥ 1 gives a valid distribution");
+    2.0 * (1.0 - d.cdf(t.abs()))
 }
 
 /// Fits y = a + b x by least squares (centred sums, so large offsets keep
@@ -54,18 +77,33 @@ pub fn linear_fit(x: &[f64], y: &[f64]) -> Result<LinearFit, Error> {
     let intercept = my - slope * mx;
     let sse = (syy - slope * sxy).max(0.0);
     let r_squared = if syy > 0.0 { 1.0 - sse / syy } else { 1.0 };
-    let (slope_std_error, t_slope) = if n > 2 {
-        let se = (sse / (n - 2) as f64 / sxx).sqrt();
-        (Some(se), (se > 0.0).then(|| slope / se))
-    } else {
-        (None, None)
-    };
-    Ok(LinearFit {
+    let mut fit = LinearFit {
         n,
         slope,
         intercept,
         r_squared,
-        slope_std_error,
-        t_slope,
-    })
+        slope_std_error: None,
+        t_slope: None,
+        p_slope: None,
+        slope_ci95: None,
+        intercept_std_error: None,
+        intercept_ci95: None,
+    };
+    if n > 2 {
+        let dof = n - 2;
+        let s2 = sse / dof as f64;
+        let se = (s2 / sxx).sqrt();
+        let se_a = (s2 * (1.0 / n as f64 + mx * mx / sxx)).sqrt();
+        let tq = t_quantile_975(dof);
+        fit.slope_std_error = Some(se);
+        fit.slope_ci95 = Some([slope - tq * se, slope + tq * se]);
+        fit.intercept_std_error = Some(se_a);
+        fit.intercept_ci95 = Some([intercept - tq * se_a, intercept + tq * se_a]);
+        if se > 0.0 {
+            let t = slope / se;
+            fit.t_slope = Some(t);
+            fit.p_slope = Some(t_p_value(t, dof));
+        }
+    }
+    Ok(fit)
 }

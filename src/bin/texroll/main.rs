@@ -3,6 +3,7 @@
 
 mod bands_cmd;
 mod batch_cmd;
+mod regress_cmd;
 mod rrc_cmd;
 mod tyre_cmd;
 
@@ -70,6 +71,8 @@ enum Command {
     /// Band sensitivity: RRC_texture with each 1/3-octave band removed,
     /// alone, and raised or lowered by a few dB.
     Bands(bands_cmd::BandsArgs),
+    /// Regression of RRC on a texture metric across a table of surfaces.
+    Regress(regress_cmd::RegressArgs),
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
@@ -164,6 +167,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Rrc(args) => rrc_cmd::run(args),
         Command::Batch(args) => batch_cmd::run(args),
         Command::Bands(args) => bands_cmd::run(args),
+        Command::Regress(args) => regress_cmd::run(args),
     }
 }
 
