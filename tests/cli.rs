@@ -263,3 +263,22 @@ fn regress_fits_the_table_excludes_categories_and_correlates_bands() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("line 2: measured_rrc `abc`"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn sweep_rebuilds_the_tyre_for_each_speed() {
+    let out = texroll(&["sweep", RANDOM, "--speeds-kmh", "40,80", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    // δt = δx / v: twice as long at 40 km/h.
+    let ratio = rows[0]["time_step_s"].as_f64().unwrap() / rows[1]["time_step_s"].as_f64().unwrap();
+    assert!((ratio - 2.0).abs() < 1e-12);
+    let golden: serde_json::Value = serde_json::from_str(include_str!("golden/random_macro_rrc.json")).unwrap();
+    let (a, b) = (
+        rows[1]["rrc_texture"].as_f64().unwrap(),
+        golden["rrc_texture"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() < 1e-9 * b, "{a} vs {b}");
+    assert_ne!(rows[0]["rrc_texture"], rows[1]["rrc_texture"]);
+}

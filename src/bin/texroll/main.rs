@@ -5,6 +5,7 @@ mod bands_cmd;
 mod batch_cmd;
 mod regress_cmd;
 mod rrc_cmd;
+mod sweep_cmd;
 mod tyre_cmd;
 
 use std::path::PathBuf;
@@ -73,6 +74,8 @@ enum Command {
     Bands(bands_cmd::BandsArgs),
     /// Regression of RRC on a texture metric across a table of surfaces.
     Regress(regress_cmd::RegressArgs),
+    /// RRC against speed and load, the tyre model rebuilt for each.
+    Sweep(sweep_cmd::SweepArgs),
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
@@ -168,6 +171,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Batch(args) => batch_cmd::run(args),
         Command::Bands(args) => bands_cmd::run(args),
         Command::Regress(args) => regress_cmd::run(args),
+        Command::Sweep(args) => sweep_cmd::run(args),
     }
 }
 
