@@ -70,6 +70,56 @@ pub fn tyre_summary(spec: JsValue) -> Result<JsValue, JsValue> {
     to_js(&crate::tyre::summary::summarise(&model))
 }
 
+/// The band sensitivity of a profile (`texroll bands`), one run after the
+/// other; `progress`, if a function, gets {run, runs} and may return false
+/// to cancel.
+#[wasm_bindgen]
+pub fn band_study(bytes: &[u8], request: JsValue, gain_db: f64, progress: JsValue) -> Result<JsValue, JsValue> {
+    let request: RrcRequest = if request.is_undefined() || request.is_null() {
+        RrcRequest::default()
+    } else {
+        serde_wasm_bindgen::from_value(request).map_err(|e| JsValue::from_str(&format!("request: {e}")))?
+    };
+    let err = |e: crate::Error| JsValue::from_str(&e.to_string());
+    let profile = crate::profile::read_profile(bytes, &request.analysis.read).map_err(|e| err(e.into()))?;
+    let mut spec = request.tyre.clone();
+    spec.grid.element_length_m = request.run.tread.element_length_m();
+    spec.grid.column_pitch_m = request.run.tread.block_width_m;
+    let tyre = crate::tyre::tyre_for(&spec).map_err(err)?;
+    let callback = progress.dyn_into::<js_sys::Function>().ok();
+    let map = |profiles: &[crate::profile::Profile]| {
+        let mut out = Vec::with_capacity(profiles.len());
+        for (k, p) in profiles.iter().enumerate() {
+            if let Some(f) = &callback {
+                let info = js_sys::Object::new();
+                let _ = js_sys::Reflect::set(&info, &"run".into(), &JsValue::from(k as u32 + 1));
+                let _ = js_sys::Reflect::set(&info, &"runs".into(), &JsValue::from(profiles.len() as u32));
+                if f.call1(&JsValue::NULL, &info)
+                    .map(|r| r.as_bool() == Some(false))
+                    .unwrap_or(false)
+                {
+                    out.push(Err(crate::Error::Cancelled));
+                    continue;
+                }
+            }
+            out.push(crate::rolling::simulate(p, &tyre, &request.run, &mut |_| true).map(|r| r.rrc_texture));
+        }
+        out
+    };
+    let study = crate::stats::bands::band_study(&profile, gain_db, &map).map_err(err)?;
+    to_js(&study)
+}
+
+/// Inter-correlation of the band levels of several metric reports (the
+/// comparison's surfaces).
+#[wasm_bindgen]
+pub fn band_correlation(reports: JsValue) -> Result<JsValue, JsValue> {
+    let reports: Vec<crate::MetricsReport> =
+        serde_wasm_bindgen::from_value(reports).map_err(|e| JsValue::from_str(&format!("reports: {e}")))?;
+    let refs: Vec<&crate::MetricsReport> = reports.iter().collect();
+    to_js(&crate::stats::table::band_correlation(&refs))
+}
+
 /// Least-squares line through (x, y) with R² and the t of the slope.
 #[wasm_bindgen]
 pub fn linear_fit(x: &[f64], y: &[f64]) -> Result<JsValue, JsValue> {

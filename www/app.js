@@ -5,6 +5,7 @@
 import { computeRrc, readRrcRequest, wireRrc } from './rrc.js';
 import { comparisonRows, wireCompare } from './compare.js';
 import { lastRrcResult } from './rrc.js';
+import { wireBands } from './bands.js';
 import { applyParams, collectParams, download, paramsFromUrl, paramsToUrl } from './params.js';
 
 const $ = (id) => document.getElementById(id);
@@ -322,4 +323,9 @@ try {
 }
 wireRrc();
 wireCompare();
+wireBands(() => {
+  const options = readOptions();
+  const request = options && readRrcRequest(options);
+  return current && request ? { name: current.name, bytes: current.bytes, request } : null;
+});
 loadSample('captif_chipseal_station1.dat');

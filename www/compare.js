@@ -2,7 +2,7 @@
 // chosen texture metric with the least-squares line (fitted by the Rust core)
 // and the seed's measured slope for reference, and the CSV export.
 
-import init, { linear_fit } from '../pkg/texroll.js';
+import init, { band_correlation, linear_fit } from '../pkg/texroll.js';
 
 const $ = (id) => document.getElementById(id);
 const ready = init();
@@ -46,6 +46,7 @@ export function recordSurface(name, metrics, result, failure) {
     rrc_texture: result?.rrc_texture ?? null,
     speed_kmh: result?.speed_kmh ?? null,
     status: failure ?? (result ? (result.converged ? 'converged' : 'not converged') : 'no RRC'),
+    report: metrics ?? null,
   });
   render();
 }
@@ -139,9 +140,36 @@ async function renderScatter() {
   }, { responsive: true, displaylogo: false });
 }
 
+/** Correlation of the band levels across the compared surfaces (core). */
+async function renderCorrelation() {
+  const reports = [...surfaces.values()].map((r) => r.report).filter(Boolean);
+  const note = $('corr-note');
+  if (reports.length < 3 || !window.Plotly) {
+    note.textContent = 'The band-level correlation needs three surfaces or more.';
+    return;
+  }
+  await ready;
+  try {
+    const c = band_correlation(reports.map(({ preview, ...rest }) => rest));
+    const labels = c.bands_mm.map(String);
+    Plotly.react('plot-corr', [{ z: c.matrix, x: labels, y: labels, type: 'heatmap', zmin: -1, zmax: 1,
+      colorscale: 'RdBu', reversescale: true, colorbar: { title: { text: 'r' } },
+      hovertemplate: '%{x} mm vs %{y} mm: r = %{z:.2f}<extra></extra>' }], {
+      title: { text: 'Correlation of the band levels across the surfaces', font: { size: 15 } },
+      margin: { l: 60, r: 15, t: 40, b: 50 },
+      xaxis: { title: { text: 'band [mm]' }, type: 'category' },
+      yaxis: { title: { text: 'band [mm]' }, type: 'category' },
+    }, { responsive: true, displaylogo: false });
+    note.textContent = `${reports.length} surfaces, ${labels.length} bands common to all.`;
+  } catch (e) {
+    note.textContent = `No correlation: ${e}`;
+  }
+}
+
 function render() {
   renderTable();
   renderScatter();
+  renderCorrelation();
 }
 
 /** The rows of the comparison, as shown (sorted), full precision. */
@@ -153,6 +181,7 @@ export function comparisonRows() {
 export function comparisonCsv() {
   const quote = (v) => (/[",\n]/.test(String(v)) ? `"${String(v).replaceAll('"', '""')}"` : String(v));
   const lines = [COLUMNS.map(([k]) => k).join(',')];
+  // (the metrics reports stay out of the CSV: they are in the JSON export)
   for (const r of rows()) lines.push(COLUMNS.map(([k]) => quote(r[k] ?? '')).join(','));
   return lines.join('\n') + '\n';
 }

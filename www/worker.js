@@ -3,14 +3,15 @@
 //   {id, bytes, options}                       texture metrics (`analyse`)
 //   {id, kind: 'rrc', bytes, request}          metrics and rolling resistance
 //   {id, kind: 'tyre', spec}                   the tyre model's summary
+//   {id, kind: 'bands', bytes, request, gain_db}  the band sensitivity
 // out: {id, progress} while a simulation runs, then {id, ok, report | error}.
 // The page terminates the worker to cancel.
 
-import init, { analyse, rrc, tyre_summary, version } from '../pkg/texroll.js';
+import init, { analyse, band_study, rrc, tyre_summary, version } from '../pkg/texroll.js';
 
 const ready = init();
 
-function run({ id, kind, bytes, options, request, spec }) {
+function run({ id, kind, bytes, options, request, spec, gain_db }) {
   switch (kind ?? 'metrics') {
     case 'metrics':
       return analyse(new Uint8Array(bytes), options);
@@ -21,6 +22,11 @@ function run({ id, kind, bytes, options, request, spec }) {
       });
     case 'tyre':
       return tyre_summary(spec);
+    case 'bands':
+      return band_study(new Uint8Array(bytes), request, gain_db, (progress) => {
+        self.postMessage({ id, progress });
+        return true;
+      });
     default:
       throw new Error(`unknown request kind \`${kind}\``);
   }

@@ -288,6 +288,10 @@ test('three surfaces compared: the table, the scatter and the CSV export agree, 
   const my = ys.reduce((a, b) => a + b) / 3;
   const expected = xs.reduce((s, x, k) => s + (x - mx) * (ys[k] - my), 0) / xs.reduce((s, x) => s + (x - mx) ** 2, 0);
   assert.ok(Math.abs(slope - expected) < 1e-12 * Math.abs(expected), `fit slope ${slope} vs ${expected}`);
+  // The band-level correlation of the three, from the core: a unit diagonal.
+  const corr = await page.evaluate(() => document.getElementById('plot-corr').data?.[0]?.z);
+  assert.ok(corr && corr.length > 3, 'correlation heatmap drawn');
+  corr.forEach((row, i) => assert.ok(Math.abs(row[i] - 1) < 1e-12));
   await page.screenshot({ path: join(artifacts, 'comparison.png'), fullPage: true });
   assert.deepEqual(problems, []);
   await page.close();
@@ -354,6 +358,34 @@ test('cancel stops a running batch; several files upload into the comparison', a
   await page.waitForFunction(() => document.getElementById('compare-progress').textContent === 'All files computed.', null, { timeout: 180000 });
   const names = await page.locator('#compare-body th').allTextContents();
   assert.ok(names.includes('generated_sine_10mm.csv') && names.includes('generated_random_macrotexture.txt'), names.join());
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test("the band study of a surface runs in the page's worker and gives the CLI's numbers", async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  await page.click('[data-sample="generated_sine_10mm.csv"]');
+  await rrcOnPage(page);
+  await page.waitForFunction(() => /generated_sine_10mm\.csv: simulated/.test(document.getElementById('rrc-status').textContent));
+  await page.click('#bands-run');
+  await page.waitForFunction(() => document.body.dataset.bandsState === 'running');
+  await page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.bandsState), null, { timeout: 600000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.bandsState), 'done', await page.textContent('#bands-status'));
+  const native = cliJson('bands', join(root, 'www', 'samples', 'generated_sine_10mm.csv'));
+  const bars = await page.evaluate(() => {
+    const d = document.getElementById('plot-bands').data[0];
+    return { x: d.x, y: d.y };
+  });
+  assert.equal(bars.x.length, native.bands.length);
+  native.bands.forEach((b, k) => {
+    assert.equal(bars.x[k], String(b.centre_wavelength_mm));
+    assert.ok(Math.abs(bars.y[k] - b.d_rrc_per_db) <= 1e-9 * Math.max(Math.abs(b.d_rrc_per_db), 1e-9), `${b.centre_wavelength_mm} mm`);
+  });
+  for (const g of native.groups) {
+    assert.equal(await page.textContent(`[data-range="${g.range}-removed"]`), g.rrc_texture_removed.toFixed(5));
+  }
+  await page.screenshot({ path: join(artifacts, 'bands.png'), fullPage: true });
   assert.deepEqual(problems, []);
   await page.close();
 });
