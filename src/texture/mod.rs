@@ -8,6 +8,7 @@ mod envelope;
 mod filter;
 mod mpd;
 mod spectrum;
+pub mod synth;
 
 use serde::{Deserialize, Serialize};
 

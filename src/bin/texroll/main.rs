@@ -6,6 +6,7 @@ mod batch_cmd;
 mod regress_cmd;
 mod rrc_cmd;
 mod sweep_cmd;
+mod synth_cmd;
 mod tyre_cmd;
 
 use std::path::PathBuf;
@@ -76,6 +77,8 @@ enum Command {
     Regress(regress_cmd::RegressArgs),
     /// RRC against speed and load, the tyre model rebuilt for each.
     Sweep(sweep_cmd::SweepArgs),
+    /// Synthetic profiles: a sine, or a random-phase surrogate of a profile.
+    Synth(synth_cmd::SynthArgs),
 }
 
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
@@ -172,6 +175,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Bands(args) => bands_cmd::run(args),
         Command::Regress(args) => regress_cmd::run(args),
         Command::Sweep(args) => sweep_cmd::run(args),
+        Command::Synth(args) => synth_cmd::run(args),
     }
 }
 
