@@ -3,7 +3,9 @@
 
 use texroll::profile::Profile;
 use texroll::rolling::{simulate, RunParams};
-use texroll::stats::bands::{band_edges_mm, band_study, edit_band, run_each, BandEdit};
+use texroll::stats::bands::{
+    band_edges_mm, band_study, edit_band, run_each, seed_spread, BandEdit, BandRow, BandStudy,
+};
 use texroll::tyre::{tyre_for, TyreSpec};
 
 fn tones(length_m: f64, tones: &[(f64, f64)]) -> Profile {
@@ -90,4 +92,37 @@ fn a_one_band_profile_responds_to_that_band_only_and_sensitivities_add_up() {
     let total = simulate(&louder, &tyre, &params, &mut |_| true).unwrap().rrc_texture - base;
     println!("sum of band sensitivities {sum:.4e}, total change {total:.4e}");
     assert!((sum - total).abs() < 0.15 * total.abs(), "sum {sum} vs total {total}");
+}
+
+#[test]
+fn seed_spread_is_the_mean_and_sample_deviation_per_band() {
+    let study = |rrc: f64, d: [f64; 2]| BandStudy {
+        rrc_texture: rrc,
+        gain_db: 3.0,
+        bands: [16.0, 8.0]
+            .iter()
+            .zip(d)
+            .map(|(&c, d)| BandRow {
+                centre_wavelength_mm: c,
+                level_db: 50.0,
+                rrc_texture_removed: 0.0,
+                rrc_texture_alone: 0.0,
+                d_rrc_per_db: d,
+                d_rrc_per_db_noise: 0.0,
+            })
+            .collect(),
+        groups: vec![],
+        runs: 1,
+    };
+    let s = seed_spread(&[
+        study(1.0e-3, [2.0e-5, 1.0e-6]),
+        study(2.0e-3, [4.0e-5, 3.0e-6]),
+        study(3.0e-3, [6.0e-5, 5.0e-6]),
+    ])
+    .unwrap();
+    assert_eq!(s.studies, 3);
+    assert_eq!(s.centre_wavelength_mm, vec![16.0, 8.0]);
+    assert!((s.mean_d_rrc_per_db[0] - 4.0e-5).abs() < 1e-18 && (s.std_d_rrc_per_db[0] - 2.0e-5).abs() < 1e-18);
+    assert!((s.mean_rrc_texture - 2.0e-3).abs() < 1e-15 && (s.std_rrc_texture - 1.0e-3).abs() < 1e-15);
+    assert!(seed_spread(&[]).is_err());
 }

@@ -207,3 +207,67 @@ pub fn run_each(profiles: &[Profile], tyre: &TyreModel, params: &RunParams) -> V
         .map(|p| simulate(p, tyre, params, &mut |_| true).map(|r| r.rrc_texture))
         .collect()
 }
+
+/// The band sensitivities of several studies (e.g. surrogates of one
+/// surface with different seeds): mean and sample standard deviation per band.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SeedSpread {
+    pub studies: usize,
+    pub centre_wavelength_mm: Vec<f64>,
+    pub mean_d_rrc_per_db: Vec<f64>,
+    pub std_d_rrc_per_db: Vec<f64>,
+    pub mean_rrc_texture: f64,
+    pub std_rrc_texture: f64,
+}
+
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    let n = v.len() as f64;
+    let m = v.iter().sum::<f64>() / n;
+    let s = if v.len() > 1 {
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+    } else {
+        0.0
+    };
+    (m, s)
+}
+
+/// Mean and spread over studies; the bands are those common to all.
+pub fn seed_spread(studies: &[BandStudy]) -> Result<SeedSpread, Error> {
+    let first = studies
+        .first()
+        .ok_or_else(|| Error::Analysis("seed spread: no studies".into()))?;
+    let bands: Vec<f64> = first
+        .bands
+        .iter()
+        .map(|b| b.centre_wavelength_mm)
+        .filter(|c| {
+            studies
+                .iter()
+                .all(|s| s.bands.iter().any(|b| b.centre_wavelength_mm == *c))
+        })
+        .collect();
+    let per_band: Vec<(f64, f64)> = bands
+        .iter()
+        .map(|c| {
+            let v: Vec<f64> = studies
+                .iter()
+                .filter_map(|s| {
+                    s.bands
+                        .iter()
+                        .find(|b| b.centre_wavelength_mm == *c)
+                        .map(|b| b.d_rrc_per_db)
+                })
+                .collect();
+            mean_std(&v)
+        })
+        .collect();
+    let (m, s) = mean_std(&studies.iter().map(|s| s.rrc_texture).collect::<Vec<_>>());
+    Ok(SeedSpread {
+        studies: studies.len(),
+        centre_wavelength_mm: bands,
+        mean_d_rrc_per_db: per_band.iter().map(|p| p.0).collect(),
+        std_d_rrc_per_db: per_band.iter().map(|p| p.1).collect(),
+        mean_rrc_texture: m,
+        std_rrc_texture: s,
+    })
+}

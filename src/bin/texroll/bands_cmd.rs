@@ -8,7 +8,8 @@ use std::sync::Mutex;
 use clap::Args;
 use texroll::profile::Profile;
 use texroll::rolling::{simulate, RunParams};
-use texroll::stats::bands::{band_study, BandStudy};
+use texroll::stats::bands::{band_study, seed_spread, BandStudy};
+use texroll::texture::synth::surrogate;
 use texroll::tyre::{tyre_for, TyreSpec};
 
 #[derive(Args)]
@@ -20,6 +21,10 @@ pub struct BandsArgs {
     /// Level change of a band for its sensitivity, dB (±).
     #[arg(long, default_value_t = 3.0)]
     gain_db: f64,
+    /// Also run the study on this many random-phase surrogates of the
+    /// profile (seeds 1..N; same spectrum) and report the spread.
+    #[arg(long, default_value_t = 0)]
+    seeds: u64,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
@@ -57,13 +62,35 @@ pub fn run(args: BandsArgs) -> Result<(), String> {
             .collect()
     };
     let study = band_study(&profile, args.gain_db, &map).map_err(fail)?;
+    let surrogates: Vec<BandStudy> = (1..=args.seeds)
+        .map(|seed| band_study(&surrogate(&profile, seed), args.gain_db, &map).map_err(fail))
+        .collect::<Result<_, _>>()?;
+    let spread = (!surrogates.is_empty())
+        .then(|| seed_spread(&surrogates))
+        .transpose()
+        .map_err(fail)?;
     let secs = started.elapsed().as_secs_f64();
     if args.json {
         let mut v = serde_json::to_value(&study).map_err(|e| e.to_string())?;
         v["wall_time_s"] = serde_json::json!(secs);
+        v["surrogate_spread"] = serde_json::to_value(&spread).map_err(|e| e.to_string())?;
         println!("{}", serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?);
     } else {
         print_study(&args.file, &study, secs);
+        if let Some(s) = &spread {
+            println!();
+            println!(
+                "  over {} random-phase surrogates (same spectrum): RRC_texture {:.3e} ± {:.1e}",
+                s.studies, s.mean_rrc_texture, s.std_rrc_texture
+            );
+            println!("    band [mm]   mean dRRC/dB   ± std");
+            for k in 0..s.centre_wavelength_mm.len() {
+                println!(
+                    "    {:>8}   {:>+12.3e}   {:.1e}",
+                    s.centre_wavelength_mm[k], s.mean_d_rrc_per_db[k], s.std_d_rrc_per_db[k]
+                );
+            }
+        }
     }
     Ok(())
 }
