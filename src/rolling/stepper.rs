@@ -77,7 +77,10 @@ impl<'a> Stepper<'a> {
         // pattern the solution is symmetric, so only half the columns are
         // solved, each coupled to the other half through its mirror:
         // M_ij = G1_ij + G1_i,mirror(j).
-        let symmetric = params.tread.column_stagger_elements == 0 && cols % 2 == 0;
+        // Only the built-in plate is symmetric by construction; modal data
+        // from a file is solved in full.
+        let symmetric =
+            params.tread.column_stagger_elements == 0 && cols % 2 == 0 && matches!(tyre.belt, Belt::Plate(_));
         // Symmetric loads excite only the belt's symmetric (odd q) modes.
         let model = match (&tyre.belt, symmetric) {
             (Belt::Plate(b), true) => Belt::Plate(b.odd_lateral_only()),
