@@ -147,7 +147,7 @@ impl<'a> Stepper<'a> {
     }
 
     /// Moves on by one step and solves it; with `energy`, also integrates
-    /// the belt's damping over the step (Simpson, three states).
+    /// the belt's damping over the step (in closed form, per mode).
     pub fn advance(&mut self, energy: bool) -> StepReport {
         let step = self.step + 1;
         let nt = self.nt;
