@@ -6,6 +6,7 @@ import { computeRrc, readRrcRequest, wireRrc } from './rrc.js';
 import { comparisonRows, wireCompare } from './compare.js';
 import { lastRrcResult } from './rrc.js';
 import { wireBands } from './bands.js';
+import { wireSweep } from './sweep.js';
 import { applyParams, collectParams, download, paramsFromUrl, paramsToUrl } from './params.js';
 
 const $ = (id) => document.getElementById(id);
@@ -323,9 +324,11 @@ try {
 }
 wireRrc();
 wireCompare();
-wireBands(() => {
+const currentSurface = () => {
   const options = readOptions();
   const request = options && readRrcRequest(options);
   return current && request ? { name: current.name, bytes: current.bytes, request } : null;
-});
+};
+wireBands(currentSurface);
+wireSweep(currentSurface);
 loadSample('captif_chipseal_station1.dat');

@@ -389,3 +389,22 @@ test("the band study of a surface runs in the page's worker and gives the CLI's 
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test("the speed sweep of a surface gives the CLI's sweep", async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => document.body.dataset.sweepState === 'running');
+  await page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.sweepState), null, { timeout: 300000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.sweepState), 'done', await page.textContent('#sweep-status'));
+  const points = JSON.parse(await page.getAttribute('#plot-sweep', 'data-points'));
+  const bin = process.env.TEXROLL_BIN ?? join(root, 'target', 'ci', 'texroll');
+  const native = JSON.parse(execFileSync(bin, ['sweep', bundledProfile, '--json'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }));
+  assert.equal(points.length, native.length);
+  native.forEach((n, k) => {
+    assert.equal(points[k].speed_kmh, n.speed_kmh);
+    assert.ok(Math.abs(points[k].rrc_texture - n.rrc_texture) <= 1e-9 * n.rrc_texture, `${n.speed_kmh} km/h`);
+  });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
