@@ -2,8 +2,6 @@
 //! resistance, its simulations run on all cores.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 use clap::Args;
 use texroll::profile::Profile;
@@ -11,6 +9,8 @@ use texroll::rolling::{simulate, RunParams};
 use texroll::stats::bands::{band_study, seed_spread, BandStudy};
 use texroll::texture::synth::surrogate;
 use texroll::tyre::{tyre_for, TyreSpec};
+
+use crate::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct BandsArgs {
@@ -40,26 +40,9 @@ pub fn run(args: BandsArgs) -> Result<(), String> {
     let params = RunParams::default();
     let started = std::time::Instant::now();
     let map = |profiles: &[Profile]| {
-        let out = Mutex::new(vec![None; profiles.len()]);
-        let next = AtomicUsize::new(0);
-        let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
-        std::thread::scope(|scope| {
-            for _ in 0..workers {
-                scope.spawn(|| loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    if k >= profiles.len() {
-                        break;
-                    }
-                    let r = simulate(&profiles[k], &tyre, &params, &mut |_| true).map(|r| r.rrc_texture);
-                    out.lock().expect("no worker panicked")[k] = Some(r);
-                });
-            }
-        });
-        out.into_inner()
-            .expect("no worker panicked")
-            .into_iter()
-            .map(|r| r.expect("every job ran"))
-            .collect()
+        map_on_all_cores(profiles, |p| {
+            simulate(p, &tyre, &params, &mut |_| true).map(|r| r.rrc_texture)
+        })
     };
     let study = band_study(&profile, args.gain_db, &map).map_err(fail)?;
     let surrogates: Vec<BandStudy> = (1..=args.seeds)

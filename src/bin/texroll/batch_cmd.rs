@@ -2,11 +2,11 @@
 //! surfaces run in parallel on the machine's cores.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 use clap::Args;
 use texroll::{rolling_resistance, RrcReport, RrcRequest};
+
+use crate::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct BatchArgs {
@@ -86,28 +86,13 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
     request.tyre.operating_point.speed_kmh = args.speed_kmh;
     request.tyre.operating_point.load_n = args.load_n;
     let files = &args.files;
-    let results: Mutex<Vec<Option<Outcome>>> = Mutex::new(vec![None; files.len()]);
-    let next = AtomicUsize::new(0);
-    let workers = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(files.len());
-    std::thread::scope(|scope| {
-        for _ in 0..workers {
-            scope.spawn(|| loop {
-                let k = next.fetch_add(1, Ordering::Relaxed);
-                if k >= files.len() {
-                    break;
-                }
-                let started = std::time::Instant::now();
-                let outcome = std::fs::read(&files[k])
-                    .map_err(|e| e.to_string())
-                    .and_then(|bytes| rolling_resistance(&bytes, &request, &mut |_| true).map_err(|e| e.to_string()))
-                    .map(|r| (r, started.elapsed().as_secs_f64()));
-                results.lock().expect("no thread panicked holding the lock")[k] = Some(outcome);
-            });
-        }
+    let results: Vec<Outcome> = map_on_all_cores(files, |file| {
+        let started = std::time::Instant::now();
+        std::fs::read(file)
+            .map_err(|e| e.to_string())
+            .and_then(|bytes| rolling_resistance(&bytes, &request, &mut |_| true).map_err(|e| e.to_string()))
+            .map(|r| (r, started.elapsed().as_secs_f64()))
     });
-    let results = results.into_inner().map_err(|e| e.to_string())?;
     let out: Box<dyn std::io::Write> = match &args.csv {
         Some(path) => Box::new(std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?),
         None => Box::new(std::io::stdout()),
@@ -116,7 +101,6 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
     w.write_record(HEADER).map_err(|e| e.to_string())?;
     let mut failed = 0;
     for (file, outcome) in files.iter().zip(results) {
-        let outcome = outcome.unwrap_or_else(|| Err("not run".into()));
         failed += usize::from(outcome.is_err());
         w.write_record(row(&file.display().to_string(), &outcome))
             .map_err(|e| e.to_string())?;

@@ -3,6 +3,7 @@
 
 mod bands_cmd;
 mod batch_cmd;
+mod parallel;
 mod regress_cmd;
 mod rrc_cmd;
 mod sweep_cmd;

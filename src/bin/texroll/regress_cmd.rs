@@ -1,12 +1,12 @@
 //! `texroll regress`: regressions across a table of surfaces (issue 6).
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 use clap::Args;
 use texroll::stats::table::{band_correlation, metric_value, read_surface_table, regress, Regression};
 use texroll::{rolling_resistance, RrcReport, RrcRequest};
+
+use crate::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct RegressArgs {
@@ -37,31 +37,16 @@ pub fn run(args: RegressArgs) -> Result<(), String> {
     }
     let base = args.table.parent().map(PathBuf::from).unwrap_or_default();
     let request = RrcRequest::default();
-    let reports: Mutex<Vec<Option<Result<RrcReport, String>>>> = Mutex::new(vec![None; rows.len()]);
-    let next = AtomicUsize::new(0);
-    std::thread::scope(|scope| {
-        for _ in 0..std::thread::available_parallelism().map_or(1, |n| n.get()) {
-            scope.spawn(|| loop {
-                let k = next.fetch_add(1, Ordering::Relaxed);
-                if k >= rows.len() {
-                    break;
-                }
-                let path = base.join(&rows[k].profile);
-                let r = std::fs::read(&path)
-                    .map_err(|e| format!("{}: {e}", path.display()))
-                    .and_then(|b| {
-                        rolling_resistance(&b, &request, &mut |_| true).map_err(|e| format!("{}: {e}", path.display()))
-                    });
-                reports.lock().expect("no worker panicked")[k] = Some(r);
-            });
-        }
-    });
-    let reports: Vec<RrcReport> = reports
-        .into_inner()
-        .map_err(|e| e.to_string())?
-        .into_iter()
-        .map(|r| r.unwrap_or_else(|| Err("not run".into())))
-        .collect::<Result<_, _>>()?;
+    let reports: Vec<RrcReport> = map_on_all_cores(&rows, |row| {
+        let path = base.join(&row.profile);
+        std::fs::read(&path)
+            .map_err(|e| format!("{}: {e}", path.display()))
+            .and_then(|b| {
+                rolling_resistance(&b, &request, &mut |_| true).map_err(|e| format!("{}: {e}", path.display()))
+            })
+    })
+    .into_iter()
+    .collect::<Result<_, _>>()?;
     let names: Vec<String> = rows.iter().map(|r| r.name.clone()).collect();
     let cats: Vec<Option<String>> = rows.iter().map(|r| r.category.clone()).collect();
     let x: Vec<Option<f64>> = reports

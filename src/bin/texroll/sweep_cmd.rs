@@ -2,11 +2,11 @@
 //! rebuilt for each operating point (the bundled one where it applies).
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 use clap::Args;
 use texroll::{rolling_resistance, RrcRequest};
+
+use crate::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct SweepArgs {
@@ -29,29 +29,18 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
         .iter()
         .flat_map(|&l| args.speeds_kmh.iter().map(move |&v| (v, l)))
         .collect();
-    let out = Mutex::new(vec![None; points.len()]);
-    let next = AtomicUsize::new(0);
-    std::thread::scope(|scope| {
-        for _ in 0..std::thread::available_parallelism().map_or(1, |n| n.get()) {
-            scope.spawn(|| loop {
-                let k = next.fetch_add(1, Ordering::Relaxed);
-                if k >= points.len() {
-                    break;
-                }
-                let mut request = RrcRequest::default();
-                request.tyre.operating_point.speed_kmh = points[k].0;
-                request.tyre.operating_point.load_n = points[k].1;
-                let r = rolling_resistance(&bytes, &request, &mut |_| true).map_err(|e| e.to_string());
-                eprintln!("texroll sweep: {} km/h, {} N done", points[k].0, points[k].1);
-                out.lock().expect("no worker panicked")[k] = Some(r);
-            });
-        }
+    let results = map_on_all_cores(&points, |&(speed, load)| {
+        let mut request = RrcRequest::default();
+        request.tyre.operating_point.speed_kmh = speed;
+        request.tyre.operating_point.load_n = load;
+        let r = rolling_resistance(&bytes, &request, &mut |_| true).map_err(|e| e.to_string());
+        eprintln!("texroll sweep: {speed} km/h, {load} N done");
+        r
     });
-    let results: Vec<_> = out.into_inner().map_err(|e| e.to_string())?;
     let rows: Vec<serde_json::Value> = points
         .iter()
         .zip(results)
-        .map(|(&(v, l), r)| match r.unwrap_or_else(|| Err("not run".into())) {
+        .map(|(&(v, l), r)| match r {
             Ok(rep) => serde_json::json!({
                 "speed_kmh": v, "load_n": l, "rrc_total": rep.result.rrc_total,
                 "rrc_texture": rep.result.rrc_texture, "power_w": rep.result.power_w,

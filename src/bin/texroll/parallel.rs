@@ -1,0 +1,31 @@
+//! The CLI's one way to run independent simulations on all cores.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// `f` of every item, in order, with the items shared out over the
+/// machine's cores from one queue (long and short jobs balance).
+pub fn map_on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let out: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
+    let next = AtomicUsize::new(0);
+    let workers = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(items.len());
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|| loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                if k >= items.len() {
+                    break;
+                }
+                let r = f(&items[k]);
+                out.lock().expect("no worker panicked holding the lock")[k] = Some(r);
+            });
+        }
+    });
+    out.into_inner()
+        .expect("no worker panicked holding the lock")
+        .into_iter()
+        .map(|r| r.expect("every item was taken by a worker"))
+        .collect()
+}
