@@ -11,6 +11,8 @@
 //! the local texture into a ramp over the whole road, which is long-wave
 //! content the road does not have.
 
+use rustfft::{num_complex::Complex, FftPlanner};
+
 use crate::contact::{ContactLaw, ElementLaw, TreadParams};
 use crate::error::Error;
 use crate::profile::Profile;
@@ -99,4 +101,21 @@ pub(crate) fn remove_seam_trend(h: &[f64]) -> Vec<f64> {
     let z1 = h[h.len() - k..].iter().sum::<f64>() / k as f64;
     let slope = (z1 - z0) / (h.len() - k) as f64;
     h.iter().enumerate().map(|(i, z)| z - slope * i as f64).collect()
+}
+
+/// The road's periodic profile edited in the Fourier domain: the seam
+/// trend removed as the road has it, the mean taken out, transformed over
+/// its own length, `edit` applied to the coefficients, transformed back.
+/// Returns the edited heights (mean zero) and the mean. Band edits and
+/// surrogates both work this way.
+pub(crate) fn edit_periodic_spectrum(heights_m: &[f64], edit: impl FnOnce(&mut [Complex<f64>])) -> (Vec<f64>, f64) {
+    let h = remove_seam_trend(heights_m);
+    let n = h.len();
+    let mean = h.iter().sum::<f64>() / n as f64;
+    let mut buf: Vec<Complex<f64>> = h.iter().map(|z| Complex::new(z - mean, 0.0)).collect();
+    let mut planner = FftPlanner::new();
+    planner.plan_fft_forward(n).process(&mut buf);
+    edit(&mut buf);
+    planner.plan_fft_inverse(n).process(&mut buf);
+    (buf.iter().map(|c| c.re / n as f64).collect(), mean)
 }

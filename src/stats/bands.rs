@@ -16,7 +16,6 @@
 //! half the difference of the two one-sided estimates (curvature plus
 //! numerical noise).
 
-use rustfft::{num_complex::Complex, FftPlanner};
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
@@ -41,47 +40,25 @@ pub fn band_edges_mm(exact_centre_mm: f64) -> (f64, f64) {
 
 /// The profile with the wavelengths in [lo_mm, hi_mm) edited.
 pub fn edit_band(profile: &Profile, lo_mm: f64, hi_mm: f64, edit: BandEdit) -> Profile {
-    let h = crate::rolling::road::remove_seam_trend(&profile.heights_m);
-    let n = h.len();
-    let mean = h.iter().sum::<f64>() / n as f64;
-    let mut buf: Vec<Complex<f64>> = h.iter().map(|z| Complex::new(z - mean, 0.0)).collect();
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(n).process(&mut buf);
+    let n = profile.heights_m.len();
     let length_mm = n as f64 * profile.spacing_m * 1e3;
-    for (k, c) in buf.iter_mut().enumerate() {
-        let cycles = k.min(n - k) as f64;
-        let inside = cycles > 0.0 && {
-            let wavelength_mm = length_mm / cycles;
-            wavelength_mm >= lo_mm && wavelength_mm < hi_mm
-        };
-        let factor = match edit {
-            BandEdit::Remove => {
-                if inside {
-                    0.0
-                } else {
-                    1.0
-                }
-            }
-            BandEdit::Alone => {
-                if inside {
-                    1.0
-                } else {
-                    0.0
-                }
-            }
-            BandEdit::GainDb(g) => {
-                if inside {
-                    10f64.powf(g / 20.0)
-                } else {
-                    1.0
-                }
-            }
-        };
-        *c *= factor;
-    }
-    planner.plan_fft_inverse(n).process(&mut buf);
+    let (heights, _mean) = crate::rolling::road::edit_periodic_spectrum(&profile.heights_m, |coefficients| {
+        for (k, c) in coefficients.iter_mut().enumerate() {
+            let cycles = k.min(n - k) as f64;
+            let inside = cycles > 0.0 && {
+                let wavelength_mm = length_mm / cycles;
+                wavelength_mm >= lo_mm && wavelength_mm < hi_mm
+            };
+            let factor = match (edit, inside) {
+                (BandEdit::Remove, true) | (BandEdit::Alone, false) => 0.0,
+                (BandEdit::GainDb(g), true) => 10f64.powf(g / 20.0),
+                _ => 1.0,
+            };
+            *c *= factor;
+        }
+    });
     let mut out = profile.clone();
-    out.heights_m = buf.iter().map(|c| c.re / n as f64).collect();
+    out.heights_m = heights;
     out
 }
 

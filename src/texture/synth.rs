@@ -13,7 +13,7 @@
 use rand::Rng;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rustfft::{num_complex::Complex, FftPlanner};
+use rustfft::num_complex::Complex;
 
 use crate::error::{check_range, Error};
 use crate::profile::Profile;
@@ -36,23 +36,20 @@ pub fn sine_profile(wavelength_m: f64, amplitude_m: f64, length_m: f64, spacing_
 
 /// A random-phase surrogate of `profile` (module docs), reproducible by seed.
 pub fn surrogate(profile: &Profile, seed: u64) -> Profile {
-    let h = crate::rolling::road::remove_seam_trend(&profile.heights_m);
-    let n = h.len();
-    let mean = h.iter().sum::<f64>() / n as f64;
-    let mut buf: Vec<Complex<f64>> = h.iter().map(|z| Complex::new(z - mean, 0.0)).collect();
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(n).process(&mut buf);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    for k in 1..n.div_ceil(2) {
-        let phase: f64 = rng.gen_range(0.0..std::f64::consts::TAU);
-        let c = Complex::from_polar(buf[k].norm(), phase);
-        buf[k] = c;
-        buf[n - k] = c.conj();
-    }
-    buf[0] = Complex::new(0.0, 0.0);
-    planner.plan_fft_inverse(n).process(&mut buf);
+    let (heights, mean) = crate::rolling::road::edit_periodic_spectrum(&profile.heights_m, |buf| {
+        let n = buf.len();
+        for k in 1..n.div_ceil(2) {
+            let phase: f64 = rng.gen_range(0.0..std::f64::consts::TAU);
+            let c = Complex::from_polar(buf[k].norm(), phase);
+            buf[k] = c;
+            buf[n - k] = c.conj();
+        }
+        buf[0] = Complex::new(0.0, 0.0);
+    });
+    let n = heights.len();
     let mut out = Profile::flat(profile.spacing_m, (n - 1) as f64 * profile.spacing_m);
-    out.heights_m = buf.iter().map(|c| c.re / n as f64 + mean).collect();
+    out.heights_m = heights.iter().map(|z| z + mean).collect();
     out
 }
 

@@ -470,52 +470,32 @@ impl BeltModes {
 
     /// Node displacements Σ_k w_n Re(φ_k(i) a_k) / M, m, of modal amplitudes a.
     pub fn evaluate(&self, amplitudes: &[Complex64], out_m: &mut [f64]) {
+        // A mirrored model sees symmetric loads: the first half of the
+        // columns, copied to their mirrors at the end.
+        let cols = self.columns;
+        let used = if self.mirrored { cols / 2 } else { cols };
+        let mut per_column = vec![Complex64::new(0.0, 0.0); used];
+        out_m.iter_mut().for_each(|v| *v = 0.0);
+        for n in 0..=self.n_max {
+            for (c, acc) in per_column.iter_mut().enumerate() {
+                let mut s = Complex64::new(0.0, 0.0);
+                for q in 1..=self.q_max {
+                    s += amplitudes[self.index(n, q)] * self.lateral[q - 1][c];
+                }
+                *acc = s * (Self::weight(n) / self.modal_mass_kg);
+            }
+            for (r, phase) in self.row_phase[n].iter().enumerate() {
+                let row = &mut out_m[r * cols..r * cols + used];
+                for (o, x) in row.iter_mut().zip(&per_column) {
+                    *o += (phase * x).re;
+                }
+            }
+        }
         if self.mirrored {
-            return self.evaluate_mirrored(amplitudes, out_m);
-        }
-        let mut per_column = vec![Complex64::new(0.0, 0.0); self.columns];
-        out_m.iter_mut().for_each(|v| *v = 0.0);
-        for n in 0..=self.n_max {
-            for (c, acc) in per_column.iter_mut().enumerate() {
-                let mut s = Complex64::new(0.0, 0.0);
-                for q in 1..=self.q_max {
-                    s += amplitudes[self.index(n, q)] * self.lateral[q - 1][c];
+            for r in 0..self.rows {
+                for c in 0..used {
+                    out_m[r * cols + cols - 1 - c] = out_m[r * cols + c];
                 }
-                *acc = s * (Self::weight(n) / self.modal_mass_kg);
-            }
-            for (r, phase) in self.row_phase[n].iter().enumerate() {
-                let row = &mut out_m[r * self.columns..(r + 1) * self.columns];
-                for (o, x) in row.iter_mut().zip(&per_column) {
-                    *o += (phase * x).re;
-                }
-            }
-        }
-    }
-
-    /// [`Self::evaluate`] of a mirrored model: the first half of the
-    /// columns, copied to their mirrors.
-    fn evaluate_mirrored(&self, amplitudes: &[Complex64], out_m: &mut [f64]) {
-        let (cols, half) = (self.columns, self.columns / 2);
-        let mut per_column = vec![Complex64::new(0.0, 0.0); half];
-        out_m.iter_mut().for_each(|v| *v = 0.0);
-        for n in 0..=self.n_max {
-            for (c, acc) in per_column.iter_mut().enumerate() {
-                let mut s = Complex64::new(0.0, 0.0);
-                for q in 1..=self.q_max {
-                    s += amplitudes[self.index(n, q)] * self.lateral[q - 1][c];
-                }
-                *acc = s * (Self::weight(n) / self.modal_mass_kg);
-            }
-            for (r, phase) in self.row_phase[n].iter().enumerate() {
-                let row = &mut out_m[r * cols..r * cols + half];
-                for (o, x) in row.iter_mut().zip(&per_column) {
-                    *o += (phase * x).re;
-                }
-            }
-        }
-        for r in 0..self.rows {
-            for c in 0..half {
-                out_m[r * cols + cols - 1 - c] = out_m[r * cols + c];
             }
         }
     }

@@ -106,23 +106,7 @@ pub fn green_decay(belt: &BeltModes, node: usize, max_time_s: f64) -> GreenDecay
         largest.push(x.iter().fold(0.0f64, |a, v| a.max(v.abs())) / dt);
         state = belt.propagate(&state);
     }
-    let (peak_idx, peak) = point.iter().enumerate().fold(
-        (0, 0.0f64),
-        |acc, (i, v)| {
-            if v.abs() > acc.1 {
-                (i, v.abs())
-            } else {
-                acc
-            }
-        },
-    );
-    let last_above = largest.iter().rposition(|&v| v > 0.01 * peak).unwrap_or(0);
-    GreenDecay {
-        decay_1pct_s: (last_above + 1) as f64 * dt,
-        decay_1pct_samples: last_above + 1,
-        point_peak_m_per_ns: peak,
-        point_peak_time_s: (peak_idx + 1) as f64 * dt,
-    }
+    decay_of(&point, &largest, dt)
 }
 
 /// [`green_decay`] for modal data from a file, by direct sampling.
@@ -130,18 +114,20 @@ pub fn sampled_decay(belt: &FirstOrderBelt, node: usize, max_time_s: f64) -> Gre
     let dt = belt.dt_s();
     let samples = (max_time_s / dt).ceil() as usize;
     let point: Vec<f64> = (1..=samples).map(|m| belt.green(node, node, m as f64 * dt)).collect();
+    let largest: Vec<f64> = (1..=samples)
+        .map(|m| (0..belt.nodes()).fold(0.0f64, |a, i| a.max(belt.green(i, node, m as f64 * dt).abs())))
+        .collect();
+    decay_of(&point, &largest, dt)
+}
+
+/// Peak of the point function and the last sample at which any receiver
+/// (`largest`: the largest |g_ij| of each sample) is above 1 % of it.
+fn decay_of(point: &[f64], largest: &[f64], dt: f64) -> GreenDecay {
     let (peak_idx, peak) = point.iter().enumerate().fold(
         (0, 0.0f64),
         |acc, (i, v)| if v.abs() > acc.1 { (i, v.abs()) } else { acc },
     );
-    let last_above = (0..belt.nodes())
-        .filter_map(|i| {
-            (1..=samples)
-                .rev()
-                .find(|&m| belt.green(i, node, m as f64 * dt).abs() > 0.01 * peak)
-        })
-        .max()
-        .map_or(0, |m| m - 1);
+    let last_above = largest.iter().rposition(|&v| v > 0.01 * peak).unwrap_or(0);
     GreenDecay {
         decay_1pct_s: (last_above + 1) as f64 * dt,
         decay_1pct_samples: last_above + 1,
