@@ -7,6 +7,7 @@ import { comparisonRows, wireCompare } from './compare.js';
 import { lastRrcResult } from './rrc.js';
 import { wireBands } from './bands.js';
 import { wireSweep } from './sweep.js';
+import { WorkerJob } from './job.js';
 import { applyParams, collectParams, download, paramsFromUrl, paramsToUrl } from './params.js';
 
 const $ = (id) => document.getElementById(id);
@@ -19,47 +20,9 @@ const LIMITS = {
 };
 const MAX_FILE_BYTES = 64 * 1024 * 1024;
 
-let worker = null;
-let nextId = 1;
-let pending = null; // {id, resolve, reject}
 let current = null; // {name, bytes}
-
-function startWorker() {
-  worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-  worker.onmessage = ({ data }) => {
-    if (!pending || data.id !== pending.id) return;
-    const p = pending;
-    pending = null;
-    if (data.version) $('version').textContent = data.version;
-    data.ok ? p.resolve(data) : p.reject(new Error(data.error));
-  };
-  worker.onerror = (e) => {
-    if (pending) {
-      pending.reject(new Error(`the computation stopped: ${e.message ?? 'worker error'}`));
-      pending = null;
-    }
-    worker.terminate();
-    startWorker();
-  };
-}
-
-function runInWorker(bytes, options) {
-  return new Promise((resolve, reject) => {
-    const id = nextId++;
-    pending = { id, resolve, reject };
-    // Copy: the transferred buffer leaves this thread, the file stays loaded.
-    const copy = bytes.slice().buffer;
-    worker.postMessage({ id, bytes: copy, options }, [copy]);
-  });
-}
-
-function cancel() {
-  if (!pending) return;
-  pending.reject(new Error('cancelled'));
-  pending = null;
-  worker.terminate();
-  startWorker();
-}
+// The metrics run in a worker of their own (the file copied, so it stays loaded).
+const metricsJob = new WorkerJob('computation');
 
 /** Reads and checks a numeric field; shows the problem next to it. */
 function numberField(id) {
@@ -195,7 +158,8 @@ async function compute() {
   $('cancel').hidden = false;
   let simulation = Promise.resolve(false);
   try {
-    const { report, ms } = await runInWorker(current.bytes, options);
+    const { report, ms, version } = await metricsJob.run({ bytes: current.bytes, options });
+    if (version) $('version').textContent = version;
     renderMetrics(current.name, report);
     renderPlots(report);
     $('status').textContent = `${current.name}: computed in ${ms.toFixed(0)} ms.`;
@@ -311,11 +275,10 @@ function wire() {
   $('rrc-cancel').addEventListener('click', () => {
     batchStopped = true;
   });
-  $('cancel').addEventListener('click', cancel);
+  $('cancel').addEventListener('click', () => metricsJob.cancel());
   for (const id of ['alpha', 'kappa', 'spacing']) $(id).addEventListener('input', () => numberField(id));
 }
 
-startWorker();
 wire();
 try {
   paramsFromUrl();

@@ -3,36 +3,11 @@
 // progress and cancel; a bar chart of dRRC/dB with its noise, and the three
 // texture ranges. The numbers come from the core (`band_study`).
 
+import { WorkerJob } from './job.js';
+
 const $ = (id) => document.getElementById(id);
 
-let worker = null;
-let pending = null;
-let nextId = 1;
-
-function startWorker() {
-  worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-  worker.onmessage = ({ data }) => {
-    if (!pending || data.id !== pending.id) return;
-    if (data.progress) return pending.onProgress(data.progress);
-    const p = pending;
-    pending = null;
-    data.ok ? p.resolve(data) : p.reject(new Error(data.error));
-  };
-  worker.onerror = (e) => {
-    if (pending) pending.reject(new Error(`the study stopped: ${e.message ?? 'worker error'}`));
-    pending = null;
-    worker.terminate();
-    startWorker();
-  };
-}
-
-function cancelBands() {
-  if (!pending) return;
-  pending.reject(new Error('cancelled'));
-  pending = null;
-  worker.terminate();
-  startWorker();
-}
+let job = null;
 
 function render(study) {
   const b = study.bands;
@@ -68,7 +43,7 @@ function render(study) {
 
 /** Runs the study of `bytes` with `request` (the RRC's) in the worker. */
 export async function computeBands(name, bytes, request) {
-  cancelBands();
+  job.cancel();
   const status = $('bands-status');
   const bar = $('bands-progress');
   document.body.dataset.bandsState = 'running';
@@ -76,19 +51,9 @@ export async function computeBands(name, bytes, request) {
   bar.value = 0;
   $('bands-cancel').hidden = false;
   try {
-    const data = await new Promise((resolve, reject) => {
-      const id = nextId++;
-      pending = {
-        id,
-        resolve,
-        reject,
-        onProgress: (p) => {
-          bar.value = p.run / p.runs;
-          status.textContent = `${name}: run ${p.run} of ${p.runs}…`;
-        },
-      };
-      const copy = bytes.slice().buffer;
-      worker.postMessage({ id, kind: 'bands', bytes: copy, request, gain_db: 3 }, [copy]);
+    const data = await job.run({ kind: 'bands', bytes, request, gain_db: 3 }, (p) => {
+      bar.value = p.run / p.runs;
+      status.textContent = `${name}: run ${p.run} of ${p.runs}…`;
     });
     render(data.report);
     status.textContent = `${name}: ${data.report.runs} runs in ${(data.ms / 1000).toFixed(1)} s; base RRC_texture ${data.report.rrc_texture.toFixed(5)}.`;
@@ -103,8 +68,8 @@ export async function computeBands(name, bytes, request) {
 }
 
 export function wireBands(currentSurface) {
-  startWorker();
-  $('bands-cancel').addEventListener('click', cancelBands);
+  job = new WorkerJob('band study');
+  $('bands-cancel').addEventListener('click', () => job.cancel());
   $('bands-run').addEventListener('click', () => {
     const s = currentSurface();
     if (s) computeBands(s.name, s.bytes, s.request);

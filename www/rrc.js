@@ -4,6 +4,7 @@
 // Rust core (`rrc` of the wasm façade).
 
 import { recordSurface } from './compare.js';
+import { WorkerJob } from './job.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -24,33 +25,10 @@ export const RRC_LIMITS = {
   revolutions: { min: 1, max: 50, label: 'Revolutions at most' },
 };
 
-let worker = null;
-let pending = null;
-let nextId = 1;
-
-function startWorker() {
-  worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-  worker.onmessage = ({ data }) => {
-    if (!pending || data.id !== pending.id) return;
-    if (data.progress) return pending.onProgress(data.progress);
-    const p = pending;
-    pending = null;
-    data.ok ? p.resolve(data) : p.reject(new Error(data.error));
-  };
-  worker.onerror = (e) => {
-    if (pending) pending.reject(new Error(`the simulation stopped: ${e.message ?? 'worker error'}`));
-    pending = null;
-    worker.terminate();
-    startWorker();
-  };
-}
+let job = null;
 
 export function cancelRrc() {
-  if (!pending) return;
-  pending.reject(new Error('cancelled'));
-  pending = null;
-  worker.terminate();
-  startWorker();
+  job?.cancel();
 }
 
 function field(id) {
@@ -188,19 +166,9 @@ export async function computeRrc(name, bytes, request, metrics) {
   $('rrc-cancel').hidden = false;
   status.textContent = `${name}: simulating…`;
   try {
-    const data = await new Promise((resolve, reject) => {
-      const id = nextId++;
-      pending = {
-        id,
-        resolve,
-        reject,
-        onProgress: (p) => {
-          bar.value = p.revolutions / p.max_revolutions;
-          status.textContent = `${name}: ${p.phase.replace('_', ' ')}, revolution ${p.revolutions.toFixed(2)}…`;
-        },
-      };
-      const copy = bytes.slice().buffer;
-      worker.postMessage({ id, kind: 'rrc', bytes: copy, request }, [copy]);
+    const data = await job.run({ kind: 'rrc', bytes, request }, (p) => {
+      bar.value = p.revolutions / p.max_revolutions;
+      status.textContent = `${name}: ${p.phase.replace('_', ' ')}, revolution ${p.revolutions.toFixed(2)}…`;
     });
     const r = data.report.result;
     renderTable(r);
@@ -235,7 +203,7 @@ export function lastRrcResult() {
 }
 
 export function wireRrc() {
-  startWorker();
+  job = new WorkerJob('simulation');
   $('map-instant').addEventListener('input', (e) => lastResult && renderForceMap(lastResult, Number(e.target.value)));
   $('rrc-cancel').addEventListener('click', cancelRrc);
   for (const id of Object.keys(RRC_LIMITS)) $(id).addEventListener('input', () => field(id));

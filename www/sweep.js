@@ -2,40 +2,17 @@
 // speed in its own worker, the tyre model rebuilt for each, with progress
 // and cancel; a plot of RRC_texture and the power against speed.
 
+import { WorkerJob } from './job.js';
+
 const $ = (id) => document.getElementById(id);
 export const SWEEP_SPEEDS_KMH = [20, 40, 60, 80, 100, 120];
 
-let worker = null;
-let pending = null;
-let nextId = 1;
+let job = null;
 let stopped = false;
-
-function startWorker() {
-  worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-  worker.onmessage = ({ data }) => {
-    if (!pending || data.id !== pending.id || data.progress) return;
-    const p = pending;
-    pending = null;
-    data.ok ? p.resolve(data) : p.reject(new Error(data.error));
-  };
-}
-
-function run(bytes, request) {
-  return new Promise((resolve, reject) => {
-    const id = nextId++;
-    pending = { id, resolve, reject };
-    const copy = bytes.slice().buffer;
-    worker.postMessage({ id, kind: 'rrc', bytes: copy, request }, [copy]);
-  });
-}
 
 function cancelSweep() {
   stopped = true;
-  if (!pending) return;
-  pending.reject(new Error('cancelled'));
-  pending = null;
-  worker.terminate();
-  startWorker();
+  job.cancel();
 }
 
 export async function computeSweep(name, bytes, request) {
@@ -50,7 +27,7 @@ export async function computeSweep(name, bytes, request) {
       status.textContent = `${name}: ${v} km/h (${k + 1} of ${SWEEP_SPEEDS_KMH.length})…`;
       const req = structuredClone(request);
       req.tyre.operating_point.speed_kmh = v;
-      const { report } = await run(bytes, req);
+      const { report } = await job.run({ kind: 'rrc', bytes, request: req });
       points.push({ speed_kmh: v, rrc_texture: report.result.rrc_texture, power_w: report.result.power_w });
     }
     if (window.Plotly) {
@@ -79,7 +56,7 @@ export async function computeSweep(name, bytes, request) {
 }
 
 export function wireSweep(currentSurface) {
-  startWorker();
+  job = new WorkerJob('speed sweep');
   $('sweep-cancel').addEventListener('click', cancelSweep);
   $('sweep-run').addEventListener('click', () => {
     const s = currentSurface();
