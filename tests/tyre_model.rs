@@ -89,9 +89,8 @@ fn recursion_equals_the_seed_convolution() {
     }
 }
 
-/// ∫_a^b g_ij dt by Simpson's rule on 200 intervals.
-fn green_integral(belt: &BeltModes, i: usize, j: usize, a: f64, b: f64) -> f64 {
-    let n = 200;
+/// ∫_a^b g_ij dt by Simpson's rule on `n` (even) intervals.
+fn green_integral(belt: &BeltModes, i: usize, j: usize, a: f64, b: f64, n: usize) -> f64 {
     let h = (b - a) / n as f64;
     (0..=n)
         .map(|k| {
@@ -126,7 +125,7 @@ fn held_forces_equal_the_convolution_with_step_integrals() {
             (0..nodes)
                 .map(|i| {
                     (0..nodes)
-                        .map(|j| green_integral(&belt, i, j, lag as f64 * dt, (lag + 1) as f64 * dt))
+                        .map(|j| green_integral(&belt, i, j, lag as f64 * dt, (lag + 1) as f64 * dt, 200))
                         .collect()
                 })
                 .collect()
@@ -215,22 +214,8 @@ fn integral_of_green_is_static_compliance() {
         let dt = 2e-6;
         let belt = BeltModes::new(&tyre, &g, 30, 4, speed, dt);
         for (i, j) in [(0, 0), (0, 1), (1, 0)] {
-            // Simpson's rule over 0.2 s (e^{−αt/2} = e^{−50}).
-            let n = 100_000;
-            let integral: f64 = (0..=n)
-                .map(|k| {
-                    let w = if k == 0 || k == n {
-                        1.0
-                    } else if k % 2 == 1 {
-                        4.0
-                    } else {
-                        2.0
-                    };
-                    w * belt.green(i, j, k as f64 * dt)
-                })
-                .sum::<f64>()
-                * dt
-                / 3.0;
+            // Simpson's rule over 0.2 s (e^{−αt/2} = e^{−50}), at the belt's δt.
+            let integral = green_integral(&belt, i, j, 0.0, 100_000.0 * dt, 100_000);
             let c = belt.static_compliance(i, j);
             assert!(
                 rel(integral, c) < 1e-6,
