@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::Error;
 use crate::profile::{read_profile, Profile, ReadOptions, ReadReport};
 use crate::rolling::{simulate, simulate_with_reference, Progress, RunParams, RunResult};
+use crate::texture::unevenness::{remove_unevenness, UnevennessRemoved};
 use crate::texture::{analyse_texture, Segment, TextureOptions};
 use crate::tyre::{tyre_for, TyreModel, TyreSpec};
 
@@ -43,8 +44,9 @@ pub struct MetricsReport {
     pub etd_mm: Option<f64>,
     pub rms_mm: f64,
     pub ra_mm: f64,
-    pub rsk: f64,
-    pub rku: f64,
+    /// `None` (JSON null) for a flat profile; `notes` says why.
+    pub rsk: Option<f64>,
+    pub rku: Option<f64>,
     pub lmi_db: Option<f64>,
     pub lma_db: Option<f64>,
     pub lme_db: Option<f64>,
@@ -60,6 +62,9 @@ pub struct MetricsReport {
     pub spectrum: SpectrumArrays,
     pub segments: Vec<Segment>,
     pub read: ReadReport,
+    /// Metrics left undefined, and why.
+    #[serde(default)]
+    pub notes: Vec<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub preview: Option<ProfilePreview>,
 }
@@ -97,15 +102,16 @@ pub fn preview(profile: &Profile, points: usize) -> ProfilePreview {
 
 /// Texture metrics of a profile already read.
 pub fn metrics_report(profile: &Profile, request: &AnalysisRequest) -> Result<MetricsReport, Error> {
+    crate::texture::plausible::check_texture(profile)?;
     let m = analyse_texture(profile, &request.texture)?;
     Ok(MetricsReport {
         mpd_mm: m.mpd.mpd_mm,
         mpd_stdev_mm: m.mpd.stdev_mm,
         etd_mm: m.etd_mm,
-        rms_mm: m.amplitude.rms_mm,
-        ra_mm: m.amplitude.ra_mm,
-        rsk: m.amplitude.rsk,
-        rku: m.amplitude.rku,
+        rms_mm: m.amplitude.map_or(0.0, |a| a.rms_mm),
+        ra_mm: m.amplitude.map_or(0.0, |a| a.ra_mm),
+        rsk: m.amplitude.map(|a| a.rsk),
+        rku: m.amplitude.map(|a| a.rku),
         lmi_db: m.spectrum.lmi_db,
         lma_db: m.spectrum.lma_db,
         lme_db: m.spectrum.lme_db,
@@ -124,6 +130,7 @@ pub fn metrics_report(profile: &Profile, request: &AnalysisRequest) -> Result<Me
         },
         segments: m.mpd.segments,
         read: profile.report.clone(),
+        notes: m.notes,
         preview: (request.preview_points > 0).then(|| preview(profile, request.preview_points)),
     })
 }
@@ -151,6 +158,10 @@ pub struct RrcRequest {
     /// smooth-road patch and `tyre.grid.contact_margin_m` only, as in the
     /// seed (margin 0).
     pub clear_texture_peaks: bool,
+    /// Cut-off wavelength of the unevenness filter applied before the
+    /// contact run, mm (`None`: off); default 500 mm, the upper end of
+    /// megatexture (docs/model.md, "Unevenness").
+    pub unevenness_cutoff_mm: Option<f64>,
 }
 
 impl Default for RrcRequest {
@@ -160,9 +171,13 @@ impl Default for RrcRequest {
             tyre: TyreSpec::default(),
             run: RunParams::default(),
             clear_texture_peaks: true,
+            unevenness_cutoff_mm: Some(crate::texture::unevenness::DEFAULT_CUTOFF_MM),
         }
     }
 }
+
+/// A profile as the contact run takes it, and what was filtered out of it.
+pub type RoadTexture = (Profile, Option<UnevennessRemoved>);
 
 // Higher peaks than the grid's largest clearance
 // (`tyre::params::MAX_TEXTURE_CLEARANCE_M`) are caught by the run's edge
@@ -177,6 +192,29 @@ use crate::tyre::params::MAX_TEXTURE_CLEARANCE_M;
 pub const EXPECTED_RISE_M: f64 = 2e-3;
 
 impl RrcRequest {
+    /// The profile as the contact run takes it: refused if it cannot be
+    /// road texture ([`crate::texture::plausible`]), its unevenness removed
+    /// ([`crate::texture::unevenness`]) when the filter is on.
+    pub fn road_texture(&self, profile: &Profile) -> Result<RoadTexture, Error> {
+        if let Some(cutoff) = self.unevenness_cutoff_mm {
+            crate::error::check_range("unevenness_cutoff_mm", cutoff, 100.0, 10_000.0)?;
+        }
+        crate::texture::plausible::check_for_contact(profile, self.unevenness_cutoff_mm.is_some())?;
+        Ok(match self.unevenness_cutoff_mm {
+            Some(cutoff) => {
+                let (heights_m, removed) = remove_unevenness(&profile.heights_m, profile.spacing_m, cutoff);
+                (
+                    Profile {
+                        heights_m,
+                        ..profile.clone()
+                    },
+                    Some(removed),
+                )
+            }
+            None => (profile.clone(), None),
+        })
+    }
+
     /// The tyre spec of a run of this request on `profile`: the element
     /// length, column pitch and smooth-road tread stiffness from the tread,
     /// and the texture clearance from the profile's highest peak plus the
@@ -224,6 +262,37 @@ pub type RunOnTyre<'a> = dyn Fn(&[Profile], &TyreModel, Option<f64>) -> Vec<Resu
 /// beside each run. A single run keeps computing it beside itself (on the
 /// second core natively).
 pub fn run_clearing(
+    request: &RrcRequest,
+    profiles: &[Profile],
+    run_on: &RunOnTyre,
+) -> Result<Vec<Result<RunResult, Error>>, Error> {
+    let prepared: Vec<Result<RoadTexture, Error>> = profiles.iter().map(|p| request.road_texture(p)).collect();
+    let usable: Vec<usize> = (0..profiles.len()).filter(|&k| prepared[k].is_ok()).collect();
+    let roads: Vec<Profile> = usable
+        .iter()
+        .filter_map(|&k| prepared[k].as_ref().ok().map(|(p, _)| p.clone()))
+        .collect();
+    let mut runs = if roads.is_empty() {
+        Vec::new()
+    } else {
+        run_clearing_roads(request, &roads, run_on)?
+    }
+    .into_iter();
+    Ok(prepared
+        .into_iter()
+        .map(|prep| {
+            let (_, removed) = prep?;
+            let mut run = runs
+                .next()
+                .unwrap_or_else(|| Err(Error::Analysis("the run of this profile returned nothing".into())))?;
+            run.unevenness = removed;
+            Ok(run)
+        })
+        .collect())
+}
+
+/// [`run_clearing`] of profiles already prepared as road texture.
+fn run_clearing_roads(
     request: &RrcRequest,
     profiles: &[Profile],
     run_on: &RunOnTyre,
@@ -339,6 +408,8 @@ pub fn rolling_resistance_with(
     }
     let profile = read_profile(bytes, &request.analysis.read)?;
     let metrics = metrics_report(&profile, &request.analysis)?;
-    let result = simulate(&profile, tyre, &request.run, progress)?;
+    let (road, removed) = request.road_texture(&profile)?;
+    let mut result = simulate(&road, tyre, &request.run, progress)?;
+    result.unevenness = removed;
     Ok(RrcReport { metrics, result })
 }

@@ -209,7 +209,8 @@ fn batch_writes_one_row_per_surface_and_names_failures() {
         "--csv",
         out_csv.to_str().unwrap(),
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // A surface that failed makes the whole batch fail, its rows written.
+    assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("1 of 2 surfaces failed"));
     let text = std::fs::read_to_string(&out_csv).unwrap();
     let lines: Vec<&str> = text.lines().collect();
@@ -349,4 +350,101 @@ fn bands_refuses_an_unknown_category_by_name() {
     assert!(!out.status.success());
     let msg = String::from_utf8_lossy(&out.stderr);
     assert!(msg.contains("category") && msg.contains("cobbles"), "{msg}");
+}
+
+/// The random macrotexture sample rewritten as `Distance_m,Height_mm`, a
+/// header naming a different unit per column (issue 12's first case).
+fn metre_millimetre_file(dir: &std::path::Path) -> std::path::PathBuf {
+    let p = texroll::profile::read_profile(
+        &std::fs::read(RANDOM).unwrap(),
+        &texroll::profile::ReadOptions::default(),
+    )
+    .unwrap();
+    let mut text = String::from("Distance_m,Height_mm\n");
+    for (i, z) in p.heights_m.iter().enumerate() {
+        text += &format!("{:.6},{:.5}\n", i as f64 * p.spacing_m, z * 1e3);
+    }
+    let path = dir.join("distance_m_height_mm.csv");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn units_per_column_are_honoured_and_wrong_units_refused_on_every_reading_command() {
+    let dir = scratch_dir("units");
+    let file = metre_millimetre_file(&dir);
+    let f = file.to_str().unwrap();
+    let out = texroll(&["metrics", f, "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["read"]["x_units"], "m");
+    assert_eq!(v["read"]["z_units"], "mm");
+    assert_eq!(v["read"]["z_units_source"], "named in the column header");
+    assert!((v["rms_mm"].as_f64().unwrap() - 1.206).abs() < 2e-3, "{}", v["rms_mm"]);
+    // One unit for both columns (the old reading) makes heights of metres:
+    // refused as texture, with the cause named, by metrics and rrc alike.
+    for command in ["metrics", "rrc", "batch", "sweep", "bands"] {
+        let out = texroll(&[command, f, "--units", "m"]);
+        assert!(!out.status.success(), "{command}");
+        // batch names the error in its row, the others on stderr.
+        let err = String::from_utf8_lossy(&out.stderr) + String::from_utf8_lossy(&out.stdout);
+        assert!(
+            err.contains("cannot be road texture") && err.contains("Likely cause: the height unit"),
+            "{command}: {err}"
+        );
+    }
+    // --z-units puts it right again.
+    let out = texroll(&["metrics", f, "--units", "m", "--z-units", "mm", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let again: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(again["rms_mm"], v["rms_mm"]);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn an_unconverged_run_exits_non_zero_unless_allowed_and_says_why() {
+    // A tolerance of 0.01 % and room for one window only: the first window
+    // (−0.37 % on this sample) cannot meet it.
+    let args = [
+        "rrc",
+        RANDOM,
+        "--max-revolutions",
+        "1.5",
+        "--load-tolerance",
+        "0.0001",
+        "--json",
+    ];
+    let out = texroll(&args);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("did not converge") && err.contains("the load was not met"),
+        "{err}"
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["converged"], false);
+    assert!(v["failure"].as_str().unwrap().contains("--max-revolutions"));
+    let mut allowed = args.to_vec();
+    allowed.push("--allow-unconverged");
+    let out = texroll(&allowed);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn a_flat_profile_is_a_smooth_reference_road_with_undefined_shape_metrics() {
+    let dir = scratch_dir("flat");
+    let file = dir.join("flat.csv");
+    let text: String = std::iter::once("x_mm,z_mm\n".to_string())
+        .chain((0..4001).map(|i| format!("{},0\n", i as f64 * 0.5)))
+        .collect();
+    std::fs::write(&file, text).unwrap();
+    let out = texroll(&["rrc", file.to_str().unwrap(), "--void-elements", "0", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["rsk"].is_null() && v["rku"].is_null() && v["lma_db"].is_null());
+    assert_eq!(v["rms_mm"], 0.0);
+    assert!(v["metrics"]["notes"][0].as_str().unwrap().contains("flat"));
+    // A slick tread on a flat road: no texture loss (tests/rolling.rs).
+    assert!(v["rrc_texture"].as_f64().unwrap().abs() < 1e-6, "{}", v["rrc_texture"]);
+    std::fs::remove_dir_all(&dir).ok();
 }

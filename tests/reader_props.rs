@@ -67,7 +67,8 @@ proptest! {
         }
         let options = ReadOptions { units: (!header).then_some(unit), ..ReadOptions::default() };
         let p = read_profile(text.as_bytes(), &options).unwrap();
-        prop_assert_eq!(p.report.units, unit);
+        prop_assert_eq!(p.report.x_units, unit);
+        prop_assert_eq!(p.report.z_units, unit);
         prop_assert_eq!(p.report.decimal_comma, decimal_comma);
         prop_assert_eq!(p.len(), heights_um.len());
         prop_assert!((p.spacing_m * 1e3 - spacing_mm).abs() < 1e-9);
@@ -92,8 +93,8 @@ fn units_are_detected_from_magnitudes() {
     };
     for (per_mm, unit) in [(1.0, LengthUnit::Mm), (1e-3, LengthUnit::M), (1e3, LengthUnit::Um)] {
         let p = read_profile(write(per_mm).as_bytes(), &ReadOptions::default()).unwrap();
-        assert_eq!(p.report.units, unit);
-        assert!(p.report.units_source.starts_with("detected"));
+        assert_eq!((p.report.x_units, p.report.z_units), (unit, unit));
+        assert!(p.report.x_units_source.starts_with("detected"));
         assert!((p.spacing_m - 0.5e-3).abs() < 1e-12);
     }
 }

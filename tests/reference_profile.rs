@@ -25,7 +25,8 @@ fn reads_the_captif_file() {
     let p = read_profile(CAPTIF_STATION1, &ReadOptions::default()).unwrap();
     let r = &p.report;
     assert_eq!(r.format, "captif-slp");
-    assert_eq!(r.units, LengthUnit::Mm);
+    assert_eq!((r.x_units, r.z_units), (LengthUnit::Mm, LengthUnit::Mm));
+    assert_eq!(r.z_units_source, "named in the column header");
     assert_eq!(r.rows, 51290);
     assert!((r.native_spacing_mm - 0.0375).abs() < 1e-3);
     assert!(!r.resampled);

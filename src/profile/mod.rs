@@ -43,9 +43,11 @@ impl LengthUnit {
 
     pub fn parse(text: &str) -> Option<LengthUnit> {
         match text.trim().to_ascii_lowercase().as_str() {
-            "mm" => Some(LengthUnit::Mm),
-            "m" => Some(LengthUnit::M),
-            "um" | "µm" | "μm" | "micron" | "microns" => Some(LengthUnit::Um),
+            "mm" | "millimetre" | "millimetres" | "millimeter" | "millimeters" => Some(LengthUnit::Mm),
+            "m" | "metre" | "metres" | "meter" | "meters" => Some(LengthUnit::M),
+            "um" | "µm" | "μm" | "micron" | "microns" | "micrometre" | "micrometres" | "micrometer" | "micrometers" => {
+                Some(LengthUnit::Um)
+            }
             _ => None,
         }
     }
@@ -67,8 +69,13 @@ pub enum GridChoice {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ReadOptions {
-    /// Units of x and z; `None` detects them (header first, then magnitudes).
+    /// Units of x and z together; `None` detects them (the column header
+    /// first, then magnitudes). `x_units` and `z_units` override it per column.
     pub units: Option<LengthUnit>,
+    /// Unit of the distance column (overrides `units`).
+    pub x_units: Option<LengthUnit>,
+    /// Unit of the height column (overrides `units`).
+    pub z_units: Option<LengthUnit>,
     /// Sample spacing for one-column files, in mm.
     pub spacing_mm: Option<f64>,
     /// Height values that mark a drop-out (compared exactly).
@@ -84,6 +91,8 @@ impl Default for ReadOptions {
     fn default() -> Self {
         ReadOptions {
             units: None,
+            x_units: None,
+            z_units: None,
             spacing_mm: None,
             sentinels: vec![-9999.0, 9999.0, -99999.0, 99999.0, -999999.0],
             grid: GridChoice::Native,
@@ -100,9 +109,15 @@ pub struct ReadReport {
     pub delimiter: String,
     pub decimal_comma: bool,
     pub header_lines: usize,
-    pub units: LengthUnit,
-    /// How the units were decided, in words.
-    pub units_source: String,
+    /// Unit of the distance column (mm for a one-column file, whose x
+    /// comes from the spacing option).
+    pub x_units: LengthUnit,
+    /// How the distance unit was decided, in words.
+    pub x_units_source: String,
+    /// Unit of the height column.
+    pub z_units: LengthUnit,
+    /// How the height unit was decided, in words.
+    pub z_units_source: String,
     /// Number of data rows read.
     pub rows: usize,
     /// Grid points that were drop-outs in the file and were interpolated.
@@ -157,8 +172,10 @@ impl Profile {
                 delimiter: String::new(),
                 decimal_comma: false,
                 header_lines: 0,
-                units: LengthUnit::M,
-                units_source: "generated".into(),
+                x_units: LengthUnit::M,
+                x_units_source: "generated".into(),
+                z_units: LengthUnit::M,
+                z_units_source: "generated".into(),
                 rows: n,
                 dropout_points: 0,
                 gap_points: 0,
@@ -184,8 +201,10 @@ impl Profile {
                 delimiter: String::new(),
                 decimal_comma: false,
                 header_lines: 0,
-                units: LengthUnit::M,
-                units_source: "given".into(),
+                x_units: LengthUnit::M,
+                x_units_source: "given".into(),
+                z_units: LengthUnit::M,
+                z_units_source: "given".into(),
                 rows: n,
                 dropout_points: 0,
                 gap_points: 0,

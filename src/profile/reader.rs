@@ -162,31 +162,91 @@ fn detect_format(lines: &[&str], forced_decimal_comma: Option<bool>) -> (Delimit
     (delim, decimal_comma)
 }
 
-/// Units named in header text, e.g. `Distance (mm)` or `z [µm]`. The
-/// column header stands next to the data, so the search runs upwards from
-/// it (a metadata line such as `Start Pos (m)` must not decide).
-fn units_from_header(header: &[&str]) -> Option<LengthUnit> {
-    for line in header.iter().rev() {
-        let lower = line.to_lowercase();
-        for (open, close) in [('(', ')'), ('[', ']')] {
-            let mut rest = lower.as_str();
-            while let Some(start) = rest.find(open) {
-                let after = &rest[start + open.len_utf8()..];
-                let Some(end) = after.find(close) else { break };
-                if let Some(unit) = LengthUnit::parse(&after[..end]) {
-                    return Some(unit);
-                }
-                rest = &after[end..];
+/// The first unit a piece of header text names: in brackets (`z (mm)`,
+/// `height [µm]`) or as a name's suffix after `_` or `-` (`x_mm`,
+/// `Distance_m`, `height-um`).
+fn unit_named_in(text: &str) -> Option<LengthUnit> {
+    units_named_in(text).into_iter().next()
+}
+
+/// Every unit a piece of header text names, in the order written.
+fn units_named_in(text: &str) -> Vec<LengthUnit> {
+    let lower = text.to_lowercase();
+    let mut found: Vec<(usize, LengthUnit)> = Vec::new();
+    for (open, close) in [('(', ')'), ('[', ']')] {
+        let mut from = 0;
+        while let Some(start) = lower[from..].find(open).map(|s| s + from) {
+            let after = start + open.len_utf8();
+            let Some(end) = lower[after..].find(close).map(|e| e + after) else {
+                break;
+            };
+            if let Some(unit) = LengthUnit::parse(&lower[after..end]) {
+                found.push((start, unit));
             }
-        }
-        if let Some(pos) = lower.find("unit") {
-            let tail = lower[pos..].split([':', '=']).nth(1).unwrap_or("");
-            if let Some(unit) = tail.split_whitespace().next().and_then(LengthUnit::parse) {
-                return Some(unit);
-            }
+            from = end;
         }
     }
-    None
+    // Suffixes: the word after the last `_` or `-` of a name.
+    let mut offset = 0;
+    for word in lower.split(|c: char| c.is_whitespace() || matches!(c, ',' | ';' | '\t')) {
+        if let Some(cut) = word.rfind(['_', '-']).filter(|&c| c > 0) {
+            let tail = word[cut + 1..].trim_end_matches(|c: char| !c.is_alphanumeric() && c != 'µ' && c != 'μ');
+            if let Some(unit) = LengthUnit::parse(tail) {
+                found.push((offset + cut, unit));
+            }
+        }
+        offset += word.len() + 1;
+    }
+    found.sort_by_key(|&(at, _)| at);
+    found.into_iter().map(|(_, u)| u).collect()
+}
+
+/// A unit a metadata line states for the whole file (`Units: mm`,
+/// `unit = µm`), searched upwards from the data.
+fn unit_stated_for_file(header: &[&str]) -> Option<LengthUnit> {
+    header.iter().rev().find_map(|line| {
+        let lower = line.to_lowercase();
+        let pos = lower.find("unit")?;
+        let tail = lower[pos..].split([':', '=']).nth(1)?;
+        tail.split_whitespace().next().and_then(LengthUnit::parse)
+    })
+}
+
+/// The units the column header line (the last header line above the data)
+/// names for the distance and the height column, each `None` if it names
+/// none. Its fields are split like the data; a header whose field count
+/// differs (`x (mm) z (mm)` above white-space delimited data) gives its
+/// units in order, the last two for x and z.
+fn column_units_from_header(
+    header: &[&str],
+    delim: Delimiter,
+    columns: usize,
+    layout: Layout,
+) -> (Option<LengthUnit>, Option<LengthUnit>) {
+    let Some(line) = header.iter().rev().find(|l| !l.trim().is_empty()) else {
+        return (None, None);
+    };
+    let line = line.trim_start().trim_start_matches(['#', '%', '/']);
+    let (x_col, z_col) = match layout {
+        Layout::Z => (None, 0),
+        Layout::XZ => (Some(0), 1),
+        Layout::IndexXZ => (Some(1), 2),
+    };
+    let fields: Vec<&str> = delim.split(line).into_iter().filter(|f| !f.is_empty()).collect();
+    if fields.len() == columns {
+        return (
+            x_col.and_then(|c| unit_named_in(fields[c])),
+            unit_named_in(fields[z_col]),
+        );
+    }
+    let units = units_named_in(line);
+    match (layout, units.as_slice()) {
+        (Layout::Z, [.., z]) => (None, Some(*z)),
+        (_, [.., x, z]) => (Some(*x), Some(*z)),
+        // One unit on a line that does not split into columns: both.
+        (_, [u]) => (Some(*u), Some(*u)),
+        _ => (None, None),
+    }
 }
 
 fn median(mut values: Vec<f64>) -> f64 {
@@ -197,22 +257,24 @@ fn median(mut values: Vec<f64>) -> f64 {
     values[values.len() / 2]
 }
 
-/// Units from magnitudes when no header names them. The x step is the
-/// strongest clue (profilometers sample at 0.01-5 mm); heights decide for
-/// one-column files (texture spans 0.1-100 mm).
-fn units_from_magnitudes(x: Option<&[f64]>, z: &[f64]) -> (LengthUnit, String) {
-    if let Some(x) = x {
-        let steps: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
-        let h = median(steps);
-        let unit = if h < 0.005 {
-            LengthUnit::M
-        } else if h <= 5.0 {
-            LengthUnit::Mm
-        } else {
-            LengthUnit::Um
-        };
-        return (unit, format!("detected from the median x step {h}"));
-    }
+/// The unit of the distance column from its median step, when nothing
+/// names it: profilometers sample at 0.01-5 mm.
+fn x_units_from_step(x: &[f64]) -> (LengthUnit, String) {
+    let steps: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    let h = median(steps);
+    let unit = if h < 0.005 {
+        LengthUnit::M
+    } else if h <= 5.0 {
+        LengthUnit::Mm
+    } else {
+        LengthUnit::Um
+    };
+    (unit, format!("detected from the median x step {}", quote_number(h)))
+}
+
+/// The unit of the height column from its range, when nothing names it
+/// and no x step decides: texture spans 0.1-100 mm.
+fn z_units_from_range(z: &[f64]) -> (LengthUnit, String) {
     let mut finite: Vec<f64> = z.iter().copied().filter(|v| v.is_finite()).collect();
     finite.sort_by(f64::total_cmp);
     let range = if finite.is_empty() {
@@ -232,6 +294,54 @@ fn units_from_magnitudes(x: Option<&[f64]>, z: &[f64]) -> (LengthUnit, String) {
         unit,
         format!("detected from the height range {range:.4} (1st-99th percentile)"),
     )
+}
+
+/// A number as an error message quotes it: in full when short, else cut to
+/// a few dozen characters (1e300 written out has 301 digits).
+fn quote_number(v: f64) -> String {
+    truncate(&v.to_string(), 24)
+}
+
+/// Each column's unit and where it came from: the options, then the column
+/// header, then a unit the metadata states for the file, then magnitudes.
+/// With nothing named, the height takes the unit the x step gives (one unit
+/// for the file, as instruments write); with the distance named and the
+/// height not, the height range decides.
+fn decide_units(
+    options: &ReadOptions,
+    header: &[&str],
+    delim: Delimiter,
+    table: &Table,
+    columns: usize,
+) -> ((LengthUnit, String), (LengthUnit, String)) {
+    let (x_named, z_named) = column_units_from_header(header, delim, columns, table.layout);
+    let file_unit = unit_stated_for_file(header);
+    let pick = |own: Option<LengthUnit>, named: Option<LengthUnit>| {
+        own.map(|u| (u, "given".to_string()))
+            .or_else(|| options.units.map(|u| (u, "given for both columns".to_string())))
+            .or_else(|| named.map(|u| (u, "named in the column header".to_string())))
+            .or_else(|| file_unit.map(|u| (u, "stated in the file header".to_string())))
+    };
+    let has_x = table.layout != Layout::Z;
+    let x = if has_x {
+        pick(options.x_units, x_named)
+    } else {
+        Some((LengthUnit::Mm, "from the sample spacing option".to_string()))
+    };
+    let z = pick(options.z_units, z_named);
+    match (x, z) {
+        (Some(x), Some(z)) => (x, z),
+        (Some(x), None) => (x, z_units_from_range(&table.z)),
+        (None, Some(z)) => (x_units_from_step(&table.x), z),
+        (None, None) => {
+            let x = x_units_from_step(&table.x);
+            let z = (
+                x.0,
+                format!("as x, whose unit was {}: nothing names the height unit", x.1),
+            );
+            (x, z)
+        }
+    }
 }
 
 struct Table {
@@ -318,7 +428,11 @@ fn read_table(
         for (c, f) in fields.iter().enumerate() {
             match parse_field(f, decimal_comma) {
                 Some(Field::Number(v)) if v.abs() > IMPLAUSIBLE_MAGNITUDE => {
-                    return Err(line_err(format!("column {}: {v} is not a plausible length", c + 1)))
+                    return Err(line_err(format!(
+                        "column {}: {} is not a plausible length",
+                        c + 1,
+                        truncate(f, 24)
+                    )))
                 }
                 Some(Field::Number(v)) => values.push(v),
                 Some(Field::Missing) => values.push(f64::NAN),
@@ -445,28 +559,26 @@ pub(crate) fn parse(bytes: &[u8], options: &ReadOptions) -> Result<RawSamples, R
     }
 
     let has_x = table.layout != Layout::Z;
-    let (units, units_source) = match options.units {
-        Some(u) => (u, "given".to_string()),
-        None => match units_from_header(&header) {
-            Some(u) => (u, "named in the file header".to_string()),
-            None => units_from_magnitudes(has_x.then_some(table.x.as_slice()), &table.z),
-        },
+    let columns = match table.layout {
+        Layout::Z => 1,
+        Layout::XZ => 2,
+        Layout::IndexXZ => 3,
     };
-    let per_m = units.per_m();
+    let ((x_units, x_units_source), (z_units, z_units_source)) = decide_units(options, &header, delim, &table, columns);
     let x_m: Vec<f64> = if has_x {
-        table.x.iter().map(|x| x / per_m).collect()
+        table.x.iter().map(|x| x / x_units.per_m()).collect()
     } else {
         let spacing_mm = options.spacing_mm.ok_or(ReadError::SpacingNeeded)?;
         if !(spacing_mm.is_finite() && spacing_mm > 0.0 && spacing_mm <= 100.0) {
             return Err(ReadError::Option {
                 name: "spacing_mm",
-                value: spacing_mm.to_string(),
+                value: quote_number(spacing_mm),
                 reason: "must be a number above 0 and at most 100 mm".into(),
             });
         }
         (0..table.z.len()).map(|i| i as f64 * spacing_mm / 1e3).collect()
     };
-    let mut z_m: Vec<f64> = table.z.iter().map(|z| z / per_m).collect();
+    let mut z_m: Vec<f64> = table.z.iter().map(|z| z / z_units.per_m()).collect();
     let mut x_m = x_m;
     let mut plates_trimmed_mm = None;
     if marker.is_some() && options.trim_plates && has_x {
@@ -488,8 +600,8 @@ pub(crate) fn parse(bytes: &[u8], options: &ReadOptions) -> Result<RawSamples, R
                 line: table.lines[i],
                 message: format!(
                     "x = {} does not increase (previous x = {} on line {})",
-                    table.x[i],
-                    table.x[i - 1],
+                    quote_number(table.x[i]),
+                    quote_number(table.x[i - 1]),
                     table.lines[i - 1]
                 ),
             });
@@ -513,8 +625,10 @@ pub(crate) fn parse(bytes: &[u8], options: &ReadOptions) -> Result<RawSamples, R
         delimiter: delim.name().into(),
         decimal_comma,
         header_lines: header.len(),
-        units,
-        units_source,
+        x_units,
+        x_units_source,
+        z_units,
+        z_units_source,
         rows: table.z.len(),
         dropout_points: 0,
         gap_points: 0,
@@ -552,7 +666,8 @@ mod tests {
     #[test]
     fn units_from_header_brackets() {
         let raw = parse("x [µm]\tz [µm]\n0\t10\n500\t20\n".as_bytes(), &opts()).unwrap();
-        assert_eq!(raw.report.units, LengthUnit::Um);
+        assert_eq!(raw.report.x_units, LengthUnit::Um);
+        assert_eq!(raw.report.z_units, LengthUnit::Um);
         assert_eq!(raw.z_m, vec![10e-6, 20e-6]);
     }
 
@@ -595,5 +710,77 @@ mod tests {
             parse(b"0 1\n\x00\x01", &opts()),
             Err(ReadError::Binary { offset: 4 })
         ));
+    }
+
+    #[test]
+    fn units_per_column_from_the_header() {
+        let cases: [(&str, LengthUnit, LengthUnit); 6] = [
+            (
+                "Distance_m,Height_mm\n0.0000,1.5\n0.0005,2.5\n",
+                LengthUnit::M,
+                LengthUnit::Mm,
+            ),
+            ("x_mm;z_um\n0;1500\n0,5;2500\n", LengthUnit::Mm, LengthUnit::Um),
+            ("x [m]\tz (mm)\n0\t1.5\n0.0005\t2.5\n", LengthUnit::M, LengthUnit::Mm),
+            ("x (mm) height [µm]\n0 1500\n0.5 2500\n", LengthUnit::Mm, LengthUnit::Um),
+            (
+                "# x in metres, z in millimetres\nx_m z_mm\n0 1.5\n0.0005 2.5\n",
+                LengthUnit::M,
+                LengthUnit::Mm,
+            ),
+            (
+                "Distance (m),Height (millimetres)\n0,1.5\n0.0005,2.5\n",
+                LengthUnit::M,
+                LengthUnit::Mm,
+            ),
+        ];
+        for (text, x, z) in cases {
+            let raw = parse(text.as_bytes(), &opts()).unwrap();
+            assert_eq!((raw.report.x_units, raw.report.z_units), (x, z), "{text}");
+            assert_eq!(raw.report.z_units_source, "named in the column header");
+            assert_eq!(raw.x_m, vec![0.0, 0.5e-3], "{text}");
+            assert!(
+                (raw.z_m[0] - 1.5e-3).abs() < 1e-15 && (raw.z_m[1] - 2.5e-3).abs() < 1e-15,
+                "{text}"
+            );
+        }
+    }
+
+    #[test]
+    fn per_column_options_override_the_header() {
+        let o = ReadOptions {
+            units: Some(LengthUnit::M),
+            z_units: Some(LengthUnit::Mm),
+            ..opts()
+        };
+        let raw = parse(b"x (mm),z (mm)\n0,1.5\n0.0005,2.5\n", &o).unwrap();
+        assert_eq!(raw.report.x_units, LengthUnit::M);
+        assert_eq!(raw.report.x_units_source, "given for both columns");
+        assert_eq!(raw.report.z_units, LengthUnit::Mm);
+        assert_eq!(raw.report.z_units_source, "given");
+        assert_eq!(raw.z_m[1], 2.5e-3);
+    }
+
+    #[test]
+    fn named_distance_leaves_the_height_to_its_range() {
+        // x named in m, z unnamed with texture-sized numbers in mm.
+        let text: String = std::iter::once("x_m,height\n".to_string())
+            .chain((0..400).map(|i| format!("{},{}\n", i as f64 * 5e-4, (i as f64 * 0.3).sin() * 2.0)))
+            .collect();
+        let raw = parse(text.as_bytes(), &opts()).unwrap();
+        assert_eq!(raw.report.x_units, LengthUnit::M);
+        assert_eq!(raw.report.z_units, LengthUnit::Mm);
+        assert!(raw.report.z_units_source.starts_with("detected from the height range"));
+    }
+
+    #[test]
+    fn long_numbers_are_quoted_short() {
+        let text = format!("0 1\n1 2\n{} 3\n", "1".repeat(300));
+        let err = parse(text.as_bytes(), &opts()).unwrap_err().to_string();
+        assert!(err.len() < 100, "{err}");
+        assert!(
+            err.starts_with("line 3: column 1: 111111111111111111111111… is not a plausible length"),
+            "{err}"
+        );
     }
 }

@@ -508,7 +508,7 @@ pub fn run(
     hist.total_force_n = std::mem::take(&mut run.hist.total_force_n);
     hist.offset_m = std::mem::take(&mut run.hist.offset_m);
     let total_steps = run.st.step as f64;
-    Ok(RunResult {
+    let mut result = RunResult {
         rrc_total: params.rrc_smooth + rrc_texture,
         rrc_texture,
         rrc_smooth: params.rrc_smooth,
@@ -548,8 +548,12 @@ pub fn run(
             belt_damping_from_balance: !modelled,
         },
         footprint: crate::tyre::footprint::footprint(tyre),
+        failure: None,
+        unevenness: None,
         wall_time_s: 0.0,
         histories: hist,
         node_histories: w.dumps,
-    })
+    };
+    result.failure = result.failure_reason(params.load_tolerance, params.max_revolutions);
+    Ok(result)
 }

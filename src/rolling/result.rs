@@ -114,8 +114,66 @@ pub struct RunResult {
     /// The smooth-road footprint of the run's tyre, which the run starts
     /// from, with the ranges it is checked against.
     pub footprint: Footprint,
+    /// Why this run's RRC is not a result, in words with what to try;
+    /// `None` when it is one ([`RunResult::failure_reason`]).
+    #[serde(default)]
+    pub failure: Option<String>,
+    /// What the unevenness filter took out before the run (`None`: the
+    /// filter was off).
+    #[serde(default)]
+    pub unevenness: Option<crate::texture::unevenness::UnevennessRemoved>,
     pub wall_time_s: f64,
     pub histories: RunHistories,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub node_histories: Option<NodeHistories>,
+}
+
+/// Below this magnitude a negative RRC_texture is rounding in the
+/// difference of two dissipations (the flat road gives |RRC_texture|
+/// < 2e-7 on the default tyre: tests/rolling.rs); beyond it the run is not
+/// physical, since texture adds dissipation.
+pub const NEGATIVE_RRC_TOLERANCE: f64 = 1e-6;
+
+impl RunResult {
+    /// Why the run's RRC is not a result: unconverged contact solves, a
+    /// load that was not met, texture at the grid's edge, or a texture
+    /// power below zero. Each reason says what to try.
+    pub fn failure_reason(&self, load_tolerance: f64, max_revolutions: f64) -> Option<String> {
+        let mut reasons = Vec::new();
+        if self.unconverged_steps > 0 {
+            reasons.push(format!(
+                "the contact solver did not converge in {} time steps (largest residual {:.1e} m); \
+                 a texture this sharp needs a finer tread grid (--elements-per-block)",
+                self.unconverged_steps, self.max_residual_m
+            ));
+        }
+        if !self.load_converged {
+            reasons.push(format!(
+                "the load was not met: the mean contact force is {:.0} N for a load of {:.0} N \
+                 ({:+.2} %, tolerance ±{:.2} %) after {:.1} revolutions; allow more (--max-revolutions, \
+                 now {max_revolutions}) or remove the profile's unevenness",
+                self.mean_contact_force_n,
+                self.load_n,
+                100.0 * (self.mean_contact_force_n - self.load_n) / self.load_n,
+                100.0 * load_tolerance,
+                self.revolutions
+            ));
+        }
+        if !self.grid_clear {
+            reasons.push(format!(
+                "the texture met the tread at the contact grid's edge ({:.1} N), so part of the loss is the \
+                 grid's; widen it (--contact-margin-mm)",
+                self.max_edge_force_n
+            ));
+        }
+        let floor = -NEGATIVE_RRC_TOLERANCE.max(2.0 * self.rrc_texture_standard_error.unwrap_or(0.0));
+        if self.rrc_texture.is_nan() || self.rrc_texture < floor {
+            reasons.push(format!(
+                "the texture part of the rolling resistance came out negative ({:.2e}, texture power {:.3} W), \
+                 which texture cannot do; the run is not physical",
+                self.rrc_texture, self.power_w
+            ));
+        }
+        (!reasons.is_empty()).then(|| reasons.join("; "))
+    }
 }

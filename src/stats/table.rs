@@ -80,7 +80,7 @@ pub fn metric_value(m: &MetricsReport, metric: &str) -> Result<Option<f64>, Erro
     Ok(match metric {
         "rms_mm" => Some(m.rms_mm),
         "ra_mm" => Some(m.ra_mm),
-        "rsk" => Some(m.rsk),
+        "rsk" => m.rsk,
         "mpd_mm" => m.mpd_mm,
         "lmi_db" => m.lmi_db,
         "lma_db" => m.lma_db,

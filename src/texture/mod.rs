@@ -8,8 +8,10 @@ mod detrend;
 mod envelope;
 mod filter;
 mod mpd;
+pub mod plausible;
 mod spectrum;
 pub mod synth;
+pub mod unevenness;
 
 use serde::{Deserialize, Serialize};
 
@@ -35,9 +37,13 @@ pub struct TextureOptions {
 pub struct TextureMetrics {
     pub mpd: MpdResult,
     pub etd_mm: Option<f64>,
-    pub amplitude: AmplitudeMetrics,
+    /// `None` for a flat profile (RMS below 1 nm), whose Rsk and Rku are
+    /// undefined: a smooth reference road, still a real input.
+    pub amplitude: Option<AmplitudeMetrics>,
     pub spectrum: Spectrum,
     pub enveloped: bool,
+    /// Metrics left undefined, and why, in words.
+    pub notes: Vec<String>,
 }
 
 /// Computes the texture metrics of a profile.
@@ -54,11 +60,23 @@ pub fn analyse_texture(profile: &Profile, options: &TextureOptions) -> Result<Te
         None => profile,
     };
     let mpd = mean_profile_depth(profile, &options.mpd)?;
-    let amplitude = amplitude_metrics(&profile.heights_m)
-        .ok_or_else(|| Error::Analysis("the profile is flat (RMS below 1 nm): Rsk and Rku are undefined".into()))?;
+    let amplitude = amplitude_metrics(&profile.heights_m);
+    let mut notes = Vec::new();
+    if amplitude.is_none() {
+        notes.push("the profile is flat (RMS below 1 nm): Rsk and Rku are undefined, RMS and Ra are 0".to_string());
+    }
+    let mut spectrum = texture_spectrum(&profile.heights_m, profile.spacing_m);
+    if amplitude.is_none() {
+        // No texture has no level: 20 log10(0) is −∞, not the −300 dB floor.
+        notes.push("the texture levels Lmi, Lma and Lme of a flat profile are undefined".to_string());
+        spectrum.lmi_db = None;
+        spectrum.lma_db = None;
+        spectrum.lme_db = None;
+    }
     Ok(TextureMetrics {
+        notes,
         etd_mm: mpd.mpd_mm.map(estimated_texture_depth_mm),
-        spectrum: texture_spectrum(&profile.heights_m, profile.spacing_m),
+        spectrum,
         mpd,
         amplitude,
         enveloped: options.envelope.is_some(),

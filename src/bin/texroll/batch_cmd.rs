@@ -19,9 +19,17 @@ pub struct BatchArgs {
     operating: OperatingArgs,
     #[command(flatten)]
     belt: BeltArgs,
+    #[command(flatten)]
+    read: crate::read_args::ReadArgs,
+    #[command(flatten)]
+    unevenness: crate::read_args::UnevennessArgs,
     /// Write the table as CSV to this file (default: standard output).
     #[arg(long)]
     csv: Option<PathBuf>,
+    /// Exit with status 0 even when a surface's run did not converge (its
+    /// row still says converged = false and why, in `error`).
+    #[arg(long)]
+    allow_unconverged: bool,
     /// Measured windows per surface (1-10): RRC_texture is their mean, and
     /// the column rrc_texture_standard_error its standard error (README,
     /// "Noise of one run").
@@ -58,25 +66,30 @@ fn row(name: &str, outcome: &Outcome) -> Vec<String> {
     match outcome {
         Ok((r, secs)) => {
             let (m, x) = (&r.metrics, &r.result);
+            // A run that failed has no RRC: its cells stay empty and the
+            // error column says why (the JSON of `texroll rrc` keeps them).
+            let rrc = |v: Option<f64>| if x.failure.is_some() { String::new() } else { num(v) };
             vec![
                 name.to_string(),
                 num(m.mpd_mm),
                 num(m.etd_mm),
                 num(Some(m.rms_mm)),
                 num(Some(m.ra_mm)),
-                num(Some(m.rsk)),
-                num(Some(m.rku)),
+                num(m.rsk),
+                num(m.rku),
                 num(m.lmi_db),
                 num(m.lma_db),
                 num(m.lme_db),
-                num(Some(x.rrc_total)),
-                num(Some(x.rrc_texture)),
-                num(x.rrc_texture_standard_error),
+                rrc(Some(x.rrc_total)),
+                rrc(Some(x.rrc_texture)),
+                rrc(x.rrc_texture_standard_error),
                 num(Some(x.rrc_smooth)),
-                num(Some(x.power_w)),
+                rrc(Some(x.power_w)),
                 x.converged.to_string(),
                 num(Some(*secs)),
-                String::new(),
+                x.failure
+                    .clone()
+                    .map_or(String::new(), |why| format!("not converged: {why}")),
             ]
         }
         Err(e) => {
@@ -90,6 +103,8 @@ fn row(name: &str, outcome: &Outcome) -> Vec<String> {
 
 pub fn run(args: BatchArgs) -> Result<(), String> {
     let mut request = RrcRequest::default();
+    request.analysis.read = args.read.options();
+    request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
     request.tyre.operating_point = args.operating.point();
     args.belt.apply(&mut request.tyre.tyre);
     request.run.measured_windows = args.windows;
@@ -107,16 +122,33 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
     };
     let mut w = csv::Writer::from_writer(out);
     w.write_record(HEADER).map_err(|e| e.to_string())?;
-    let mut failed = 0;
+    let (mut failed, mut unconverged) = (0, 0);
     for (file, outcome) in files.iter().zip(results) {
         failed += usize::from(outcome.is_err());
+        unconverged += usize::from(matches!(&outcome, Ok((r, _)) if r.result.failure.is_some()));
         w.write_record(row(&file.display().to_string(), &outcome))
             .map_err(|e| e.to_string())?;
     }
     w.flush().map_err(|e| e.to_string())?;
-    if failed > 0 {
+    let counted = if args.allow_unconverged {
+        failed
+    } else {
+        failed + unconverged
+    };
+    if counted > 0 {
+        return Err(format!(
+            "{failed} of {} surfaces failed and {unconverged} did not converge; see the error column{}",
+            files.len(),
+            if failed == 0 {
+                " (--allow-unconverged to exit 0)"
+            } else {
+                ""
+            }
+        ));
+    }
+    if unconverged > 0 {
         eprintln!(
-            "texroll: {failed} of {} surfaces failed; see the error column",
+            "texroll: {unconverged} of {} surfaces did not converge; see the error column",
             files.len()
         );
     }

@@ -5,6 +5,7 @@ mod bands_cmd;
 mod batch_cmd;
 mod operating;
 mod parallel;
+mod read_args;
 mod regress_cmd;
 mod rrc_cmd;
 mod sweep_cmd;
@@ -14,8 +15,9 @@ mod tyre_cmd;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand, ValueEnum};
-use texroll::profile::{GridChoice, LengthUnit};
+use clap::{Parser, Subcommand};
+use read_args::ReadArgs;
+use texroll::profile::LengthUnit;
 use texroll::texture::EnvelopeOptions;
 use texroll::{analyse_file, AnalysisRequest, MetricsReport};
 
@@ -30,27 +32,13 @@ struct Cli {
     command: Command,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum Units {
-    Mm,
-    M,
-    Um,
-}
-
 #[derive(Subcommand)]
 enum Command {
     /// Texture metrics of a profile file (ISO 13473-1, -2, -4).
     Metrics {
         file: PathBuf,
-        /// Units of x and z in the file (default: detected).
-        #[arg(long, value_enum)]
-        units: Option<Units>,
-        /// Sample spacing of a one-column file, mm.
-        #[arg(long)]
-        spacing_mm: Option<f64>,
-        /// Resample the profile to this spacing, mm (default: native).
-        #[arg(long)]
-        grid_mm: Option<f64>,
+        #[command(flatten)]
+        read: ReadArgs,
         /// Spike criterion constant α of ISO 13473-1:2019 §7.5.
         #[arg(long, default_value_t = 3.0)]
         spike_alpha: f64,
@@ -83,6 +71,14 @@ enum Command {
     Synth(synth_cmd::SynthArgs),
 }
 
+fn unit_name(u: LengthUnit) -> &'static str {
+    match u {
+        LengthUnit::Mm => "mm",
+        LengthUnit::M => "m",
+        LengthUnit::Um => "µm",
+    }
+}
+
 fn fmt_opt(v: Option<f64>, digits: usize) -> String {
     v.map_or("—".into(), |v| format!("{v:.digits$}"))
 }
@@ -90,15 +86,18 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
 fn print_table(file: &std::path::Path, r: &MetricsReport) {
     println!("texroll metrics — {}", file.display());
     println!(
-        "  read: {} ({} delimited{}), units {} ({}), {} rows",
+        "  read: {} ({} delimited{}), {} rows",
         r.read.format,
         r.read.delimiter,
         if r.read.decimal_comma { ", decimal comma" } else { "" },
-        serde_json::to_string(&r.read.units)
-            .unwrap_or_default()
-            .trim_matches('"'),
-        r.read.units_source,
         r.read.rows
+    );
+    println!(
+        "  units: x in {} ({}), z in {} ({})",
+        unit_name(r.read.x_units),
+        r.read.x_units_source,
+        unit_name(r.read.z_units),
+        r.read.z_units_source
     );
     println!(
         "  grid: {} samples at {:.4} mm, {:.3} m; {} points interpolated ({} drop-outs, {} in gaps){}",
@@ -113,6 +112,9 @@ fn print_table(file: &std::path::Path, r: &MetricsReport) {
     if r.enveloped {
         println!("  profile enveloped before the metrics");
     }
+    for note in &r.notes {
+        println!("  note: {note}");
+    }
     println!();
     println!(
         "  MPD   {:>9} mm   (±{} mm, {} of {} segments valid, spike α = {}, {} spike points)",
@@ -126,8 +128,8 @@ fn print_table(file: &std::path::Path, r: &MetricsReport) {
     println!("  ETD   {:>9} mm", fmt_opt(r.etd_mm, 3));
     println!("  RMS   {:>9.3} mm", r.rms_mm);
     println!("  Ra    {:>9.3} mm", r.ra_mm);
-    println!("  Rsk   {:>9.3}", r.rsk);
-    println!("  Rku   {:>9.3}", r.rku);
+    println!("  Rsk   {:>9}", fmt_opt(r.rsk, 3));
+    println!("  Rku   {:>9}", fmt_opt(r.rku, 3));
     println!("  Lmi   {:>9} dB re 1 µm", fmt_opt(r.lmi_db, 1));
     println!("  Lma   {:>9} dB re 1 µm", fmt_opt(r.lma_db, 1));
     println!("  Lme   {:>9} dB re 1 µm", fmt_opt(r.lme_db, 1));
@@ -142,9 +144,7 @@ fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Metrics {
             file,
-            units,
-            spacing_mm,
-            grid_mm,
+            read,
             spike_alpha,
             envelope,
             envelope_curvature_per_m,
@@ -152,13 +152,7 @@ fn run(cli: Cli) -> Result<(), String> {
         } => {
             let bytes = std::fs::read(&file).map_err(|e| format!("{}: {e}", file.display()))?;
             let mut request = AnalysisRequest::default();
-            request.read.units = units.map(|u| match u {
-                Units::Mm => LengthUnit::Mm,
-                Units::M => LengthUnit::M,
-                Units::Um => LengthUnit::Um,
-            });
-            request.read.spacing_mm = spacing_mm;
-            request.read.grid = grid_mm.map_or(GridChoice::Native, GridChoice::SpacingMm);
+            request.read = read.options();
             request.texture.mpd.spike_alpha = spike_alpha;
             request.texture.envelope = envelope.then_some(EnvelopeOptions {
                 max_curvature_per_m: envelope_curvature_per_m,

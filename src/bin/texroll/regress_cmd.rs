@@ -31,6 +31,10 @@ pub struct RegressArgs {
     json: bool,
     #[command(flatten)]
     belt: BeltArgs,
+    #[command(flatten)]
+    read: crate::read_args::ReadArgs,
+    #[command(flatten)]
+    unevenness: crate::read_args::UnevennessArgs,
 }
 
 pub fn run(args: RegressArgs) -> Result<(), String> {
@@ -41,6 +45,8 @@ pub fn run(args: RegressArgs) -> Result<(), String> {
     }
     let base = args.table.parent().map(PathBuf::from).unwrap_or_default();
     let mut request = RrcRequest::default();
+    request.analysis.read = args.read.options();
+    request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
     args.belt.apply(&mut request.tyre.tyre);
     let reports: Vec<RrcReport> = map_on_all_cores(&rows, |row| {
         let path = base.join(&row.profile);
@@ -60,8 +66,18 @@ pub fn run(args: RegressArgs) -> Result<(), String> {
         .collect::<Result<_, _>>()
         .map_err(|e| e.to_string())?;
     let measured: Vec<Option<f64>> = rows.iter().map(|r| r.measured_rrc).collect();
-    let model: Vec<Option<f64>> = reports.iter().map(|r| Some(r.result.rrc_total)).collect();
-    let model_texture: Vec<Option<f64>> = reports.iter().map(|r| Some(r.result.rrc_texture)).collect();
+    // A run that failed has no RRC to regress (its failure is printed).
+    let valid = |r: &RrcReport| r.result.failure.is_none();
+    for (name, r) in names.iter().zip(&reports) {
+        if let Some(why) = &r.result.failure {
+            eprintln!("texroll regress: {name}: left out, not converged: {why}");
+        }
+    }
+    let model: Vec<Option<f64>> = reports.iter().map(|r| valid(r).then_some(r.result.rrc_total)).collect();
+    let model_texture: Vec<Option<f64>> = reports
+        .iter()
+        .map(|r| valid(r).then_some(r.result.rrc_texture))
+        .collect();
     let y = if args.y == "measured" { &measured } else { &model };
     let main = regress(&names, &cats, &x, y, &args.exclude, (&args.x, &args.y)).map_err(|e| e.to_string())?;
     // Model against measurement: measured = a + b · model texture part; a is

@@ -18,6 +18,10 @@ pub struct RrcArgs {
     operating: OperatingArgs,
     #[command(flatten)]
     belt: BeltArgs,
+    #[command(flatten)]
+    read: crate::read_args::ReadArgs,
+    #[command(flatten)]
+    unevenness: crate::read_args::UnevennessArgs,
     /// Road elements moved per time step, n_t. Above 1 each element skips
     /// nodes and rough textures excite the belt more: on the default grid
     /// n_t = 2 raises the chip seal's RRC_texture by a fifth (docs/model.md,
@@ -58,6 +62,10 @@ pub struct RrcArgs {
     /// Smooth-road RRC added to the texture part.
     #[arg(long)]
     rrc_smooth: Option<f64>,
+    /// Tolerance of the load control: the measured window's mean contact
+    /// force must be within this fraction of the load (default 0.005).
+    #[arg(long)]
+    load_tolerance: Option<f64>,
     /// Upper limit of the simulated distance, revolutions.
     #[arg(long)]
     max_revolutions: Option<f64>,
@@ -66,6 +74,10 @@ pub struct RrcArgs {
     /// tread pattern at another phase (docs/model.md, "Noise of one run").
     #[arg(long, default_value_t = 1)]
     windows: usize,
+    /// Exit with status 0 even when the run did not converge (the result
+    /// still says `converged: false` and why, in `failure`).
+    #[arg(long)]
+    allow_unconverged: bool,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
@@ -82,6 +94,8 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     let bytes = std::fs::read(&args.file).map_err(|e| format!("{}: {e}", args.file.display()))?;
     let fail = |e: texroll::Error| format!("{}: {e}", args.file.display());
     let mut request = RrcRequest::default();
+    request.analysis.read = args.read.options();
+    request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
     request.tyre.operating_point = args.operating.point();
     args.belt.apply(&mut request.tyre.tyre);
     request.tyre.grid.nt = args.nt;
@@ -113,6 +127,9 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     }
     if let Some(v) = args.max_revolutions {
         params.max_revolutions = v;
+    }
+    if let Some(v) = args.load_tolerance {
+        params.load_tolerance = v;
     }
     params.measured_windows = args.windows;
     params.keep_node_histories = args.dump.is_some();
@@ -187,7 +204,13 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     } else {
         print_result(&args.file, &result, metrics.rms_mm, metrics.mpd_mm);
     }
-    Ok(())
+    match &result.failure {
+        Some(why) if !args.allow_unconverged => Err(format!(
+            "{}: the run did not converge, its RRC is no result: {why} (--allow-unconverged to exit 0)",
+            args.file.display()
+        )),
+        _ => Ok(()),
+    }
 }
 
 fn print_result(file: &std::path::Path, r: &RunResult, rms_mm: f64, mpd_mm: Option<f64>) {
@@ -203,6 +226,9 @@ fn print_result(file: &std::path::Path, r: &RunResult, rms_mm: f64, mpd_mm: Opti
         r.contact_nodes
     );
     println!();
+    if r.failure.is_some() {
+        println!("  NOT A RESULT: the run did not converge (below); the numbers are for diagnosis only");
+    }
     println!("  RRC total    {:.5}", r.rrc_total);
     match r.rrc_texture_standard_error {
         Some(se) => println!(
@@ -241,5 +267,14 @@ fn print_result(file: &std::path::Path, r: &RunResult, rms_mm: f64, mpd_mm: Opti
         "  seed eq. 3.13 (Σ F ẋ1 at fixed nodes): {:.3} W",
         r.seed_fixed_node_power_w
     );
+    if let Some(u) = &r.unevenness {
+        println!(
+            "  unevenness filter (λ > {} mm): removed RMS {:.3} mm, peak-to-valley {:.3} mm (RMS {:.3} → {:.3} mm)",
+            u.cutoff_mm, u.removed_rms_mm, u.removed_peak_to_valley_mm, u.rms_before_mm, u.rms_after_mm
+        );
+    }
+    if let Some(why) = &r.failure {
+        println!("  NOT CONVERGED: {why}");
+    }
     println!("  wall time {:.2} s", r.wall_time_s);
 }

@@ -31,6 +31,10 @@ pub struct SweepArgs {
     json: bool,
     #[command(flatten)]
     belt: BeltArgs,
+    #[command(flatten)]
+    read: crate::read_args::ReadArgs,
+    #[command(flatten)]
+    unevenness: crate::read_args::UnevennessArgs,
 }
 
 pub fn run(args: SweepArgs) -> Result<(), String> {
@@ -39,7 +43,7 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
         .iter()
         .map(|f| {
             let bytes = std::fs::read(f).map_err(|e| format!("{}: {e}", f.display()))?;
-            read_profile(&bytes, &Default::default()).map_err(|e| format!("{}: {e}", f.display()))
+            read_profile(&bytes, &args.read.options()).map_err(|e| format!("{}: {e}", f.display()))
         })
         .collect::<Result<_, _>>()?;
     let points: Vec<(f64, f64)> = args
@@ -58,6 +62,8 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
     }
     let results: Vec<Result<RunResult, String>> = map_on_all_cores(&jobs, |&(k, speed, load)| {
         let mut request = RrcRequest::default();
+        request.analysis.read = args.read.options();
+        request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
         request.tyre.operating_point.speed_kmh = speed;
         request.tyre.operating_point.load_n = load;
         args.belt.apply(&mut request.tyre.tyre);
@@ -74,6 +80,12 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
             let surface = file.display().to_string();
             let at = jobs.iter().position(|&(j, a, b)| j == k && a == v && b == l).unwrap();
             rows.push(match &results[at] {
+                // A failed run has no RRC: null, and why.
+                Ok(r) if r.failure.is_some() => serde_json::json!({
+                    "surface": surface, "speed_kmh": v, "load_n": l, "rrc_total": null,
+                    "rrc_texture": null, "power_w": null, "converged": r.converged,
+                    "time_step_s": r.time_step_s, "error": format!("not converged: {}", r.failure.clone().unwrap_or_default()),
+                }),
                 Ok(r) => serde_json::json!({
                     "surface": surface, "speed_kmh": v, "load_n": l, "rrc_total": r.rrc_total,
                     "rrc_texture": r.rrc_texture, "power_w": r.power_w,
@@ -83,9 +95,17 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
             });
         }
     }
+    let failed = rows.iter().filter(|r| r.get("error").is_some()).count();
+    let outcome = match failed {
+        0 => Ok(()),
+        n => Err(format!(
+            "{n} of {} runs failed or did not converge; see their rows",
+            rows.len()
+        )),
+    };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?);
-        return Ok(());
+        return outcome;
     }
     println!("texroll sweep — {} surface(s)", args.files.len());
     println!("   surface   speed [km/h]  load [N]   RRC_texture   power [W]   converged");
@@ -106,5 +126,5 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
             ),
         }
     }
-    Ok(())
+    outcome
 }

@@ -1,0 +1,81 @@
+//! The options of reading a profile file, shared by every command that
+//! reads one (`metrics`, `rrc`, `batch`, `bands`, `sweep`, `regress`), and
+//! the unevenness filter of those that run the contact model.
+
+use clap::{Args, ValueEnum};
+use texroll::profile::{GridChoice, LengthUnit, ReadOptions};
+use texroll::texture::unevenness::DEFAULT_CUTOFF_MM;
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Units {
+    Mm,
+    M,
+    Um,
+}
+
+impl From<Units> for LengthUnit {
+    fn from(u: Units) -> LengthUnit {
+        match u {
+            Units::Mm => LengthUnit::Mm,
+            Units::M => LengthUnit::M,
+            Units::Um => LengthUnit::Um,
+        }
+    }
+}
+
+/// How to read a profile file (docs/cli.md, "Profile files").
+#[derive(Args, Clone, Debug, Default)]
+pub struct ReadArgs {
+    /// Unit of both columns (default: each column's from its header, e.g.
+    /// `Distance_m`, `z (mm)`, else detected from the x step).
+    #[arg(long, value_enum)]
+    pub units: Option<Units>,
+    /// Unit of the distance column (overrides --units).
+    #[arg(long, value_enum)]
+    pub x_units: Option<Units>,
+    /// Unit of the height column (overrides --units).
+    #[arg(long, value_enum)]
+    pub z_units: Option<Units>,
+    /// Sample spacing of a one-column file, mm.
+    #[arg(long)]
+    pub spacing_mm: Option<f64>,
+    /// Resample the profile to this spacing, mm (default: native).
+    #[arg(long)]
+    pub grid_mm: Option<f64>,
+    /// Keep the reference plates of a CAPTIF reading (cut by default).
+    #[arg(long)]
+    pub keep_plates: bool,
+}
+
+impl ReadArgs {
+    pub fn options(&self) -> ReadOptions {
+        ReadOptions {
+            units: self.units.map(Into::into),
+            x_units: self.x_units.map(Into::into),
+            z_units: self.z_units.map(Into::into),
+            spacing_mm: self.spacing_mm,
+            grid: self.grid_mm.map_or(GridChoice::Native, GridChoice::SpacingMm),
+            trim_plates: !self.keep_plates,
+            ..ReadOptions::default()
+        }
+    }
+}
+
+/// The unevenness filter before the contact run (docs/model.md, "Unevenness").
+#[derive(Args, Clone, Copy, Debug)]
+pub struct UnevennessArgs {
+    /// Cut-off wavelength of the unevenness filter, mm: longer waves are
+    /// removed before the contact run (zero-phase Butterworth, half the
+    /// amplitude at the cut-off). Default: 500, the end of megatexture.
+    #[arg(long, default_value_t = DEFAULT_CUTOFF_MM)]
+    pub unevenness_cutoff_mm: f64,
+    /// Run the contact model on the profile as read, long waves and all.
+    #[arg(long)]
+    pub keep_unevenness: bool,
+}
+
+impl UnevennessArgs {
+    pub fn cutoff_mm(&self) -> Option<f64> {
+        (!self.keep_unevenness).then_some(self.unevenness_cutoff_mm)
+    }
+}
