@@ -39,7 +39,7 @@ fn conventional_surfaces_skew_down_and_dressings_less() {
     // M+P report §7.1.1, fig. 25: conventional surfaces have negative Rsk
     // (pits between chips), surface dressings a skewness near zero. Rsk is
     // not an input of the synthesis, so this tests the construction.
-    let rsk = |c: Category| (1..=3).map(|s| metrics(c, s).rsk).sum::<f64>() / 3.0;
+    let rsk = |c: Category| (1..=3).map(|s| metrics(c, s).rsk.unwrap()).sum::<f64>() / 3.0;
     let dressing = rsk(Category::Dressing);
     for &c in Category::CONVENTIONAL {
         let r = rsk(c);

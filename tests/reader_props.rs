@@ -37,7 +37,7 @@ proptest! {
         request.read.spacing_mm = spacing;
         if let Ok(report) = analyse_file(text.as_bytes(), &request) {
             // Whatever is reported is a number, never NaN.
-            prop_assert!(report.rms_mm.is_finite() && report.rsk.is_finite() && report.rku.is_finite());
+            prop_assert!(report.rms_mm.is_finite() && report.rsk.is_none_or(f64::is_finite) && report.rku.is_none_or(f64::is_finite));
             prop_assert!(report.mpd_mm.is_none_or(f64::is_finite));
             prop_assert!(report.spectrum.level_db.iter().all(|l| l.is_finite()));
         }

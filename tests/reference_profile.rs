@@ -62,7 +62,7 @@ fn plates_do_not_reach_the_amplitude_metrics() {
     let with = analyse_file(CAPTIF_STATION1, &request(3.0, false)).unwrap();
     let without = analyse_file(CAPTIF_STATION1, &request(3.0, true)).unwrap();
     // 47 mm plates dominate RMS and skew the heights upwards.
-    assert!(with.rms_mm > 3.0 * without.rms_mm && with.rsk > 2.0);
+    assert!(with.rms_mm > 3.0 * without.rms_mm && with.rsk.unwrap() > 2.0);
     // A chip seal: RMS of a few mm, heights between -7 and +5 mm.
     assert!((1.0..4.0).contains(&without.rms_mm), "{}", without.rms_mm);
     assert!(

@@ -14,7 +14,7 @@ fn a_synthetic_sine_reads_back_with_its_closed_form_metrics() {
     let back = read_profile(text.as_bytes(), &ReadOptions::default()).unwrap();
     let m = metrics_report(&back, &AnalysisRequest::default()).unwrap();
     assert!((m.rms_mm - 0.5 / 2f64.sqrt()).abs() < 1e-4, "{}", m.rms_mm);
-    assert!((m.rku - 1.5).abs() < 1e-3, "{}", m.rku);
+    assert!((m.rku.unwrap() - 1.5).abs() < 1e-3, "{:?}", m.rku);
     // L = 20 log10(A/√2 / 1 µm) in the 16 mm band.
     let k = m.spectrum.centre_wavelength_mm.iter().position(|&c| c == 16.0).unwrap();
     let expected = 20.0 * (0.5e-3 / 2f64.sqrt() / 1e-6).log10();

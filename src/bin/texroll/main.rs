@@ -151,8 +151,10 @@ fn run(cli: Cli) -> Result<(), String> {
             json,
         } => {
             let bytes = std::fs::read(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-            let mut request = AnalysisRequest::default();
-            request.read = read.options();
+            let mut request = AnalysisRequest {
+                read: read.options(),
+                ..AnalysisRequest::default()
+            };
             request.texture.mpd.spike_alpha = spike_alpha;
             request.texture.envelope = envelope.then_some(EnvelopeOptions {
                 max_curvature_per_m: envelope_curvature_per_m,
