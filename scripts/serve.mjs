@@ -1,8 +1,11 @@
-// Static server for the calculator on localhost: the page (www/), the wasm
-// package (pkg/) and the one npm asset the page loads (Plotly). Nothing else
-// of the repository is served. Used by `scripts/serve.sh` and the page tests.
+// Static server for the calculator on localhost. With --root DIR it serves
+// that folder as it is (the site of scripts/build-site.sh: what
+// `scripts/serve.sh` serves is what gets deployed). Without, it maps the
+// repository's page (www/), wasm package (pkg/) and the one npm asset the
+// page loads (Plotly) to the same layout, for the page tests; nothing else
+// of the repository is served.
 //
-//   node scripts/serve.mjs [--port 8080] [--host 127.0.0.1]
+//   node scripts/serve.mjs [--root DIR] [--port 8080] [--host 127.0.0.1]
 
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
@@ -11,7 +14,7 @@ import { fileURLToPath } from 'node:url';
 
 const root = resolve(fileURLToPath(new URL('..', import.meta.url)));
 
-const routes = [
+const repositoryRoutes = [
   ['/www/', join(root, 'www')],
   ['/pkg/', join(root, 'pkg')],
   ['/vendor/plotly/', join(root, 'node_modules', 'plotly.js-dist-min')],
@@ -31,7 +34,7 @@ const types = {
   '.csv': 'text/csv; charset=utf-8',
 };
 
-function resolvePath(urlPath) {
+function resolvePath(routes, urlPath) {
   for (const [prefix, dir] of routes) {
     if (urlPath.startsWith(prefix)) {
       const file = normalize(join(dir, decodeURIComponent(urlPath.slice(prefix.length))));
@@ -41,14 +44,15 @@ function resolvePath(urlPath) {
   return null;
 }
 
-export function startServer({ port = 8080, host = '127.0.0.1' } = {}) {
+export function startServer({ port = 8080, host = '127.0.0.1', siteRoot = null } = {}) {
+  const routes = siteRoot ? [['/', resolve(siteRoot)]] : repositoryRoutes;
   const server = createServer(async (req, res) => {
     const url = new URL(req.url, 'http://localhost');
     if (url.pathname === '/' || url.pathname === '/www') {
       res.writeHead(302, { Location: '/www/' + url.search });
       return res.end();
     }
-    let file = resolvePath(url.pathname);
+    let file = resolvePath(routes, url.pathname);
     try {
       if (file && (await stat(file)).isDirectory()) file = join(file, 'index.html');
       if (!file) throw new Error('outside the served folders');
@@ -76,7 +80,8 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
   };
   const port = Number(arg('--port', process.env.PORT ?? 8080));
   const host = arg('--host', '127.0.0.1');
-  startServer({ port, host }).then(() => {
+  const siteRoot = arg('--root', null);
+  startServer({ port, host, siteRoot }).then(() => {
     console.log(`texroll calculator: http://${host}:${port}/`);
   }, (e) => {
     console.error(`texroll: cannot serve on ${host}:${port}: ${e.message}`);

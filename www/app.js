@@ -44,6 +44,8 @@ function readOptions() {
   return {
     read: {
       units: $('units').value || null,
+      x_units: $('x-units').value || null,
+      z_units: $('z-units').value || null,
       spacing_mm: spacing.value,
       trim_plates: $('trim-plates').checked,
     },
@@ -84,10 +86,10 @@ function renderMetrics(name, r) {
   set('lma_db', fmt(r.lma_db, 1));
   set('lme_db', fmt(r.lme_db, 1));
   const rd = r.read;
-  const units = { mm: 'mm', m: 'm', um: 'µm' }[rd.units];
+  const unit = (u) => ({ mm: 'mm', m: 'm', um: 'µm' })[u];
   const parts = [
     `${rd.format} file, ${rd.delimiter} separated${rd.decimal_comma ? ', decimal commas' : ''}`,
-    `units ${units} (${rd.units_source})`,
+    `x in ${unit(rd.x_units)} (${rd.x_units_source}), z in ${unit(rd.z_units)} (${rd.z_units_source})`,
     `${r.samples.toLocaleString('en')} samples at ${fmt(r.spacing_mm, 4)} mm over ${fmt(r.length_m, 3)} m`,
     `${r.interpolated_points.toLocaleString('en')} points interpolated (drop-outs and gaps)`,
   ];
@@ -95,6 +97,7 @@ function renderMetrics(name, r) {
     parts.push(`reference plates cut: kept ${fmt(rd.plates_trimmed_mm[0], 1)}–${fmt(rd.plates_trimmed_mm[1], 1)} mm`);
   }
   if (r.enveloped) parts.push('profile enveloped');
+  for (const note of r.notes ?? []) parts.push(note);
   $('read-summary').textContent = parts.join(' · ') + '.';
 }
 

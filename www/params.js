@@ -6,6 +6,8 @@ const $ = (id) => document.getElementById(id);
 /** Form field of each parameter, and how to read it. */
 const FIELDS = {
   units: ['units', 'select'],
+  x_units: ['x-units', 'select'],
+  z_units: ['z-units', 'select'],
   spacing_mm: ['spacing', 'number'],
   trim_plates: ['trim-plates', 'check'],
   spike_alpha: ['alpha', 'number'],
@@ -24,8 +26,11 @@ const FIELDS = {
   shear_modulus_mpa: ['tread-g', 'number'],
   rrc_smooth: ['rrc-smooth', 'number'],
   nt: ['nt', 'number'],
+  unevenness: ['unevenness', 'check'],
+  unevenness_cutoff_mm: ['unevenness-cutoff', 'number'],
   max_revolutions: ['revolutions', 'number'],
   measured_windows: ['windows', 'number'],
+  load_tolerance_percent: ['load-tolerance', 'number'],
 };
 
 export function collectParams() {

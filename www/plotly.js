@@ -8,7 +8,9 @@ export function plotly() {
   loading ??= new Promise((resolve) => {
     if (window.Plotly) return resolve(window.Plotly);
     const tag = document.createElement('script');
-    tag.src = '/vendor/plotly/plotly.min.js';
+    // Relative to this module, so that the built site works under any URL
+    // prefix (scripts/build-site.sh).
+    tag.src = new URL('../vendor/plotly/plotly.min.js', import.meta.url).href;
     tag.onload = () => resolve(window.Plotly);
     tag.onerror = () => resolve(null);
     document.head.append(tag);

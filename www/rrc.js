@@ -26,6 +26,8 @@ export const RRC_LIMITS = {
   nt: { min: 1, max: 8, label: 'Elements per step n_t', integer: true },
   revolutions: { min: 1, max: 50, label: 'Revolutions at most' },
   windows: { min: 1, max: 10, label: 'Measured windows', integer: true },
+  'unevenness-cutoff': { min: 100, max: 10000, label: 'Unevenness cut-off' },
+  'load-tolerance': { min: 0.01, max: 10, label: 'Load tolerance' },
 };
 
 let job = null;
@@ -63,26 +65,43 @@ export function readRrcRequest(analysis) {
       rrc_smooth: f['rrc-smooth'].value,
       max_revolutions: f.revolutions.value,
       measured_windows: f.windows.value,
+      load_tolerance: f['load-tolerance'].value / 100,
     },
+    unevenness_cutoff_mm: $('unevenness').checked ? f['unevenness-cutoff'].value : null,
   };
 }
 
 const fmt = (v, digits) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits));
 
+/**
+ * An RRC as the page shows it: a number only for a run that is a result
+ * (the core's `failure` is null). A texture part within the core's rounding
+ * tolerance below zero (|RRC| < 1e-6, docs/model.md) shows as 0; anything
+ * further below is a failure and never reaches here as a number.
+ */
+const fmtRrc = (r, v, digits) => (r.failure ? 'not a result' : fmt(v < 0 && v > -1e-6 ? 0 : v, digits));
+
 function renderTable(r) {
   const set = (key, text) => {
     document.querySelector(`[data-rrc="${key}"]`).textContent = text;
   };
-  set('rrc_total', fmt(r.rrc_total, 5));
-  set('rrc_texture', fmt(r.rrc_texture, 5));
-  set('rrc_texture_standard_error', r.rrc_texture_standard_error == null ? '—' : fmt(r.rrc_texture_standard_error, 5));
+  set('rrc_total', fmtRrc(r, r.rrc_total, 5));
+  set('rrc_texture', fmtRrc(r, r.rrc_texture, 5));
+  set('rrc_texture_standard_error', r.failure || r.rrc_texture_standard_error == null ? '—' : fmt(r.rrc_texture_standard_error, 5));
   set('rrc_smooth', fmt(r.rrc_smooth, 4));
-  set('power_w', fmt(r.power_w, 1));
+  set('power_w', r.failure ? '—' : fmt(r.power_w, 1));
   set('mean_contact_force_n', fmt(r.mean_contact_force_n, 0));
   set('revolutions', `${fmt(r.revolutions, 2)} (${fmt(r.measured_revolutions, 2)} measured)`);
   set('time_step_ms', fmt(r.time_step_s * 1e3, 4));
   set('converged', r.converged ? 'yes'
     : `no: ${r.unconverged_steps} steps, load ${r.load_converged ? 'met' : 'missed'}${r.grid_clear ? '' : `, texture met the grid edge (${fmt(r.max_edge_force_n, 1)} N)`}`);
+  const u = r.unevenness;
+  set('unevenness', u ? `RMS ${fmt(u.removed_rms_mm, 3)}, peak-to-valley ${fmt(u.removed_peak_to_valley_mm, 2)} (λ > ${u.cutoff_mm} mm)` : 'filter off');
+  const failure = $('rrc-failure');
+  failure.hidden = !r.failure;
+  failure.textContent = r.failure
+    ? `This run did not converge, so its rolling resistance is not a result and is left out of the comparison: ${r.failure}. The plots below show what happened.`
+    : '';
 }
 
 /** The smooth-road footprint of the run's tyre (the core's tyre summary). */
@@ -210,6 +229,7 @@ export async function computeRrc(name, bytes, request, metrics) {
   const status = $('rrc-status');
   const error = $('rrc-error');
   error.hidden = true;
+  $('rrc-failure').hidden = true;
   document.body.dataset.rrcState = 'running';
   bar.value = 0;
   bar.hidden = false;
@@ -228,8 +248,10 @@ export async function computeRrc(name, bytes, request, metrics) {
     renderPlots(r);
     if (footprint) plotFootprint(footprint);
     $('rrc-source').textContent = `— ${name}, ${r.speed_kmh} km/h, ${r.load_n} N`;
-    status.textContent = `${name}: simulated in ${data.ms.toFixed(0)} ms.`;
-    recordSurface(name, metrics, r);
+    status.textContent = r.failure
+      ? `${name}: simulated in ${data.ms.toFixed(0)} ms, but the run did not converge.`
+      : `${name}: simulated in ${data.ms.toFixed(0)} ms.`;
+    recordSurface(name, metrics, r.failure ? null : r, r.failure ? `not converged: ${r.failure}` : undefined);
     document.body.dataset.rrcState = 'done';
     return true;
   } catch (e) {

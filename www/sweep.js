@@ -36,8 +36,11 @@ export async function computeSweep(name, bytes, request, kind = 'speed') {
       const req = structuredClone(request);
       req.tyre.operating_point[sweep.field] = v;
       const { report } = await job.run({ kind: 'rrc', bytes, request: req });
-      const { speed_kmh, load_n, rrc_texture, power_w } = report.result;
-      points.push({ speed_kmh, load_n, rrc_texture, power_w });
+      const { speed_kmh, load_n, rrc_texture, power_w, failure } = report.result;
+      // A run that did not converge is a gap in the curve, not a point.
+      points.push(failure
+        ? { speed_kmh, load_n, rrc_texture: null, power_w: null, failure }
+        : { speed_kmh, load_n, rrc_texture, power_w });
     }
     const x = points.map((p) => p[sweep.field]);
     if (await plotly()) {
@@ -56,7 +59,9 @@ export async function computeSweep(name, bytes, request, kind = 'speed') {
     }
     $('plot-sweep').dataset.points = JSON.stringify(points);
     $('plot-sweep').dataset.kind = kind;
-    status.textContent = `${name}: ${points.length} ${sweep.what} points simulated.`;
+    const failed = points.filter((p) => p.failure).length;
+    status.textContent = `${name}: ${points.length} ${sweep.what} points simulated` +
+      (failed ? `; ${failed} did not converge and are left out (${points.find((p) => p.failure).failure}).` : '.');
     document.body.dataset.sweepState = 'done';
   } catch (e) {
     status.textContent = e.message === 'cancelled' ? `${sweep.what[0].toUpperCase()}${sweep.what.slice(1)} sweep cancelled.` : `${name}: ${e.message}`;

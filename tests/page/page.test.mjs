@@ -511,3 +511,95 @@ test("a synthesized category is one click: the page's profile and RRC are the CL
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+/** A free TCP port on 127.0.0.1. */
+async function freePort() {
+  const { createServer } = await import('node:net');
+  return new Promise((ok) => {
+    const s = createServer().listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => ok(port));
+    });
+  });
+}
+
+test('the built site (scripts/build-site.sh) works from a plain static server: python3 -m http.server', async () => {
+  const out = join(root, 'target', 'site-test');
+  execFileSync('bash', [join(root, 'scripts', 'build-site.sh'), out], { encoding: 'utf8' });
+  const { spawn } = await import('node:child_process');
+  const port = await freePort();
+  const python = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', out], { stdio: 'ignore' });
+  try {
+    const siteBase = `http://127.0.0.1:${port}`;
+    for (let k = 0; k < 100; k++) {
+      try {
+        if ((await fetch(`${siteBase}/www/`)).ok) break;
+      } catch { /* not up yet */ }
+      await new Promise((r) => setTimeout(r, 100));
+    }
+    const page = await browser.newPage({ viewport: { width: 1366, height: 900 } });
+    const problems = [];
+    page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
+    page.on('pageerror', (e) => problems.push(e.message));
+    await page.goto(`${siteBase}/`);
+    await page.waitForFunction(() => document.body.dataset.state === 'done', null, { timeout: 60000 });
+    assertSameAsCli(await metricsOnPage(page), cli(bundledProfile));
+    assertRrcAsCli(await rrcOnPage(page), cliJson('rrc', bundledProfile));
+    await page.waitForSelector('#plot-profile .main-svg', { timeout: 30000 });
+    assert.deepEqual(problems, []);
+    await page.close();
+  } finally {
+    python.kill();
+  }
+});
+
+test('an unconverged run is said in words, kept out of the comparison, and its plots stay', async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  // Room for one window and a tolerance the first window cannot meet, as
+  // the CLI test does with --max-revolutions 1.5 --load-tolerance 0.0001.
+  await page.fill('#revolutions', '1.5');
+  await page.fill('#load-tolerance', '0.01');
+  await page.evaluate(() => { document.body.dataset.rrcState = ''; });
+  await page.click('#compute');
+  const onPage = await rrcOnPage(page);
+  assert.equal(onPage.rrc_total, 'not a result');
+  assert.equal(onPage.rrc_texture, 'not a result');
+  assert.match(onPage.converged, /^no/);
+  const words = await page.textContent('#rrc-failure');
+  assert.match(words, /did not converge.*the load was not met.*--max-revolutions/s);
+  assert.equal(await page.isVisible('#rrc-failure'), true);
+  assert.equal(await page.locator('#plot-total .main-svg').count() > 0, true, 'the diagnostic plot stays');
+  const row = await page.evaluate(() => [...document.querySelectorAll('#compare tbody tr')].map((tr) => tr.textContent).join('\n'));
+  assert.match(row, /not converged/);
+  assert.doesNotMatch(row, /0\.00\d{3}.*not converged/, 'no RRC value in the row of the failed run');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('units per column: a Distance_m,Height_mm file reads as the CLI reads it, and one unit for both is refused with the cause', async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  // The bundled random macrotexture (µm; µm) rewritten with a unit per column.
+  const sample = cli(join(root, 'www', 'samples', 'generated_random_macrotexture.txt'));
+  const file = join(artifacts, 'distance_m_height_mm.csv');
+  const lines = ['Distance_m,Height_mm'];
+  const raw = (await import('node:fs')).readFileSync(join(root, 'www', 'samples', 'generated_random_macrotexture.txt'), 'utf8')
+    .split('\n').filter((l) => /^\d/.test(l)).map((l) => l.split(';').map((v) => Number(v.replace(',', '.'))));
+  for (const [xUm, zUm] of raw) lines.push(`${(xUm / 1e6).toFixed(6)},${(zUm / 1e3).toFixed(5)}`);
+  writeFileSync(file, lines.join('\n') + '\n');
+  const expected = cli(file);
+  assert.equal(expected.read.x_units, 'm');
+  assert.equal(expected.read.z_units, 'mm');
+  assert.ok(Math.abs(expected.rms_mm - sample.rms_mm) < 1e-3);
+  await page.setInputFiles('#file', file);
+  await page.waitForFunction(() => document.body.dataset.state === 'done' && document.querySelector('#source-name').textContent.includes('distance_m_height_mm'), null, { timeout: 60000 });
+  assertSameAsCli(await metricsOnPage(page), expected);
+  assert.match(await page.textContent('#read-summary'), /x in m \(named in the column header\), z in mm \(named in the column header\)/);
+  await page.selectOption('#units', 'm');
+  await page.click('#compute');
+  await page.waitForFunction(() => !document.querySelector('#error').hidden, null, { timeout: 60000 });
+  assert.match(await page.textContent('#error'), /cannot be road texture.*Likely cause: the height unit/s);
+  assert.deepEqual(problems, []);
+  await page.close();
+});

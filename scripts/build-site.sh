@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Writes the calculator as a self-contained folder of static files: the page
+# (www/), the wasm package (pkg/), Plotly and the bundled samples. Any static
+# server serves it as the working calculator:
+#   scripts/build-site.sh OUT && cd OUT && python3 -m http.server 8080
+# (or an intranet web server, or GitHub Pages; paths are relative, so the
+# folder may sit under any URL prefix).
+set -euo pipefail
+out="${1:?usage: scripts/build-site.sh OUT}"
+cd "$(dirname "$0")/.."
+for need in pkg/texroll.js pkg/texroll_bg.wasm node_modules/plotly.js-dist-min/plotly.min.js; do
+  [[ -f "$need" ]] || { echo "build-site: $need is missing: run scripts/setup.sh first" >&2; exit 1; }
+done
+rm -rf "$out"
+mkdir -p "$out/www" "$out/pkg" "$out/vendor/plotly"
+cp -R www/. "$out/www/"
+cp pkg/texroll.js pkg/texroll_bg.wasm "$out/pkg/"
+cp node_modules/plotly.js-dist-min/plotly.min.js "$out/vendor/plotly/"
+[[ -f node_modules/plotly.js-dist-min/LICENSE ]] && cp node_modules/plotly.js-dist-min/LICENSE "$out/vendor/plotly/"
+# The folder's own front page sends the visitor on to the calculator,
+# keeping a shared ?parameter query.
+cat > "$out/index.html" <<'HTML'
+<!doctype html>
+<meta charset="utf-8">
+<title>texroll</title>
+<script>location.replace('www/' + location.search);</script>
+<p><a href="www/">texroll calculator</a></p>
+HTML
+echo "build-site: wrote $out ($(du -sh "$out" | cut -f1))"
