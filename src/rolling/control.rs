@@ -42,23 +42,50 @@ fn gcd(a: usize, b: usize) -> usize {
     }
 }
 
-struct Run<'a, 'p> {
-    st: Stepper<'a>,
-    tyre: &'a TyreModel,
-    params: &'p RunParams,
-    hist: RunHistories,
-    unconverged: usize,
-    max_residual: f64,
-    iterations: usize,
-    steps_per_rev: f64,
-    max_steps: i64,
-    last: super::stepper::StepReport,
+pub(super) struct Run<'a, 'p> {
+    pub(super) st: Stepper<'a>,
+    pub(super) tyre: &'a TyreModel,
+    pub(super) params: &'p RunParams,
+    pub(super) hist: RunHistories,
+    pub(super) unconverged: usize,
+    pub(super) max_residual: f64,
+    pub(super) iterations: usize,
+    pub(super) steps_per_rev: f64,
+    pub(super) max_steps: i64,
+    pub(super) last: super::stepper::StepReport,
     /// Largest edge-row force of the current measured window, N.
-    max_edge_force_n: f64,
+    pub(super) max_edge_force_n: f64,
+    /// The run's length as progress reports it, revolutions.
+    pub(super) progress_max_revolutions: f64,
 }
 
-impl Run<'_, '_> {
-    fn step(&mut self, phase: Phase, progress: &mut dyn FnMut(Progress) -> bool) -> Result<(), Error> {
+impl<'a, 'p> Run<'a, 'p> {
+    pub(super) fn new(st: Stepper<'a>, tyre: &'a TyreModel, params: &'p RunParams, max_steps: i64) -> Self {
+        Run {
+            st,
+            tyre,
+            params,
+            hist: RunHistories::default(),
+            unconverged: 0,
+            max_residual: 0.0,
+            iterations: 0,
+            steps_per_rev: tyre.revolution_time_s() / tyre.dt_s,
+            max_steps,
+            last: super::stepper::StepReport {
+                iterations: 0,
+                residual_m: 0.0,
+                converged: true,
+                total_force_n: 0.0,
+                belt_damping_j: 0.0,
+                tread_damping_j: 0.0,
+                edge_force_n: 0.0,
+            },
+            max_edge_force_n: 0.0,
+            progress_max_revolutions: params.max_revolutions,
+        }
+    }
+
+    pub(super) fn step(&mut self, phase: Phase, progress: &mut dyn FnMut(Progress) -> bool) -> Result<(), Error> {
         if self.st.step >= self.max_steps {
             return Err(Error::Analysis(format!(
                 "the run needs more than max_revolutions = {} revolutions (load control, then {} measured window(s) of whole road periods); raise max_revolutions",
@@ -81,7 +108,7 @@ impl Run<'_, '_> {
         if self.st.step % 64 == 0 {
             let p = Progress {
                 revolutions: self.st.step as f64 / self.steps_per_rev,
-                max_revolutions: self.params.max_revolutions,
+                max_revolutions: self.progress_max_revolutions,
                 phase,
             };
             if !progress(p) {
@@ -93,18 +120,18 @@ impl Run<'_, '_> {
 }
 
 /// Sums over one window.
-struct Window {
-    mean_force_n: f64,
+pub(super) struct Window {
+    pub(super) mean_force_n: f64,
     /// Σ F ẋ1 at the nodes (seed eq. 3.13), W.
-    seed_power_w: f64,
+    pub(super) seed_power_w: f64,
     /// Σ F ẋ2 at the nodes (held forces: exact work on the belt), W.
-    belt_input_w: f64,
-    belt_damping_w: f64,
-    tread_damping_w: f64,
+    pub(super) belt_input_w: f64,
+    pub(super) belt_damping_w: f64,
+    pub(super) tread_damping_w: f64,
     /// Change of the belt's modal energy and of the work of F_init on it, W.
-    belt_storage_w: f64,
-    hist: RunHistories,
-    dumps: Option<NodeHistories>,
+    pub(super) belt_storage_w: f64,
+    pub(super) hist: RunHistories,
+    pub(super) dumps: Option<NodeHistories>,
 }
 
 impl Window {
@@ -138,14 +165,44 @@ impl Window {
     }
 }
 
-struct Layout {
-    rows: usize,
-    cols: usize,
-    centre_col: usize,
-    history_node: usize,
+pub(super) struct Layout {
+    pub(super) rows: usize,
+    pub(super) cols: usize,
+    pub(super) centre_col: usize,
+    pub(super) history_node: usize,
 }
 
-fn window(
+impl Layout {
+    /// Histories follow the column that carries most of the smooth-road
+    /// load, at its most loaded row.
+    pub(super) fn of(tyre: &TyreModel) -> Layout {
+        let (rows, cols) = (tyre.grid.rows(), tyre.grid.columns());
+        let centre_col = (0..cols)
+            .max_by(|&a, &b| {
+                let load = |c: usize| (0..rows).map(|r| tyre.f_init_n[r * cols + c]).sum::<f64>();
+                load(a).total_cmp(&load(b))
+            })
+            .unwrap_or(cols / 2);
+        let centre_row = (0..rows)
+            .max_by(|&a, &b| tyre.f_init_n[a * cols + centre_col].total_cmp(&tyre.f_init_n[b * cols + centre_col]))
+            .unwrap_or(rows / 2);
+        Layout {
+            rows,
+            cols,
+            centre_col,
+            history_node: centre_row * cols + centre_col,
+        }
+    }
+}
+
+/// Transients: an element crosses the grid in rows/n_t steps; the belt
+/// forgets in 2 ln(100)/α (1 % of its impulse response envelope e^{−αt/2}).
+pub(super) fn settle_steps(tyre: &TyreModel) -> usize {
+    let alpha = tyre.spec.tyre.damping_alpha_per_s.max(1.0);
+    tyre.grid.rows() / tyre.spec.grid.nt + (2.0 * 100f64.ln() / alpha / tyre.dt_s).ceil() as usize
+}
+
+pub(super) fn window(
     run: &mut Run,
     road: &Road,
     steps: usize,
@@ -293,7 +350,7 @@ pub fn stepped_flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParam
 
 /// The road's mean plane where the smooth-road tips are, lifted by the
 /// typical indentation that carries the mean smooth-road force.
-fn initial_offset(tyre: &TyreModel, road: &Road) -> f64 {
+pub(super) fn initial_offset(tyre: &TyreModel, road: &Road) -> f64 {
     let loaded: Vec<f64> = tyre.f_init_n.iter().cloned().filter(|&f| f > 0.0).collect();
     let mean_f = loaded.iter().sum::<f64>() / loaded.len().max(1) as f64;
     let elements = road.elements();
@@ -310,7 +367,7 @@ fn initial_offset(tyre: &TyreModel, road: &Road) -> f64 {
 
 /// The standard error of the mean of `values` (their sample standard
 /// deviation over √n); `None` for fewer than two.
-fn standard_error(values: &[f64]) -> Option<f64> {
+pub(super) fn standard_error(values: &[f64]) -> Option<f64> {
     let n = values.len();
     if n < 2 {
         return None;
@@ -322,7 +379,7 @@ fn standard_error(values: &[f64]) -> Option<f64> {
 
 /// Runs `side` and `main` at once where threads exist, else one after the other.
 #[cfg(not(target_arch = "wasm32"))]
-fn beside<A: Send, B>(side: impl FnOnce() -> A + Send, main: impl FnOnce() -> B) -> (A, B) {
+pub(super) fn beside<A: Send, B>(side: impl FnOnce() -> A + Send, main: impl FnOnce() -> B) -> (A, B) {
     std::thread::scope(|scope| {
         let handle = scope.spawn(side);
         let b = main();
@@ -331,7 +388,7 @@ fn beside<A: Send, B>(side: impl FnOnce() -> A + Send, main: impl FnOnce() -> B)
 }
 
 #[cfg(target_arch = "wasm32")]
-fn beside<A, B>(side: impl FnOnce() -> A, main: impl FnOnce() -> B) -> (A, B) {
+pub(super) fn beside<A, B>(side: impl FnOnce() -> A, main: impl FnOnce() -> B) -> (A, B) {
     let a = side();
     (a, main())
 }
@@ -354,31 +411,8 @@ pub fn run(
     let rows = tyre.grid.rows();
     let cols = tyre.grid.columns();
     let steps_per_rev = tyre.revolution_time_s() / dt;
-    let mut run = Run {
-        st,
-        tyre,
-        params,
-        hist: RunHistories::default(),
-        unconverged: 0,
-        max_residual: 0.0,
-        iterations: 0,
-        steps_per_rev,
-        max_steps: (params.max_revolutions * steps_per_rev).ceil() as i64,
-        last: super::stepper::StepReport {
-            iterations: 0,
-            residual_m: 0.0,
-            converged: true,
-            total_force_n: 0.0,
-            belt_damping_j: 0.0,
-            tread_damping_j: 0.0,
-            edge_force_n: 0.0,
-        },
-        max_edge_force_n: 0.0,
-    };
-    // Transients: an element crosses the grid in rows/n_t steps; the belt
-    // forgets in 2 ln(100)/α (1 % of its impulse response envelope e^{−αt/2}).
-    let alpha = tyre.spec.tyre.damping_alpha_per_s.max(1.0);
-    let settle = rows / nt + (2.0 * 100f64.ln() / alpha / dt).ceil() as usize;
+    let mut run = Run::new(st, tyre, params, (params.max_revolutions * steps_per_rev).ceil() as i64);
+    let settle = settle_steps(tyre);
     // Windows: whole periods of road and tread pattern together (the state
     // depends on both through the material index N n_t − r), in steps
     // lcm(elements, pattern, n_t)/n_t, if that is at most 1.5 revolutions;
@@ -409,22 +443,7 @@ pub fn run(
         _ => smooth,
     };
     run.st.offset_m = start.offset_m;
-    // Histories follow the column that carries most of the smooth-road load.
-    let centre_col = (0..cols)
-        .max_by(|&a, &b| {
-            let load = |c: usize| (0..rows).map(|r| tyre.f_init_n[r * cols + c]).sum::<f64>();
-            load(a).total_cmp(&load(b))
-        })
-        .unwrap_or(cols / 2);
-    let centre_row = (0..rows)
-        .max_by(|&a, &b| tyre.f_init_n[a * cols + centre_col].total_cmp(&tyre.f_init_n[b * cols + centre_col]))
-        .unwrap_or(rows / 2);
-    let layout = Layout {
-        rows,
-        cols,
-        centre_col,
-        history_node: centre_row * cols + centre_col,
-    };
+    let layout = Layout::of(tyre);
 
     // The smooth-road reference of the tread runs beside the textured run:
     // on the second core natively, before it in wasm (no threads there).
@@ -549,6 +568,7 @@ pub fn run(
         },
         footprint: crate::tyre::footprint::footprint(tyre),
         failure: None,
+        segments: Vec::new(),
         unevenness: None,
         wall_time_s: 0.0,
         histories: hist,

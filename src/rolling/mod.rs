@@ -9,6 +9,7 @@
 //! [`control`] (load control and the measurement window) and [`result`]
 //! (power, RRC, histories).
 
+pub mod along;
 pub mod control;
 pub mod result;
 pub mod road;
@@ -56,6 +57,10 @@ pub struct RunParams {
     pub force_map_instants: usize,
     /// Keep the full per-node histories (for `--dump`).
     pub keep_node_histories: bool,
+    /// A profile longer than this is rolled along once, in segments of
+    /// about this length, m ([`along`]; the ERPUG network-survey unit is
+    /// 10 m); a shorter one is repeated ([`control`]).
+    pub segment_length_m: f64,
 }
 
 impl Default for RunParams {
@@ -70,6 +75,7 @@ impl Default for RunParams {
             measured_windows: 1,
             force_map_instants: 6,
             keep_node_histories: false,
+            segment_length_m: along::DEFAULT_SEGMENT_LENGTH_M,
         }
     }
 }
@@ -81,6 +87,7 @@ impl RunParams {
         check_range("max_revolutions", self.max_revolutions, 1.0, 50.0)?;
         check_range("tolerance_m", self.tolerance_m, 1e-14, 1e-6)?;
         check_range("load_tolerance", self.load_tolerance, 1e-4, 0.1)?;
+        check_range("segment_length_m", self.segment_length_m, 1.0, 1000.0)?;
         check_range("measured_windows", self.measured_windows as f64, 1.0, 10.0)?;
         check_range("force_map_instants", self.force_map_instants as f64, 0.0, 50.0)?;
         Ok(())
@@ -130,6 +137,9 @@ pub fn simulate_with_reference(
         ));
     }
     let road = Road::from_profile(profile, &params.tread, params.contact_law)?;
+    if profile.length_m() > params.segment_length_m {
+        return along::run_along(profile, road, tyre, params, smooth_tread_w, progress);
+    }
     let stepper = stepper::Stepper::new(tyre, &road, params);
     control::run(stepper, tyre, &road, params, smooth_tread_w, progress)
 }

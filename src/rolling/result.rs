@@ -62,6 +62,31 @@ pub struct EnergyBalance {
     pub belt_damping_from_balance: bool,
 }
 
+/// One segment of a road rolled along once ([`crate::rolling::along`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RoadSegment {
+    /// Where the segment starts and ends along the profile, m from its
+    /// first sample (the patch centre's position).
+    pub start_m: f64,
+    pub end_m: f64,
+    /// MPD (ISO 13473-1) and RMS of the road texture under the segment, mm
+    /// (after the unevenness filter, as the tyre met it); MPD `None` when
+    /// the segment holds no valid baseline.
+    pub mpd_mm: Option<f64>,
+    pub rms_mm: f64,
+    pub rrc_texture: f64,
+    /// The standard error of the segment's RRC_texture over its control
+    /// windows (about half a revolution each): their sample deviation
+    /// over √n, the window noise plus the texture's own variation.
+    pub rrc_texture_standard_error: Option<f64>,
+    /// Mean total contact force over the segment, N, and its error against
+    /// the load, relative.
+    pub mean_contact_force_n: f64,
+    pub load_error: f64,
+    pub converged: bool,
+    pub grid_clear: bool,
+}
+
 /// The result of one simulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunResult {
@@ -118,6 +143,10 @@ pub struct RunResult {
     /// `None` when it is one ([`RunResult::failure_reason`]).
     #[serde(default)]
     pub failure: Option<String>,
+    /// Per segment of a profile rolled along once (longer than
+    /// `RunParams::segment_length_m`); empty for a repeated profile.
+    #[serde(default)]
+    pub segments: Vec<RoadSegment>,
     /// What the unevenness filter took out before the run (`None`: the
     /// filter was off).
     #[serde(default)]
@@ -147,7 +176,26 @@ impl RunResult {
                 self.unconverged_steps, self.max_residual_m
             ));
         }
-        if !self.load_converged {
+        let missed: Vec<&RoadSegment> = self
+            .segments
+            .iter()
+            .filter(|s| s.load_error.abs() > load_tolerance)
+            .collect();
+        if let Some(worst) = missed
+            .iter()
+            .max_by(|a, b| a.load_error.abs().total_cmp(&b.load_error.abs()))
+        {
+            reasons.push(format!(
+                "the load was not met in {} of {} segments (worst {:+.2} % at {:.1}-{:.1} m, tolerance ±{:.2} %); \
+                 a road this uneven needs the unevenness filter (--unevenness-cutoff-mm) or shorter segments",
+                missed.len(),
+                self.segments.len(),
+                100.0 * worst.load_error,
+                worst.start_m,
+                worst.end_m,
+                100.0 * load_tolerance
+            ));
+        } else if !self.load_converged {
             reasons.push(format!(
                 "the load was not met: the mean contact force is {:.0} N for a load of {:.0} N \
                  ({:+.2} %, tolerance ±{:.2} %) after {:.1} revolutions; allow more (--max-revolutions, \

@@ -91,6 +91,16 @@ impl Road {
     pub fn element(&self, index: i64) -> usize {
         index.rem_euclid(self.elements() as i64) as usize
     }
+
+    /// The same road with element j of the result the element j − `shift`
+    /// of this one: the texture that was at index 0 is at `shift`.
+    pub fn rotated(mut self, shift: i64) -> Road {
+        let e = self.elements();
+        let k = shift.rem_euclid(e as i64) as usize;
+        self.top_m.rotate_right(k);
+        self.laws.rotate_right(k);
+        self
+    }
 }
 
 /// Height of the road's highest point above its mean plane, m: the profile

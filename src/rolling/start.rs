@@ -46,9 +46,9 @@ pub struct StartOffset {
     pub unconverged_solves: usize,
 }
 
-/// The quasi-static contact of a stepper's tyre on its road (module docs).
-struct QuasiStatic<'s, 'a> {
-    st: &'s Stepper<'a>,
+/// The quasi-static contact of a stepper's tyre on its road (module docs),
+/// at a set of road positions (steps of the run).
+pub(super) struct QuasiStatic {
     solver: StepSolver,
     /// w_static − C F_init over the solved nodes, m.
     belt_base_m: Vec<f64>,
@@ -58,29 +58,40 @@ struct QuasiStatic<'s, 'a> {
     unconverged: usize,
 }
 
-impl<'s, 'a> QuasiStatic<'s, 'a> {
-    fn new(st: &'s Stepper<'a>, road: &Road) -> Self {
+impl QuasiStatic {
+    pub(super) fn new(st: &Stepper) -> Self {
         let c = st.solved_static_compliance();
         let n = st.solved_nodes().len();
         let belt_base_m = st.steady_belt_base_m(&c);
-        let nt = st.tyre().spec.grid.nt as i64;
-        let elements = road.elements() as i64;
-        let steps = (0..POSITIONS as i64)
-            .map(|j| (j * elements / (POSITIONS as i64 * nt)).max(0))
-            .collect();
         QuasiStatic {
-            st,
             solver: StepSolver::new(c, n, 1e-10),
             belt_base_m,
-            warm: vec![None; POSITIONS],
-            steps,
+            warm: Vec::new(),
+            steps: Vec::new(),
             unconverged: 0,
         }
     }
 
+    /// Averages over these steps from now on (the warm starts carry over:
+    /// neighbouring windows of a road have similar contact).
+    pub(super) fn at_steps(&mut self, steps: Vec<i64>) {
+        self.warm.resize(steps.len(), None);
+        self.steps = steps;
+    }
+
+    /// `POSITIONS` steps spread over one pass of the whole road.
+    fn around_the_road(&mut self, st: &Stepper, road: &Road) {
+        let nt = st.tyre().spec.grid.nt as i64;
+        let elements = road.elements() as i64;
+        self.at_steps(
+            (0..POSITIONS as i64)
+                .map(|j| (j * elements / (POSITIONS as i64 * nt)).max(0))
+                .collect(),
+        );
+    }
+
     /// Mean total contact force over the positions at `offset_m`, N.
-    fn mean_force(&mut self, offset_m: f64) -> f64 {
-        let st = self.st;
+    fn mean_force(&mut self, st: &Stepper, offset_m: f64) -> f64 {
         let tyre = st.tyre();
         let k = st.tread().stiffness_n_per_m;
         let mut total = 0.0;
@@ -104,7 +115,44 @@ impl<'s, 'a> QuasiStatic<'s, 'a> {
             total += st.mirror_weight() * sol.force_n.iter().sum::<f64>();
             self.warm[j] = Some(sol.indentation_m);
         }
-        total / self.steps.len() as f64
+        total / self.steps.len().max(1) as f64
+    }
+
+    /// The offset at which the mean force over the positions equals
+    /// `target_n`, by a secant from `first_offset_m` with `stiffness` as
+    /// its first slope.
+    pub(super) fn offset_for(
+        &mut self,
+        st: &Stepper,
+        target_n: f64,
+        first_offset_m: f64,
+        stiffness_n_per_m: f64,
+    ) -> Result<StartOffset, Error> {
+        let before = self.unconverged;
+        let mut stiffness = stiffness_n_per_m;
+        let (mut o0, mut f0) = (first_offset_m, self.mean_force(st, first_offset_m));
+        for _ in 0..MAX_SECANT_STEPS {
+            if ((f0 - target_n) / target_n).abs() <= TOLERANCE {
+                break;
+            }
+            let o1 = o0 + (target_n - f0) / stiffness;
+            let f1 = self.mean_force(st, o1);
+            let secant = (f1 - f0) / (o1 - o0);
+            if secant.is_finite() && secant > 0.0 {
+                stiffness = secant.clamp(0.2 * stiffness, 5.0 * stiffness);
+            }
+            (o0, f0) = (o1, f1);
+        }
+        if !o0.is_finite() {
+            return Err(Error::Analysis(
+                "the quasi-static start of load control found no finite road offset".into(),
+            ));
+        }
+        Ok(StartOffset {
+            offset_m: o0,
+            stiffness_n_per_m: stiffness,
+            unconverged_solves: self.unconverged - before,
+        })
     }
 }
 
@@ -114,29 +162,7 @@ impl<'s, 'a> QuasiStatic<'s, 'a> {
 pub fn quasi_static_start(st: &Stepper, road: &Road, first_offset_m: f64) -> Result<StartOffset, Error> {
     let tyre = st.tyre();
     let load = tyre.spec.operating_point.load_n;
-    let mut qs = QuasiStatic::new(st, road);
-    let mut stiffness = load / tyre.deflection_m.max(1e-4);
-    let (mut o0, mut f0) = (first_offset_m, qs.mean_force(first_offset_m));
-    for _ in 0..MAX_SECANT_STEPS {
-        if ((f0 - load) / load).abs() <= TOLERANCE {
-            break;
-        }
-        let o1 = o0 + (load - f0) / stiffness;
-        let f1 = qs.mean_force(o1);
-        let secant = (f1 - f0) / (o1 - o0);
-        if secant.is_finite() && secant > 0.0 {
-            stiffness = secant.clamp(0.2 * stiffness, 5.0 * stiffness);
-        }
-        (o0, f0) = (o1, f1);
-    }
-    if !o0.is_finite() {
-        return Err(Error::Analysis(
-            "the quasi-static start of load control found no finite road offset".into(),
-        ));
-    }
-    Ok(StartOffset {
-        offset_m: o0,
-        stiffness_n_per_m: stiffness,
-        unconverged_solves: qs.unconverged,
-    })
+    let mut qs = QuasiStatic::new(st);
+    qs.around_the_road(st, road);
+    qs.offset_for(st, load, first_offset_m, load / tyre.deflection_m.max(1e-4))
 }

@@ -53,6 +53,47 @@ pub fn surrogate(profile: &Profile, seed: u64) -> Profile {
     out
 }
 
+/// ISO 8608:2016 road classes by their displacement PSD at n0 = 0.1
+/// cycle/m, Gd(n0) in m³ (the geometric mean of each class, its table 1):
+/// A 16e-6, B 64e-6, C 256e-6, D 1024e-6.
+pub fn iso8608_gd_n0_m3(class: char) -> Result<f64, Error> {
+    match class.to_ascii_uppercase() {
+        'A' => Ok(16e-6),
+        'B' => Ok(64e-6),
+        'C' => Ok(256e-6),
+        'D' => Ok(1024e-6),
+        other => Err(Error::parameter(
+            "unevenness class",
+            other,
+            "must be A, B, C or D (ISO 8608)",
+        )),
+    }
+}
+
+/// Road unevenness of an ISO 8608 class, `n` samples at `spacing_m`: random
+/// phases under the class's displacement PSD Gd(n) = Gd(n0) (n/n0)^−2,
+/// n0 = 0.1 cycle/m (waviness w = 2), over ISO 8608's band 0.011-2.83
+/// cycles/m. Each harmonic k/L of the record has the amplitude
+/// √(2 Gd(n_k) / L), so the one-sided PSD of the result is Gd.
+pub fn iso8608_unevenness(gd_n0_m3: f64, n: usize, spacing_m: f64, seed: u64) -> Vec<f64> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let length_m = n as f64 * spacing_m;
+    let mut buf = vec![Complex::new(0.0, 0.0); n];
+    for k in 1..n.div_ceil(2) {
+        let freq = k as f64 / length_m;
+        if !(0.011..=2.83).contains(&freq) {
+            continue;
+        }
+        let gd = gd_n0_m3 * (freq / 0.1).powi(-2);
+        let amplitude = (2.0 * gd / length_m).sqrt();
+        let phase: f64 = rng.gen_range(0.0..std::f64::consts::TAU);
+        buf[k] = Complex::from_polar(amplitude / 2.0, phase);
+        buf[n - k] = buf[k].conj();
+    }
+    rustfft::FftPlanner::new().plan_fft_inverse(n).process(&mut buf);
+    buf.iter().map(|c| c.re).collect()
+}
+
 /// The profile as a two-column text file (x mm, z mm) with a header that
 /// says how it was made.
 pub fn to_csv(profile: &Profile, origin: &str) -> String {

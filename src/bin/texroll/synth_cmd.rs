@@ -5,8 +5,8 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use texroll::texture::category::{category_file, Category};
-use texroll::texture::synth::{sine_profile, surrogate, to_csv};
+use texroll::texture::category::{synthesize, Category};
+use texroll::texture::synth::{iso8608_gd_n0_m3, iso8608_unevenness, sine_profile, surrogate, to_csv};
 
 #[derive(Args)]
 pub struct SynthArgs {
@@ -29,19 +29,52 @@ pub struct SynthArgs {
     /// Sample spacing of a category or a sine, mm.
     #[arg(long, default_value_t = 0.2)]
     spacing_mm: f64,
+    /// Add road unevenness of this ISO 8608 class (A, B, C or D) to the
+    /// profile: metre-scale waves such as a real long profile carries.
+    #[arg(long)]
+    unevenness_class: Option<char>,
     /// Output file.
     #[arg(long)]
     out: PathBuf,
 }
 
 pub fn run(args: SynthArgs) -> Result<(), String> {
-    if let Some(name) = &args.category {
-        let category = Category::parse(name).map_err(|e| e.to_string())?;
-        let text =
-            category_file(category, args.seed, args.length_m, args.spacing_mm / 1e3).map_err(|e| e.to_string())?;
-        return std::fs::write(&args.out, text).map_err(|e| format!("{}: {e}", args.out.display()));
+    let (mut profile, mut origin) = match (&args.category, &args.sine, &args.surrogate_of) {
+        (Some(name), _, _) => {
+            let category = Category::parse(name).map_err(|e| e.to_string())?;
+            let recipe = category.recipe();
+            let p = synthesize(&recipe, args.seed, args.length_m, args.spacing_mm / 1e3).map_err(|e| e.to_string())?;
+            let origin = format!(
+                "category {}, chips {}/{} mm, seed {} ({})",
+                category.name(),
+                recipe.chip_min_mm,
+                recipe.chip_max_mm,
+                args.seed,
+                recipe.source
+            );
+            (p, origin)
+        }
+        (None, sine, surrogate_of) => sine_or_surrogate(&args, sine, surrogate_of)?,
+    };
+    if let Some(class) = args.unevenness_class {
+        let gd = iso8608_gd_n0_m3(class).map_err(|e| e.to_string())?;
+        let wave = iso8608_unevenness(gd, profile.len(), profile.spacing_m, args.seed);
+        profile.heights_m.iter_mut().zip(&wave).for_each(|(z, w)| *z += w);
+        origin += &format!(
+            ", plus ISO 8608 class {} unevenness (Gd(n0) = {gd:e} m³, seed {})",
+            class.to_ascii_uppercase(),
+            args.seed
+        );
     }
-    let (profile, origin) = match (&args.sine, &args.surrogate_of) {
+    std::fs::write(&args.out, to_csv(&profile, &origin)).map_err(|e| format!("{}: {e}", args.out.display()))
+}
+
+fn sine_or_surrogate(
+    args: &SynthArgs,
+    sine: &Option<Vec<f64>>,
+    surrogate_of: &Option<PathBuf>,
+) -> Result<(texroll::profile::Profile, String), String> {
+    Ok(match (sine, surrogate_of) {
         (Some(s), None) if s.len() == 2 => (
             sine_profile(s[0] / 1e3, s[1] / 1e3, args.length_m, args.spacing_mm / 1e3).map_err(|e| e.to_string())?,
             format!("sine, wavelength {} mm, amplitude {} mm", s[0], s[1]),
@@ -60,6 +93,5 @@ pub fn run(args: SynthArgs) -> Result<(), String> {
                 "give --category NAME, --sine WAVELENGTH_MM,AMPLITUDE_MM (two numbers) or --surrogate-of FILE".into(),
             )
         }
-    };
-    std::fs::write(&args.out, to_csv(&profile, &origin)).map_err(|e| format!("{}: {e}", args.out.display()))
+    })
 }
