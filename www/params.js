@@ -31,6 +31,7 @@ const FIELDS = {
   max_revolutions: ['revolutions', 'number'],
   measured_windows: ['windows', 'number'],
   load_tolerance_percent: ['load-tolerance', 'number'],
+  segment_length_m: ['segment-length', 'number'],
 };
 
 export function collectParams() {

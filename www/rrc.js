@@ -7,6 +7,7 @@ import { plotly } from './plotly.js';
 import { recordSurface } from './compare.js';
 import { WorkerJob } from './job.js';
 import { checkNumber } from './field.js';
+import { download } from './params.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -28,6 +29,7 @@ export const RRC_LIMITS = {
   windows: { min: 1, max: 10, label: 'Measured windows', integer: true },
   'unevenness-cutoff': { min: 100, max: 10000, label: 'Unevenness cut-off' },
   'load-tolerance': { min: 0.01, max: 10, label: 'Load tolerance' },
+  'segment-length': { min: 1, max: 1000, label: 'Segment length' },
 };
 
 let job = null;
@@ -66,6 +68,7 @@ export function readRrcRequest(analysis) {
       max_revolutions: f.revolutions.value,
       measured_windows: f.windows.value,
       load_tolerance: f['load-tolerance'].value / 100,
+      segment_length_m: f['segment-length'].value,
     },
     unevenness_cutoff_mm: $('unevenness').checked ? f['unevenness-cutoff'].value : null,
   };
@@ -102,6 +105,54 @@ function renderTable(r) {
   failure.textContent = r.failure
     ? `This run did not converge, so its rolling resistance is not a result and is left out of the comparison: ${r.failure}. The plots below show what happened.`
     : '';
+}
+
+const SEGMENT_COLUMNS = ['start_m', 'end_m', 'mpd_mm', 'rms_mm', 'rrc_texture', 'rrc_texture_standard_error',
+  'mean_contact_force_n', 'load_error', 'converged'];
+
+/** A segment's cells; a segment that did not converge has no RRC. */
+function segmentCells(s) {
+  return [fmt(s.start_m, 2), fmt(s.end_m, 2), fmt(s.mpd_mm, 3), fmt(s.rms_mm, 3),
+    s.converged ? fmt(s.rrc_texture, 5) : 'not a result',
+    s.converged && s.rrc_texture_standard_error != null ? fmt(s.rrc_texture_standard_error, 5) : '—',
+    `${(100 * s.load_error).toFixed(2)} %`, s.converged ? 'yes' : 'no'];
+}
+
+/** The segments of a profile rolled along once: table and plot along the road. */
+function renderAlong(r) {
+  const section = $('along');
+  const segments = r.segments ?? [];
+  section.hidden = segments.length === 0;
+  if (!segments.length) return;
+  $('segments').tBodies[0].replaceChildren(...segments.map((s) => {
+    const tr = document.createElement('tr');
+    for (const text of segmentCells(s)) {
+      const td = document.createElement('td');
+      td.textContent = text;
+      tr.append(td);
+    }
+    if (!s.converged) tr.classList.add('outside');
+    return tr;
+  }));
+  $('segments-csv').onclick = () => download('segments.csv', [SEGMENT_COLUMNS.join(','), ...segments.map((s) =>
+    SEGMENT_COLUMNS.map((k) => (k.startsWith('rrc') && !s.converged ? '' : (s[k] ?? ''))).join(','))].join('\n') + '\n', 'text/csv');
+  if (!window.Plotly) return;
+  const mid = segments.map((s) => (s.start_m + s.end_m) / 2);
+  const width = segments.map((s) => s.end_m - s.start_m);
+  Plotly.react('plot-along', [
+    { x: mid, y: segments.map((s) => (s.converged ? s.rrc_texture : null)), width, type: 'bar', name: 'RRC texture',
+      error_y: { type: 'data', array: segments.map((s) => s.rrc_texture_standard_error ?? 0) },
+      hovertemplate: '%{x:.1f} m<br>RRC texture %{y:.5f}<extra></extra>' },
+    { x: mid, y: segments.map((s) => s.mpd_mm), type: 'scatter', mode: 'lines+markers', name: 'MPD [mm]', yaxis: 'y2',
+      hovertemplate: '%{x:.1f} m<br>MPD %{y:.2f} mm<extra></extra>' },
+  ], {
+    title: { text: 'RRC texture and MPD per segment along the road', font: { size: 15 } },
+    margin: { l: 70, r: 70, t: 40, b: 50 },
+    xaxis: { title: { text: 'position along the road [m]' } },
+    yaxis: { title: { text: 'RRC texture [–]' } },
+    yaxis2: { title: { text: 'MPD [mm]' }, overlaying: 'y', side: 'right' },
+    bargap: 0.05,
+  }, { responsive: true, displaylogo: false });
 }
 
 /** The smooth-road footprint of the run's tyre (the core's tyre summary). */
@@ -244,8 +295,10 @@ export async function computeRrc(name, bytes, request, metrics) {
     renderTable(r);
     const footprint = r.footprint;
     if (footprint) renderFootprint(footprint);
+    renderAlong(r);
     await plotly();
     renderPlots(r);
+    renderAlong(r);
     if (footprint) plotFootprint(footprint);
     $('rrc-source').textContent = `— ${name}, ${r.speed_kmh} km/h, ${r.load_n} N`;
     status.textContent = r.failure

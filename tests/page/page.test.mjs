@@ -556,12 +556,13 @@ test('the built site (scripts/build-site.sh) works from a plain static server: p
 test('an unconverged run is said in words, kept out of the comparison, and its plots stay', async () => {
   const { page, problems } = await openPage();
   await rrcOnPage(page);
-  // Room for one window and a tolerance the first window cannot meet, as
-  // the CLI test does with --max-revolutions 1.5 --load-tolerance 0.0001.
+  // The random macrotexture with room for one window and a tolerance its
+  // first window cannot meet, as the CLI test does with
+  // --max-revolutions 1.5 --load-tolerance 0.0001.
   await page.fill('#revolutions', '1.5');
   await page.fill('#load-tolerance', '0.01');
   await page.evaluate(() => { document.body.dataset.rrcState = ''; });
-  await page.click('#compute');
+  await page.click('[data-sample="generated_random_macrotexture.txt"]');
   const onPage = await rrcOnPage(page);
   assert.equal(onPage.rrc_total, 'not a result');
   assert.equal(onPage.rrc_texture, 'not a result');
@@ -600,6 +601,33 @@ test('units per column: a Distance_m,Height_mm file reads as the CLI reads it, a
   await page.click('#compute');
   await page.waitForFunction(() => !document.querySelector('#error').hidden, null, { timeout: 60000 });
   assert.match(await page.textContent('#error'), /cannot be road texture.*Likely cause: the height unit/s);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('a 20 m road is rolled along once: its segments, table and plot are the CLI\'s', async () => {
+  const bin = process.env.TEXROLL_BIN ?? join(root, 'target', 'ci', 'texroll');
+  const file = join(artifacts, 'sma_20m_class_b.csv');
+  execFileSync(bin, ['synth', '--category', 'SMA', '--length-m', '20', '--spacing-mm', '1', '--unevenness-class', 'B', '--out', file]);
+  const native = cliJson('rrc', file);
+  assert.equal(native.segments.length, 2);
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  await page.evaluate(() => { document.body.dataset.rrcState = ''; });
+  await page.setInputFiles('#file', file);
+  const onPage = await rrcOnPage(page);
+  assertRrcAsCli(onPage, native);
+  assert.equal(await page.isVisible('#along'), true);
+  const rows = await page.evaluate(() => [...document.querySelectorAll('#segments tbody tr')].map((tr) => [...tr.cells].map((c) => c.textContent)));
+  assert.equal(rows.length, 2);
+  for (const [k, s] of native.segments.entries()) {
+    assert.equal(rows[k][0], s.start_m.toFixed(2));
+    assert.equal(rows[k][4], s.rrc_texture.toFixed(5), `segment ${k} RRC texture on the page vs the CLI`);
+    assert.equal(rows[k][7], 'yes');
+  }
+  await page.waitForSelector('#plot-along .main-svg', { timeout: 30000 });
+  assert.match(await page.textContent('[data-rrc="unevenness"]'), /RMS \d+\.\d{3}, peak-to-valley/);
+  await page.screenshot({ path: join(artifacts, 'along-the-road.png'), fullPage: true });
   assert.deepEqual(problems, []);
   await page.close();
 });

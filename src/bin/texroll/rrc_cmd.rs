@@ -78,6 +78,13 @@ pub struct RrcArgs {
     /// still says `converged: false` and why, in `failure`).
     #[arg(long)]
     allow_unconverged: bool,
+    /// Length of the segments a profile longer than one is rolled along
+    /// in, m (default 10; shorter profiles are repeated).
+    #[arg(long)]
+    segment_length_m: Option<f64>,
+    /// Write the segments of a long profile as CSV to this file.
+    #[arg(long)]
+    segments_csv: Option<PathBuf>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
@@ -130,6 +137,9 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     }
     if let Some(v) = args.load_tolerance {
         params.load_tolerance = v;
+    }
+    if let Some(v) = args.segment_length_m {
+        params.segment_length_m = v;
     }
     params.measured_windows = args.windows;
     params.keep_node_histories = args.dump.is_some();
@@ -184,6 +194,9 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
         std::fs::write(path, serde_json::to_vec(&dump).map_err(|e| e.to_string())?)
             .map_err(|e| format!("{}: {e}", path.display()))?;
     }
+    if let Some(path) = &args.segments_csv {
+        write_segments_csv(path, &result)?;
+    }
     if args.json {
         let mut value = serde_json::to_value(&result).map_err(|e| e.to_string())?;
         if let Some(obj) = value.as_object_mut() {
@@ -210,6 +223,77 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
             args.file.display()
         )),
         _ => Ok(()),
+    }
+}
+
+/// The columns of the segment table and CSV.
+const SEGMENT_HEADER: [&str; 9] = [
+    "start_m",
+    "end_m",
+    "mpd_mm",
+    "rms_mm",
+    "rrc_texture",
+    "rrc_texture_standard_error",
+    "mean_contact_force_n",
+    "load_error",
+    "converged",
+];
+
+fn segment_row(s: &texroll::rolling::result::RoadSegment) -> Vec<String> {
+    let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x}"));
+    // A segment that did not converge has no RRC to report.
+    let rrc = |v: Option<f64>| if s.converged { opt(v) } else { String::new() };
+    vec![
+        format!("{}", s.start_m),
+        format!("{}", s.end_m),
+        opt(s.mpd_mm),
+        format!("{}", s.rms_mm),
+        rrc(Some(s.rrc_texture)),
+        rrc(s.rrc_texture_standard_error),
+        format!("{}", s.mean_contact_force_n),
+        format!("{}", s.load_error),
+        s.converged.to_string(),
+    ]
+}
+
+fn write_segments_csv(path: &std::path::Path, r: &RunResult) -> Result<(), String> {
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut w = csv::Writer::from_writer(file);
+    w.write_record(SEGMENT_HEADER).map_err(|e| e.to_string())?;
+    for s in &r.segments {
+        w.write_record(segment_row(s)).map_err(|e| e.to_string())?;
+    }
+    w.flush().map_err(|e| e.to_string())
+}
+
+fn print_segments(r: &RunResult) {
+    if r.segments.is_empty() {
+        return;
+    }
+    println!();
+    println!(
+        "  along the road, {} segments (rolled once; RRC_texture above is their length-weighted mean):",
+        r.segments.len()
+    );
+    println!("    start [m]  end [m]  MPD [mm]  RMS [mm]  RRC_texture  ± s.e.     load error  converged");
+    for s in &r.segments {
+        println!(
+            "    {:>9.2}  {:>7.2}  {:>8}  {:>8.3}  {:>11}  {:>9}  {:>+9.2} %  {}",
+            s.start_m,
+            s.end_m,
+            s.mpd_mm.map_or("—".into(), |v| format!("{v:.3}")),
+            s.rms_mm,
+            if s.converged {
+                format!("{:.4e}", s.rrc_texture)
+            } else {
+                "—".into()
+            },
+            s.rrc_texture_standard_error
+                .filter(|_| s.converged)
+                .map_or("—".into(), |v| format!("{v:.1e}")),
+            100.0 * s.load_error,
+            s.converged
+        );
     }
 }
 
@@ -273,6 +357,7 @@ fn print_result(file: &std::path::Path, r: &RunResult, rms_mm: f64, mpd_mm: Opti
             u.cutoff_mm, u.removed_rms_mm, u.removed_peak_to_valley_mm, u.rms_before_mm, u.rms_after_mm
         );
     }
+    print_segments(r);
     if let Some(why) = &r.failure {
         println!("  NOT CONVERGED: {why}");
     }
