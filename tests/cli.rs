@@ -448,3 +448,50 @@ fn a_flat_profile_is_a_smooth_reference_road_with_undefined_shape_metrics() {
     assert!(v["rrc_texture"].as_f64().unwrap().abs() < 1e-6, "{}", v["rrc_texture"]);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_dump_alone_gives_back_the_tread_law_and_the_tread_dampers_dissipation() {
+    // docs/dump.md: an outside reviewer's check of the run from `--dump`.
+    let dir = scratch_dir("dump");
+    let path = dir.join("dump.json");
+    let out = texroll(&["rrc", RANDOM, "--json", "--dump", path.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let dump: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+    let vec = |v: &serde_json::Value| -> Vec<f64> { v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
+    let rows_of = |v: &serde_json::Value| -> Vec<Vec<f64>> { v.as_array().unwrap().iter().map(vec).collect() };
+    let k = dump["run"]["tread"]["stiffness_n_per_m"].as_f64().unwrap();
+    let d = dump["run"]["tread"]["damping_ns_per_m"].as_f64().unwrap();
+    let dt = dump["time_step_s"].as_f64().unwrap();
+    let nt = dump["tyre"]["grid"]["nt"].as_u64().unwrap() as usize;
+    let cols = dump["grid"]["column_y_m"].as_array().unwrap().len();
+    let s = vec(&dump["undeformed_height_m"]);
+    let h = &dump["result"]["node_histories"];
+    let (tip, belt, force) = (rows_of(&h["tip_m"]), rows_of(&h["belt_m"]), rows_of(&h["force_n"]));
+    let nodes = s.len();
+    // Tread compression c = x1 − s − x2; an element moves n_t rows a step,
+    // so its compression one step earlier is that of node i − n_t·columns
+    // (zero for an element just entered at the leading edge).
+    let compression = |x1: &[f64], x2: &[f64]| -> Vec<f64> { (0..nodes).map(|i| x1[i] - s[i] - x2[i]).collect() };
+    let mut previous = compression(&vec(&h["tip_before_m"]), &vec(&h["belt_before_m"]));
+    let (mut dissipated_j, mut worst_law_n) = (0.0, 0.0f64);
+    for step in 0..tip.len() {
+        let c = compression(&tip[step], &belt[step]);
+        for i in 0..nodes {
+            let before = i.checked_sub(nt * cols).map_or(0.0, |j| previous[j]);
+            let rate = (c[i] - before) / dt;
+            // The Kelvin-Voigt tread law, backward Euler (docs/model.md).
+            worst_law_n = worst_law_n.max((force[step][i] - (k * c[i] + d * rate)).abs());
+            dissipated_j += d * rate * rate * dt;
+        }
+        previous = c;
+    }
+    let window_s = tip.len() as f64 * dt;
+    let reported = dump["result"]["energy"]["tread_damping_w"].as_f64().unwrap();
+    assert!(worst_law_n < 1e-6, "F = k c + d ċ off by {worst_law_n} N");
+    assert!(
+        ((dissipated_j / window_s) - reported).abs() < 1e-6 * reported,
+        "{} W from the dump, {reported} W reported",
+        dissipated_j / window_s
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

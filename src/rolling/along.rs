@@ -23,7 +23,10 @@
 //!
 //! The target is the load plus the segment's deficit so far spread over
 //! its remaining steps (at most ±3 % of the load), so that each segment's
-//! mean force meets the load even when a window misses it.
+//! mean force meets the load even when a window misses it. The offset
+//! moves to each window's value linearly over the window, never in a
+//! step: a step compresses every element in contact within one δt, and
+//! the tread dampers would take d (Δ/δt)² δt of it as texture loss.
 //!
 //! **Lead-in.** The run starts over the road's last part (the road is
 //! periodic, its seam trend removed, [`super::road`]): the transients
@@ -148,9 +151,8 @@ pub fn run_along(
                         qs_offset = o.offset_m;
                     }
                 }
-                run.st.offset_m = qs_offset + bias;
                 let unconverged_before = run.unconverged;
-                let win = control::window(&mut run, &road, len, &layout, progress)?;
+                let win = control::window_ramped(&mut run, &road, len, &layout, Some(qs_offset + bias), progress)?;
                 if first.is_none() {
                     run.params = &quiet;
                 }

@@ -209,6 +209,22 @@ pub(super) fn window(
     layout: &Layout,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<Window, Error> {
+    window_ramped(run, road, steps, layout, None, progress)
+}
+
+/// [`window`] with the road offset moved linearly over the window to
+/// `ramp_to_m` (none: held), so that load control along a road changes
+/// the offset without a step: a step of the offset compresses every
+/// element in contact within one δt, and its dampers take d (Δ/δt)² δt.
+pub(super) fn window_ramped(
+    run: &mut Run,
+    road: &Road,
+    steps: usize,
+    layout: &Layout,
+    ramp_to_m: Option<f64>,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<Window, Error> {
+    let ramp_from_m = run.st.offset_m;
     let tyre = run.tyre;
     let params = run.params;
     let dt = tyre.dt_s;
@@ -220,7 +236,11 @@ pub(super) fn window(
         node_power_w: vec![0.0; nodes],
         ..Default::default()
     };
-    let mut dumps = params.keep_node_histories.then(NodeHistories::default);
+    let mut dumps = params.keep_node_histories.then(|| NodeHistories {
+        tip_before_m: run.st.tip_m.clone(),
+        belt_before_m: run.st.belt_m.clone(),
+        ..NodeHistories::default()
+    });
     run.max_edge_force_n = 0.0;
     let (mut seed, mut belt_in, mut belt, mut tread, mut force_sum) = (0.0, 0.0, 0.0, 0.0, 0.0);
     let belt_energy = |st: &Stepper| {
@@ -240,6 +260,9 @@ pub(super) fn window(
         .checked_div(params.force_map_instants)
         .map_or(usize::MAX, |v| v.max(1));
     for s in 0..steps {
+        if let Some(to) = ramp_to_m {
+            run.st.offset_m = ramp_from_m + (to - ramp_from_m) * (s + 1) as f64 / steps as f64;
+        }
         let x1_prev = run.st.tip_m.clone();
         let f_prev = run.st.force_n.clone();
         let x2_prev = run.st.belt_m.clone();

@@ -32,13 +32,20 @@ pub struct RunHistories {
     pub node_power_w: Vec<f64>,
 }
 
-/// Per-node histories of the measured window, row-major per step (`--dump`).
+/// Per-node histories of the measured window, row-major per step (`--dump`;
+/// docs/dump.md has the schema).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct NodeHistories {
     pub road_height_m: Vec<Vec<f64>>,
     pub force_n: Vec<Vec<f64>>,
     pub tip_m: Vec<Vec<f64>>,
     pub belt_m: Vec<Vec<f64>>,
+    /// Tip and belt of every node at the step before the window's first,
+    /// m: the tread compressions the first step's rates start from.
+    #[serde(default)]
+    pub tip_before_m: Vec<f64>,
+    #[serde(default)]
+    pub belt_before_m: Vec<f64>,
 }
 
 /// The energy balance of the measured window in the fixed frame, W.
