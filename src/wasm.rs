@@ -12,6 +12,48 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
+/// The browser's monotonic clock, ms (`performance.now()`, in a worker or a
+/// window; `Date.now()` where neither has it).
+fn now_ms() -> f64 {
+    let global = js_sys::global();
+    if let Some(p) = global
+        .clone()
+        .dyn_into::<web_sys::WorkerGlobalScope>()
+        .ok()
+        .and_then(|w| w.performance())
+    {
+        return p.now();
+    }
+    if let Some(p) = global.dyn_into::<web_sys::Window>().ok().and_then(|w| w.performance()) {
+        return p.now();
+    }
+    js_sys::Date::now()
+}
+
+/// Input problems the reader recovered from, as console warnings: the page
+/// shows the numbers, a developer's console says what was assumed.
+fn warn_recovered(report: &crate::MetricsReport) {
+    let r = &report.read;
+    let mut warnings: Vec<String> = report.notes.clone();
+    if r.interpolated_points() > 0 {
+        warnings.push(format!(
+            "{} of {} points interpolated ({} drop-outs, {} in gaps of the x column)",
+            r.interpolated_points(),
+            report.samples,
+            r.dropout_points,
+            r.gap_points
+        ));
+    }
+    for (axis, source) in [("x", &r.x_units_source), ("z", &r.z_units_source)] {
+        if source.starts_with("detected") || source.starts_with("as x") {
+            warnings.push(format!("the {axis} unit was not named in the file: {source}"));
+        }
+    }
+    for w in warnings {
+        web_sys::console::warn_1(&JsValue::from_str(&format!("texroll: {w}")));
+    }
+}
+
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
@@ -30,6 +72,7 @@ fn request_from(options: JsValue) -> Result<AnalysisRequest, JsValue> {
 pub fn analyse(bytes: &[u8], options: JsValue) -> Result<JsValue, JsValue> {
     let request = request_from(options)?;
     let report = crate::analyse_file(bytes, &request).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    warn_recovered(&report);
     to_js(&report)
 }
 
@@ -51,10 +94,10 @@ pub fn rrc(bytes: &[u8], request: JsValue, progress: JsValue) -> Result<JsValue,
             .unwrap_or(true),
         _ => true,
     };
-    let started = js_sys::Date::now();
+    let started = now_ms();
     let mut report = crate::rolling_resistance(bytes, &request, &mut report_progress)
         .map_err(|e| JsValue::from_str(&e.to_string()))?;
-    report.result.wall_time_s = (js_sys::Date::now() - started) / 1e3;
+    report.result.wall_time_s = (now_ms() - started) / 1e3;
     to_js(&report)
 }
 

@@ -457,7 +457,8 @@ fn the_dump_alone_gives_back_the_tread_law_and_the_tread_dampers_dissipation() {
     let out = texroll(&["rrc", RANDOM, "--json", "--dump", path.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let dump: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
-    let vec = |v: &serde_json::Value| -> Vec<f64> { v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
+    let vec =
+        |v: &serde_json::Value| -> Vec<f64> { v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
     let rows_of = |v: &serde_json::Value| -> Vec<Vec<f64>> { v.as_array().unwrap().iter().map(vec).collect() };
     let k = dump["run"]["tread"]["stiffness_n_per_m"].as_f64().unwrap();
     let d = dump["run"]["tread"]["damping_ns_per_m"].as_f64().unwrap();

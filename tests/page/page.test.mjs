@@ -601,6 +601,20 @@ test('units per column: a Distance_m,Height_mm file reads as the CLI reads it, a
   await page.click('#compute');
   await page.waitForFunction(() => !document.querySelector('#error').hidden, null, { timeout: 60000 });
   assert.match(await page.textContent('#error'), /cannot be road texture.*Likely cause: the height unit/s);
+  // Without a header the units are assumed, and the core says so on the
+  // console (web-sys), while the page shows the numbers.
+  const warnings = [];
+  page.on('console', (m) => m.type() === 'warning' && warnings.push(m.text()));
+  await page.selectOption('#units', '');
+  const bare = join(artifacts, 'no_header.csv');
+  // x in mm, z in mm, no header: both from the x step.
+  writeFileSync(bare, lines.slice(1).map((l) => {
+    const [x, z] = l.split(',');
+    return `${(Number(x) * 1e3).toFixed(3)},${z}`;
+  }).join('\n') + '\n');
+  await page.setInputFiles('#file', bare);
+  await page.waitForFunction(() => document.body.dataset.state === 'done' && document.querySelector('#source-name').textContent.includes('no_header'), null, { timeout: 60000 });
+  assert.ok(warnings.some((w) => /texroll: the x unit was not named in the file: detected from the median x step/.test(w)), warnings.join('\n'));
   assert.deepEqual(problems, []);
   await page.close();
 });
