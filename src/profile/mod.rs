@@ -8,6 +8,8 @@
 mod grid;
 pub(crate) use grid::fill_dropouts;
 mod reader;
+pub mod surface;
+pub use surface::{read_surface, Surface};
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -76,8 +78,10 @@ pub struct ReadOptions {
     pub x_units: Option<LengthUnit>,
     /// Unit of the height column (overrides `units`).
     pub z_units: Option<LengthUnit>,
-    /// Sample spacing for one-column files, in mm.
+    /// Sample spacing for one-column files (and dx of height matrices), in mm.
     pub spacing_mm: Option<f64>,
+    /// Line spacing dy of height matrices, in mm (else from their header).
+    pub line_spacing_mm: Option<f64>,
     /// Height values that mark a drop-out (compared exactly).
     pub sentinels: Vec<f64>,
     /// Grid of the resulting profile.
@@ -94,6 +98,7 @@ impl Default for ReadOptions {
             x_units: None,
             z_units: None,
             spacing_mm: None,
+            line_spacing_mm: None,
             sentinels: vec![-9999.0, 9999.0, -99999.0, 99999.0, -999999.0],
             grid: GridChoice::Native,
             trim_plates: true,

@@ -21,7 +21,7 @@ const PLATE_BUFFER_M: f64 = 0.002;
 const IMPLAUSIBLE_MAGNITUDE: f64 = 1e9;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Delimiter {
+pub(super) enum Delimiter {
     Tab,
     Semicolon,
     Comma,
@@ -29,7 +29,7 @@ enum Delimiter {
 }
 
 impl Delimiter {
-    fn name(self) -> &'static str {
+    pub(super) fn name(self) -> &'static str {
         match self {
             Delimiter::Tab => "tab",
             Delimiter::Semicolon => "semicolon",
@@ -38,7 +38,7 @@ impl Delimiter {
         }
     }
 
-    fn split(self, line: &str) -> Vec<&str> {
+    pub(super) fn split(self, line: &str) -> Vec<&str> {
         let fields: Vec<&str> = match self {
             Delimiter::Tab => line.split('\t').map(str::trim).collect(),
             Delimiter::Semicolon => line.split(';').map(str::trim).collect(),
@@ -58,12 +58,12 @@ enum Layout {
 }
 
 /// A field of a data line.
-enum Field {
+pub(super) enum Field {
     Number(f64),
     Missing,
 }
 
-fn decode(bytes: &[u8]) -> Result<String, ReadError> {
+pub(super) fn decode(bytes: &[u8]) -> Result<String, ReadError> {
     if let Some(offset) = bytes
         .iter()
         .position(|&b| b == 0 || (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c)))
@@ -82,12 +82,12 @@ fn decode(bytes: &[u8]) -> Result<String, ReadError> {
     })
 }
 
-fn is_comment(line: &str) -> bool {
+pub(super) fn is_comment(line: &str) -> bool {
     let t = line.trim_start();
     t.starts_with('#') || t.starts_with('%') || t.starts_with("//")
 }
 
-fn parse_field(token: &str, decimal_comma: bool) -> Option<Field> {
+pub(super) fn parse_field(token: &str, decimal_comma: bool) -> Option<Field> {
     let t = token.trim();
     // Numbers first: they are nearly every field of a file.
     if t.starts_with(|c: char| c.is_ascii_digit() || matches!(c, '-' | '+' | '.')) {
@@ -111,7 +111,7 @@ fn parse_field(token: &str, decimal_comma: bool) -> Option<Field> {
 
 /// True when every field of the line parses as a number or a drop-out token
 /// and at least one is a number.
-fn is_data_line(line: &str, delim: Delimiter, decimal_comma: bool) -> bool {
+pub(super) fn is_data_line(line: &str, delim: Delimiter, decimal_comma: bool) -> bool {
     let fields = delim.split(line);
     let mut numbers = 0;
     for f in &fields {
@@ -132,7 +132,7 @@ fn looks_numeric_start(line: &str) -> bool {
 }
 
 /// Decides the delimiter and decimal separator from lines that start like numbers.
-fn detect_format(lines: &[&str], forced_decimal_comma: Option<bool>) -> (Delimiter, bool) {
+pub(super) fn detect_format(lines: &[&str], forced_decimal_comma: Option<bool>) -> (Delimiter, bool) {
     let sample: Vec<&str> = lines
         .iter()
         .copied()
@@ -165,7 +165,7 @@ fn detect_format(lines: &[&str], forced_decimal_comma: Option<bool>) -> (Delimit
 /// The first unit a piece of header text names: in brackets (`z (mm)`,
 /// `height [µm]`) or as a name's suffix after `_` or `-` (`x_mm`,
 /// `Distance_m`, `height-um`).
-fn unit_named_in(text: &str) -> Option<LengthUnit> {
+pub(super) fn unit_named_in(text: &str) -> Option<LengthUnit> {
     units_named_in(text).into_iter().next()
 }
 
@@ -203,7 +203,7 @@ fn units_named_in(text: &str) -> Vec<LengthUnit> {
 
 /// A unit a metadata line states for the whole file (`Units: mm`,
 /// `unit = µm`), searched upwards from the data.
-fn unit_stated_for_file(header: &[&str]) -> Option<LengthUnit> {
+pub(super) fn unit_stated_for_file(header: &[&str]) -> Option<LengthUnit> {
     header.iter().rev().find_map(|line| {
         let lower = line.to_lowercase();
         let pos = lower.find("unit")?;
@@ -249,7 +249,7 @@ fn column_units_from_header(
     }
 }
 
-fn median(mut values: Vec<f64>) -> f64 {
+pub(super) fn median(mut values: Vec<f64>) -> f64 {
     if values.is_empty() {
         return f64::NAN;
     }
@@ -259,7 +259,7 @@ fn median(mut values: Vec<f64>) -> f64 {
 
 /// The unit of the distance column from its median step, when nothing
 /// names it: profilometers sample at 0.01-5 mm.
-fn x_units_from_step(x: &[f64]) -> (LengthUnit, String) {
+pub(super) fn x_units_from_step(x: &[f64]) -> (LengthUnit, String) {
     let steps: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
     let h = median(steps);
     let unit = if h < 0.005 {
@@ -274,7 +274,7 @@ fn x_units_from_step(x: &[f64]) -> (LengthUnit, String) {
 
 /// The unit of the height column from its range, when nothing names it
 /// and no x step decides: texture spans 0.1-100 mm.
-fn z_units_from_range(z: &[f64]) -> (LengthUnit, String) {
+pub(super) fn z_units_from_range(z: &[f64]) -> (LengthUnit, String) {
     let mut finite: Vec<f64> = z.iter().copied().filter(|v| v.is_finite()).collect();
     finite.sort_by(f64::total_cmp);
     let range = if finite.is_empty() {
@@ -298,7 +298,7 @@ fn z_units_from_range(z: &[f64]) -> (LengthUnit, String) {
 
 /// A number as an error message quotes it: in full when short, else cut to
 /// a few dozen characters (1e300 written out has 301 digits).
-fn quote_number(v: f64) -> String {
+pub(super) fn quote_number(v: f64) -> String {
     truncate(&v.to_string(), 24)
 }
 
@@ -473,7 +473,7 @@ fn read_table(
     Ok(table)
 }
 
-fn truncate(s: &str, n: usize) -> String {
+pub(super) fn truncate(s: &str, n: usize) -> String {
     if s.chars().count() <= n {
         s.to_string()
     } else {

@@ -3,6 +3,7 @@
 //! `envelope` is the optional pre-processing of von Meier et al.
 
 mod amplitude;
+pub mod areal;
 pub mod category;
 mod detrend;
 mod envelope;

@@ -1,0 +1,668 @@
+//! Area scans: bytes → [`Surface`], a regular grid of heights z(x, y), with
+//! x along the driving direction and y across it. Stationary and mobile laser
+//! scanners, LCMS and lab area scanners write two shapes:
+//!
+//! - **point lists**, three columns x, y, z (`.xyz`, `.csv`, `.txt`), in any
+//!   row order, on a regular grid; a drop-out is a NaN or a missing point;
+//! - **height matrices**, one row of heights per y and one column per x, with
+//!   the spacings in header lines (`dx = 0.5 mm`, `dy: 1 mm`) or given as
+//!   options (`spacing_mm` for dx, `line_spacing_mm` for dy).
+//!
+//! Delimiters, decimal commas, comments, drop-out tokens and units work as
+//! for profiles (`reader`). Each line along x then has its drop-outs
+//! interpolated as a profile's are (ISO 13473-1:2019 §7.3).
+
+use serde::{Deserialize, Serialize};
+
+use super::reader::{
+    decode, detect_format, is_comment, is_data_line, median, parse_field, quote_number, truncate, unit_named_in,
+    unit_stated_for_file, x_units_from_step, z_units_from_range, Delimiter, Field,
+};
+use super::{LengthUnit, ReadError, ReadOptions, MAX_FILE_BYTES, MAX_SAMPLES};
+
+/// Values beyond this magnitude are no measurement in any unit.
+const IMPLAUSIBLE_MAGNITUDE: f64 = 1e9;
+/// A point farther than this share of the spacing from its grid position is off the grid.
+const GRID_TOLERANCE: f64 = 0.1;
+
+/// What the reader of an area scan found and did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SurfaceReport {
+    /// `"xyz"` (point list) or `"matrix"` (height matrix).
+    pub format: String,
+    pub delimiter: String,
+    pub decimal_comma: bool,
+    pub header_lines: usize,
+    /// Unit of x and y (one for both: they are lengths on the road plane).
+    pub x_units: LengthUnit,
+    pub x_units_source: String,
+    pub z_units: LengthUnit,
+    pub z_units_source: String,
+    /// Data rows read.
+    pub rows: usize,
+    /// Grid points with no reading (missing from a list, or NaN), interpolated.
+    pub dropout_points: usize,
+    /// Lines with no reading at all, copied from the nearest line that has one.
+    pub empty_lines: usize,
+}
+
+/// An area scan on a regular grid, heights in metres, drop-outs filled.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Surface {
+    /// Spacing along the driving direction (x) and across it (y), m.
+    pub spacing_x_m: f64,
+    pub spacing_y_m: f64,
+    /// Points along x and lines across (one line per y).
+    pub nx: usize,
+    pub ny: usize,
+    /// Lateral position of the first line, m (the file's y).
+    pub y0_m: f64,
+    /// Heights, m, line after line: `heights_m[iy * nx + ix]`.
+    pub heights_m: Vec<f64>,
+    /// `true` where the height is an interpolation, not a reading.
+    pub dropout: Vec<bool>,
+    pub report: SurfaceReport,
+}
+
+impl Surface {
+    /// The heights of line `iy` (along x), m.
+    pub fn line(&self, iy: usize) -> &[f64] {
+        &self.heights_m[iy * self.nx..(iy + 1) * self.nx]
+    }
+
+    pub fn length_m(&self) -> f64 {
+        self.spacing_x_m * self.nx.saturating_sub(1) as f64
+    }
+
+    pub fn width_m(&self) -> f64 {
+        self.spacing_y_m * self.ny.saturating_sub(1) as f64
+    }
+
+    /// A surface of `lines` copies of one height line across, `spacing_y_m`
+    /// apart (tests: a 2D profile as a 3D scan).
+    pub fn extruded(spacing_x_m: f64, line_m: &[f64], lines: usize, spacing_y_m: f64) -> Surface {
+        let nx = line_m.len();
+        Surface {
+            spacing_x_m,
+            spacing_y_m,
+            nx,
+            ny: lines,
+            y0_m: 0.0,
+            heights_m: (0..lines).flat_map(|_| line_m.iter().copied()).collect(),
+            dropout: vec![false; nx * lines],
+            report: SurfaceReport {
+                format: "generated".into(),
+                delimiter: String::new(),
+                decimal_comma: false,
+                header_lines: 0,
+                x_units: LengthUnit::M,
+                x_units_source: "given".into(),
+                z_units: LengthUnit::M,
+                z_units_source: "given".into(),
+                rows: nx * lines,
+                dropout_points: 0,
+                empty_lines: 0,
+            },
+        }
+    }
+}
+
+/// The shape of a text file's data, decided from its first data lines.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Shape {
+    /// A profile (one line), for the profile reader.
+    Line,
+    PointList,
+    Matrix,
+}
+
+/// Lines of the file, the delimiter and decimal separator, and the index of
+/// the first data line.
+struct Text<'t> {
+    lines: Vec<&'t str>,
+    delim: Delimiter,
+    decimal_comma: bool,
+    first_data: usize,
+}
+
+fn text_of(text: &str) -> Result<Text<'_>, ReadError> {
+    let lines: Vec<&str> = text.split('\n').collect();
+    let (delim, decimal_comma) = detect_format(&lines, None);
+    let first_data = lines
+        .iter()
+        .position(|l| !is_comment(l) && is_data_line(l, delim, decimal_comma))
+        .ok_or(ReadError::NoData)?;
+    Ok(Text {
+        lines,
+        delim,
+        decimal_comma,
+        first_data,
+    })
+}
+
+fn numbers(line: &str, delim: Delimiter, decimal_comma: bool) -> Vec<Option<f64>> {
+    delim
+        .split(line)
+        .iter()
+        .filter(|f| !f.is_empty() || delim != Delimiter::Whitespace)
+        .map(|f| match parse_field(f, decimal_comma) {
+            Some(Field::Number(v)) => Some(v),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Decides whether bytes hold a profile, a point list or a height matrix:
+/// four or more columns are a matrix; three are a point list unless the
+/// first counts the points (1, 2, 3, …: a profile with point numbers, as
+/// CAPTIF writes); the CAPTIF format and fewer columns are profiles.
+pub(crate) fn shape_of(bytes: &[u8]) -> Shape {
+    let Ok(text) = decode(&bytes[..bytes.len().min(MAX_FILE_BYTES)]) else {
+        return Shape::Line;
+    };
+    if text.contains("*****DATA") {
+        return Shape::Line;
+    }
+    let Ok(t) = text_of(&text) else { return Shape::Line };
+    let data: Vec<Vec<Option<f64>>> = t.lines[t.first_data..]
+        .iter()
+        .filter(|l| !is_comment(l) && !l.trim().is_empty())
+        .take(3)
+        .map(|l| numbers(l, t.delim, t.decimal_comma))
+        .collect();
+    let columns = data[0].len();
+    match columns {
+        0..=2 => Shape::Line,
+        3 => {
+            let counts = data.len() >= 2
+                && data[0][0].is_some_and(|a| a.fract() == 0.0)
+                && data.windows(2).all(|w| matches!((w[0][0], w[1][0]), (Some(a), Some(b)) if b - a == 1.0));
+            if counts {
+                Shape::Line
+            } else {
+                Shape::PointList
+            }
+        }
+        _ => Shape::Matrix,
+    }
+}
+
+/// A spacing a header line states, `dx = 0.5 mm` or `dy: 1`: the number
+/// after the key, with its unit if one follows (else `None` for the unit).
+fn stated_spacing(header: &[&str], key: &str) -> Option<(f64, Option<LengthUnit>)> {
+    header.iter().rev().find_map(|line| {
+        let lower = line.to_lowercase();
+        let at = lower.find(key)?;
+        let rest = lower[at + key.len()..].trim_start();
+        let rest = rest.strip_prefix(['=', ':'])?.trim_start();
+        let number: String = rest
+            .chars()
+            .take_while(|c| c.is_ascii_digit() || matches!(c, '.' | ',' | 'e' | 'E' | '-' | '+'))
+            .collect();
+        let value = number.replace(',', ".").parse::<f64>().ok()?;
+        let unit = rest[number.len()..].split_whitespace().next().and_then(|u| {
+            super::LengthUnit::parse(u.trim_matches(|c: char| !c.is_alphanumeric() && c != 'µ' && c != 'μ'))
+        });
+        Some((value, unit))
+    })
+}
+
+fn plausible(v: f64, line: usize, column: usize, field: &str) -> Result<f64, ReadError> {
+    if v.abs() > IMPLAUSIBLE_MAGNITUDE {
+        return Err(ReadError::Line {
+            line,
+            message: format!("column {column}: {} is not a plausible length", truncate(field, 24)),
+        });
+    }
+    Ok(v)
+}
+
+/// Reads an area scan (point list or height matrix) into a [`Surface`].
+pub fn read_surface(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadError> {
+    if bytes.len() > MAX_FILE_BYTES {
+        return Err(ReadError::TooLarge {
+            size: bytes.len(),
+            limit: MAX_FILE_BYTES,
+        });
+    }
+    if bytes.iter().all(|b| b.is_ascii_whitespace()) {
+        return Err(ReadError::Empty);
+    }
+    let text = decode(bytes)?;
+    let t = text_of(&text)?;
+    match shape_of(bytes) {
+        Shape::Matrix => read_matrix(&t, options),
+        Shape::PointList => read_points(&t, options),
+        Shape::Line => Err(ReadError::NoData),
+    }
+}
+
+/// Each data row as its fields, with its line number (from 1).
+fn rows<'t>(t: &'t Text) -> impl Iterator<Item = (usize, Vec<&'t str>)> + 't {
+    t.lines[t.first_data..]
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| !is_comment(l) && !l.trim().is_empty())
+        .map(move |(k, l)| {
+            let mut fields = t.delim.split(l);
+            while fields.len() > 1 && fields.last().is_some_and(|f| f.is_empty()) {
+                fields.pop();
+            }
+            (t.first_data + k + 1, fields)
+        })
+}
+
+fn field_value(field: &str, decimal_comma: bool, line: usize, column: usize) -> Result<f64, ReadError> {
+    match parse_field(field, decimal_comma) {
+        Some(Field::Number(v)) => plausible(v, line, column, field),
+        Some(Field::Missing) => Ok(f64::NAN),
+        None => Err(ReadError::Line {
+            line,
+            message: format!("column {column}: `{}` is not a number", truncate(field, 40)),
+        }),
+    }
+}
+
+/// The unit of x and y and of z, and where each came from (as profiles:
+/// options, column header, a unit the file states, magnitudes).
+fn decide_units(
+    options: &ReadOptions,
+    header: &[&str],
+    named: (Option<LengthUnit>, Option<LengthUnit>),
+    x_steps_of: impl FnOnce() -> Vec<f64>,
+    z_values: &[f64],
+) -> ((LengthUnit, String), (LengthUnit, String)) {
+    let file_unit = unit_stated_for_file(header);
+    let pick = |own: Option<LengthUnit>, named: Option<LengthUnit>| {
+        own.map(|u| (u, "given".to_string()))
+            .or_else(|| options.units.map(|u| (u, "given for both columns".to_string())))
+            .or_else(|| named.map(|u| (u, "named in the column header".to_string())))
+            .or_else(|| file_unit.map(|u| (u, "stated in the file header".to_string())))
+    };
+    let x = pick(options.x_units, named.0);
+    let z = pick(options.z_units, named.1);
+    match (x, z) {
+        (Some(x), Some(z)) => (x, z),
+        (Some(x), None) => (x, z_units_from_range(z_values)),
+        (None, Some(z)) => (x_units_from_step(&x_steps_of()), z),
+        (None, None) => {
+            let x = x_units_from_step(&x_steps_of());
+            let z = (x.0, format!("as x, whose unit was {}: nothing names the height unit", x.1));
+            (x, z)
+        }
+    }
+}
+
+/// The regular grid under sorted coordinates: (first, spacing), or an error
+/// naming the axis.
+fn grid_of(values: &[f64], axis: &str) -> Result<(f64, f64), ReadError> {
+    let mut v: Vec<f64> = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let span = v[v.len() - 1] - v[0];
+    let steps: Vec<f64> = v.windows(2).map(|w| w[1] - w[0]).filter(|d| *d > 1e-9 * span).collect();
+    if steps.is_empty() {
+        return Err(ReadError::Option {
+            name: "surface",
+            value: format!("{axis} = {}", quote_number(v[0])),
+            reason: format!("every point has the same {axis}: an area scan needs points along x and across y"),
+        });
+    }
+    Ok((v[0], median(steps)))
+}
+
+fn read_points(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
+    let (mut xs, mut ys, mut zs, mut at) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (line, fields) in rows(t) {
+        if fields.len() != 3 {
+            return Err(ReadError::Line {
+                line,
+                message: format!("expected 3 columns (x, y, z) like the first data line, found {}", fields.len()),
+            });
+        }
+        let x = field_value(fields[0], t.decimal_comma, line, 1)?;
+        let y = field_value(fields[1], t.decimal_comma, line, 2)?;
+        let z = field_value(fields[2], t.decimal_comma, line, 3)?;
+        if x.is_nan() || y.is_nan() {
+            return Err(ReadError::Line {
+                line,
+                message: "a point needs its x and y".into(),
+            });
+        }
+        xs.push(x);
+        ys.push(y);
+        zs.push(z);
+        at.push(line);
+        if xs.len() > MAX_SAMPLES {
+            return Err(ReadError::TooManySamples {
+                samples: xs.len(),
+                limit: MAX_SAMPLES,
+            });
+        }
+    }
+    let header: Vec<&str> = t.lines[..t.first_data].to_vec();
+    let named = header
+        .iter()
+        .rev()
+        .find(|l| !l.trim().is_empty())
+        .map(|l| {
+            let fields: Vec<&str> = t.delim.split(l.trim_start_matches(['#', '%', '/']));
+            if fields.len() == 3 {
+                (unit_named_in(fields[0]), unit_named_in(fields[2]))
+            } else {
+                (None, None)
+            }
+        })
+        .unwrap_or((None, None));
+    let (x0, dx) = grid_of(&xs, "x")?;
+    let (y0, dy) = grid_of(&ys, "y")?;
+    let ((x_units, x_units_source), (z_units, z_units_source)) =
+        decide_units(options, &header, named, || vec![0.0, dx], &zs);
+    let index = |v: f64, v0: f64, d: f64, line: usize, axis: &str| -> Result<usize, ReadError> {
+        let k = ((v - v0) / d).round();
+        if ((v - v0) - k * d).abs() > GRID_TOLERANCE * d {
+            return Err(ReadError::Line {
+                line,
+                message: format!(
+                    "{axis} = {} is off the regular grid ({axis}₀ = {}, step {})",
+                    quote_number(v),
+                    quote_number(v0),
+                    quote_number(d)
+                ),
+            });
+        }
+        Ok(k as usize)
+    };
+    let mut cells = Vec::with_capacity(xs.len());
+    let (mut nx, mut ny) = (0, 0);
+    for k in 0..xs.len() {
+        let (ix, iy) = (index(xs[k], x0, dx, at[k], "x")?, index(ys[k], y0, dy, at[k], "y")?);
+        nx = nx.max(ix + 1);
+        ny = ny.max(iy + 1);
+        cells.push((ix, iy));
+    }
+    if nx * ny > MAX_SAMPLES {
+        return Err(ReadError::TooManySamples {
+            samples: nx * ny,
+            limit: MAX_SAMPLES,
+        });
+    }
+    let mut z = vec![f64::NAN; nx * ny];
+    let mut seen = vec![0usize; nx * ny];
+    for (k, &(ix, iy)) in cells.iter().enumerate() {
+        let cell = iy * nx + ix;
+        if seen[cell] != 0 {
+            return Err(ReadError::Line {
+                line: at[k],
+                message: format!(
+                    "the point x = {}, y = {} is also on line {}",
+                    quote_number(xs[k]),
+                    quote_number(ys[k]),
+                    seen[cell]
+                ),
+            });
+        }
+        seen[cell] = at[k];
+        z[cell] = zs[k] / z_units.per_m();
+    }
+    let report = SurfaceReport {
+        format: "xyz".into(),
+        delimiter: t.delim.name().into(),
+        decimal_comma: t.decimal_comma,
+        header_lines: t.first_data,
+        x_units,
+        x_units_source,
+        z_units,
+        z_units_source,
+        rows: xs.len(),
+        dropout_points: 0,
+        empty_lines: 0,
+    };
+    finish(nx, ny, dx / x_units.per_m(), dy / x_units.per_m(), y0 / x_units.per_m(), z, report)
+}
+
+fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
+    let mut z = Vec::new();
+    let mut nx = 0;
+    let mut lines = 0;
+    for (line, fields) in rows(t) {
+        if nx == 0 {
+            nx = fields.len();
+        }
+        if fields.len() != nx {
+            return Err(ReadError::Line {
+                line,
+                message: format!("expected {nx} heights like the first row of the matrix, found {}", fields.len()),
+            });
+        }
+        for (c, f) in fields.iter().enumerate() {
+            z.push(field_value(f, t.decimal_comma, line, c + 1)?);
+        }
+        lines += 1;
+        if z.len() > MAX_SAMPLES {
+            return Err(ReadError::TooManySamples {
+                samples: z.len(),
+                limit: MAX_SAMPLES,
+            });
+        }
+    }
+    let header: Vec<&str> = t.lines[..t.first_data].to_vec();
+    let need = |name: &'static str| ReadError::Option {
+        name,
+        value: "none".into(),
+        reason: "a height matrix needs its spacings: give `dx = … mm` and `dy = … mm` in its header, or the options \
+                 spacing_mm (dx) and line_spacing_mm (dy) (CLI --spacing-mm, --line-spacing-mm)"
+            .into(),
+    };
+    // Spacings: options in mm, else the header's, in its own unit or the file's.
+    let file_unit = unit_stated_for_file(&header);
+    let spacing = |given_mm: Option<f64>, key: &str, name: &'static str| -> Result<f64, ReadError> {
+        if let Some(mm) = given_mm {
+            return Ok(mm / 1e3);
+        }
+        let (v, unit) = stated_spacing(&header, key).ok_or_else(|| need(name))?;
+        let unit = unit.or(options.x_units).or(options.units).or(file_unit).unwrap_or(LengthUnit::Mm);
+        Ok(v / unit.per_m())
+    };
+    let dx = spacing(options.spacing_mm, "dx", "spacing_mm")?;
+    let dy = spacing(options.line_spacing_mm, "dy", "line_spacing_mm")?;
+    for (name, v) in [("spacing_mm", dx), ("line_spacing_mm", dy)] {
+        if !(v.is_finite() && v > 0.0 && v <= 0.1) {
+            return Err(ReadError::Option {
+                name,
+                value: quote_number(v * 1e3),
+                reason: "must be a number above 0 and at most 100 mm".into(),
+            });
+        }
+    }
+    let named_z = header.iter().rev().find_map(|l| {
+        let lower = l.to_lowercase();
+        (lower.contains('z') || lower.contains("height")).then(|| unit_named_in(l)).flatten()
+    });
+    let ((_, _), (z_units, z_units_source)) = decide_units(
+        &ReadOptions {
+            x_units: Some(LengthUnit::M),
+            ..options.clone()
+        },
+        &header,
+        (None, named_z),
+        Vec::new,
+        &z,
+    );
+    // With the spacings in metres the x unit is a given; the heights' unit
+    // was decided without it, so "as x" cannot arise.
+    let z: Vec<f64> = z.iter().map(|v| v / z_units.per_m()).collect();
+    let report = SurfaceReport {
+        format: "matrix".into(),
+        delimiter: t.delim.name().into(),
+        decimal_comma: t.decimal_comma,
+        header_lines: t.first_data,
+        x_units: LengthUnit::Mm,
+        x_units_source: "spacings from the header or the options".into(),
+        z_units,
+        z_units_source,
+        rows: lines,
+        dropout_points: 0,
+        empty_lines: 0,
+    };
+    finish(nx, lines, dx, dy, 0.0, z, report)
+}
+
+/// Checks the size, fills drop-outs line by line and empty lines from the
+/// nearest line with readings.
+fn finish(
+    nx: usize,
+    ny: usize,
+    dx: f64,
+    dy: f64,
+    y0: f64,
+    mut z: Vec<f64>,
+    mut report: SurfaceReport,
+) -> Result<Surface, ReadError> {
+    if ny < 2 {
+        return Err(ReadError::Option {
+            name: "surface",
+            value: format!("{ny} line"),
+            reason: "an area scan needs two lines across at least".into(),
+        });
+    }
+    let length_mm = dx * (nx.saturating_sub(1)) as f64 * 1e3;
+    if length_mm < super::MIN_LENGTH_MM {
+        return Err(ReadError::TooShort {
+            length_mm,
+            min_mm: super::MIN_LENGTH_MM,
+        });
+    }
+    let mut dropout = vec![false; nx * ny];
+    let mut filled: Vec<Option<usize>> = vec![None; ny];
+    for iy in 0..ny {
+        let line = &mut z[iy * nx..(iy + 1) * nx];
+        if line.iter().all(|v| v.is_nan()) {
+            continue;
+        }
+        let mask = super::fill_dropouts(line);
+        dropout[iy * nx..(iy + 1) * nx].copy_from_slice(&mask);
+        filled[iy] = Some(iy);
+    }
+    let with_readings: Vec<usize> = (0..ny).filter(|&iy| filled[iy].is_some()).collect();
+    if with_readings.is_empty() {
+        return Err(ReadError::AllDropouts);
+    }
+    for iy in 0..ny {
+        if filled[iy].is_none() {
+            let nearest = *with_readings.iter().min_by_key(|&&j| j.abs_diff(iy)).unwrap_or(&0);
+            let copy: Vec<f64> = z[nearest * nx..(nearest + 1) * nx].to_vec();
+            z[iy * nx..(iy + 1) * nx].copy_from_slice(&copy);
+            dropout[iy * nx..(iy + 1) * nx].iter_mut().for_each(|d| *d = true);
+            report.empty_lines += 1;
+        }
+    }
+    report.dropout_points = dropout.iter().filter(|&&d| d).count();
+    Ok(Surface {
+        spacing_x_m: dx,
+        spacing_y_m: dy,
+        nx,
+        ny,
+        y0_m: y0,
+        heights_m: z,
+        dropout,
+        report,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn egg_box_xyz(shuffled: bool) -> String {
+        let mut rows: Vec<String> = Vec::new();
+        for iy in 0..40 {
+            for ix in 0..400 {
+                let (x, y) = (ix as f64 * 0.5, iy as f64 * 2.0);
+                let z = 1.5 * (x / 10.0 * std::f64::consts::TAU).sin() * (y / 20.0 * std::f64::consts::TAU).sin();
+                rows.push(format!("{x},{y},{z:.6}"));
+            }
+        }
+        if shuffled {
+            rows.reverse();
+            rows.swap(5, 9000);
+        }
+        format!("x (mm),y (mm),z (mm)\n{}\n", rows.join("\n"))
+    }
+
+    #[test]
+    fn a_point_list_in_any_order_reads_onto_its_grid() {
+        for shuffled in [false, true] {
+            let text = egg_box_xyz(shuffled);
+            assert_eq!(shape_of(text.as_bytes()), Shape::PointList);
+            let s = read_surface(text.as_bytes(), &ReadOptions::default()).unwrap();
+            assert_eq!((s.nx, s.ny), (400, 40));
+            assert!((s.spacing_x_m - 0.5e-3).abs() < 1e-15 && (s.spacing_y_m - 2e-3).abs() < 1e-15);
+            assert_eq!(s.report.z_units_source, "named in the column header");
+            let z = s.heights_m[5 * 400 + 5];
+            let expect = 1.5e-3 * (2.5 / 10.0 * std::f64::consts::TAU).sin() * (10.0 / 20.0 * std::f64::consts::TAU).sin();
+            assert!((z - expect).abs() < 1e-9, "{z} vs {expect}");
+        }
+    }
+
+    #[test]
+    fn missing_points_and_nan_are_dropouts() {
+        let mut text = String::from("x,y,z\n");
+        for iy in 0..3 {
+            for ix in 0..300 {
+                if iy == 1 && ix == 7 {
+                    continue; // missing
+                }
+                let z = if iy == 2 && ix == 9 { "NaN".to_string() } else { format!("{}", ix % 5) };
+                text += &format!("{},{},{z}\n", ix as f64 * 0.5, iy as f64);
+            }
+        }
+        let s = read_surface(text.as_bytes(), &ReadOptions::default()).unwrap();
+        assert_eq!(s.report.dropout_points, 2);
+        // Between x = 3 mm (6 % 5 = 1) and 4 mm (8 % 5 = 3): 2 mm.
+        assert!((s.heights_m[300 + 7] - 2e-3).abs() < 1e-15, "{}", s.heights_m[307]);
+        assert!(s.dropout[300 + 7] && s.dropout[600 + 9]);
+    }
+
+    #[test]
+    fn a_profile_with_point_numbers_is_no_point_list() {
+        assert_eq!(shape_of(b"1 0.0 1.5\n2 0.5 1.6\n3 1.0 1.7\n"), Shape::Line);
+        assert_eq!(shape_of(b"0.0 1.5\n0.5 1.6\n"), Shape::Line);
+    }
+
+    #[test]
+    fn a_height_matrix_takes_its_spacings_from_the_header() {
+        let mut text = String::from("# dx = 0.5 mm\n# dy = 2 mm\n# heights in mm\n");
+        for iy in 0..5 {
+            let row: Vec<String> = (0..300).map(|ix| format!("{}", (ix + iy) % 4)).collect();
+            text += &(row.join(" ") + "\n");
+        }
+        assert_eq!(shape_of(text.as_bytes()), Shape::Matrix);
+        let s = read_surface(text.as_bytes(), &ReadOptions::default()).unwrap();
+        assert_eq!((s.nx, s.ny), (300, 5));
+        assert!((s.spacing_x_m - 0.5e-3).abs() < 1e-15 && (s.spacing_y_m - 2e-3).abs() < 1e-15);
+        assert_eq!(s.heights_m[300 + 2], 3e-3);
+        let bare: String = text.lines().skip(3).map(|l| format!("{l}\n")).collect();
+        let err = read_surface(bare.as_bytes(), &ReadOptions::default()).unwrap_err().to_string();
+        assert!(err.contains("a height matrix needs its spacings"), "{err}");
+    }
+
+    #[test]
+    fn off_grid_and_duplicate_points_name_their_line() {
+        let mut text = String::from("x y z\n");
+        for iy in 0..2 {
+            for ix in 0..300 {
+                text += &format!("{} {} 1\n", ix as f64 * 0.5, iy);
+            }
+        }
+        let dup = text.clone() + "0 0 2\n";
+        assert!(read_surface(dup.as_bytes(), &ReadOptions::default())
+            .unwrap_err()
+            .to_string()
+            .starts_with("line 602: the point x = 0, y = 0 is also on line 2"));
+        let off = text + "0.25 1 2\n";
+        assert!(read_surface(off.as_bytes(), &ReadOptions::default())
+            .unwrap_err()
+            .to_string()
+            .contains("is off the regular grid"));
+    }
+}
