@@ -413,3 +413,145 @@ pub fn rolling_resistance_with(
     result.unevenness = removed;
     Ok(RrcReport { metrics, result })
 }
+
+/// The texture metrics of one line of an area scan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LineMetrics {
+    /// Lateral position of the line, mm (the file's y).
+    pub y_mm: f64,
+    pub mpd_mm: Option<f64>,
+    pub rms_mm: f64,
+    pub rsk: Option<f64>,
+    pub lma_db: Option<f64>,
+    pub lme_db: Option<f64>,
+}
+
+/// Mean and sample standard deviation of a metric across lines (the
+/// lines where it is defined), and their count.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AcrossLines {
+    pub mean: Option<f64>,
+    pub stdev: Option<f64>,
+    pub lines: usize,
+}
+
+impl AcrossLines {
+    fn of(values: impl Iterator<Item = Option<f64>>) -> AcrossLines {
+        let v: Vec<f64> = values.flatten().filter(|x| x.is_finite()).collect();
+        let n = v.len();
+        let mean = (n > 0).then(|| v.iter().sum::<f64>() / n as f64);
+        let stdev = (n > 1).then(|| {
+            let m = mean.unwrap_or(0.0);
+            (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
+        });
+        AcrossLines { mean, stdev, lines: n }
+    }
+}
+
+/// The texture metrics of an area scan: the areal parameters of ISO
+/// 25178-2, each line's 2D metrics and their mean and spread across lines
+/// (ISO 13473-1 averages MPD over several profiles), and the texture
+/// spectrum along the driving direction (averaged over lines, energetically)
+/// and across it (averaged over the columns of points).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SurfaceMetricsReport {
+    pub areal: crate::texture::areal::ArealParameters,
+    pub mpd_mm: AcrossLines,
+    pub rms_mm: AcrossLines,
+    pub lma_db: AcrossLines,
+    pub lme_db: AcrossLines,
+    pub lines: Vec<LineMetrics>,
+    pub spacing_mm: f64,
+    pub line_spacing_mm: f64,
+    pub length_m: f64,
+    pub width_m: f64,
+    pub spectrum_along: SpectrumArrays,
+    pub spectrum_across: SpectrumArrays,
+    pub read: crate::profile::surface::SurfaceReport,
+}
+
+/// The energetic mean of several spectra, band by band (bands missing from
+/// a spectrum are left out of its mean).
+fn mean_spectrum(spectra: &[crate::texture::Spectrum]) -> SpectrumArrays {
+    let Some(first) = spectra.first() else {
+        return SpectrumArrays {
+            centre_wavelength_mm: Vec::new(),
+            level_db: Vec::new(),
+        };
+    };
+    let level_db = first
+        .bands
+        .iter()
+        .enumerate()
+        .map(|(k, _)| {
+            let p: Vec<f64> = spectra
+                .iter()
+                .filter_map(|s| s.bands.get(k))
+                .map(|b| 10f64.powf(b.level_db / 10.0))
+                .collect();
+            10.0 * (p.iter().sum::<f64>() / p.len().max(1) as f64).log10()
+        })
+        .collect();
+    SpectrumArrays {
+        centre_wavelength_mm: first.bands.iter().map(|b| b.centre_wavelength_mm).collect(),
+        level_db,
+    }
+}
+
+/// The texture metrics of a surface already read.
+pub fn surface_metrics_report(
+    surface: &crate::profile::Surface,
+    request: &AnalysisRequest,
+) -> Result<SurfaceMetricsReport, Error> {
+    let mut lines = Vec::with_capacity(surface.ny);
+    let mut spectra = Vec::with_capacity(surface.ny);
+    for iy in 0..surface.ny {
+        let p = Profile::from_heights(surface.spacing_x_m, surface.line(iy).to_vec(), "line");
+        crate::texture::plausible::check_texture(&p)?;
+        let m = analyse_texture(&p, &request.texture)?;
+        lines.push(LineMetrics {
+            y_mm: (surface.y0_m + iy as f64 * surface.spacing_y_m) * 1e3,
+            mpd_mm: m.mpd.mpd_mm,
+            rms_mm: m.amplitude.map_or(0.0, |a| a.rms_mm),
+            rsk: m.amplitude.map(|a| a.rsk),
+            lma_db: m.spectrum.lma_db,
+            lme_db: m.spectrum.lme_db,
+        });
+        spectra.push(m.spectrum);
+    }
+    let across: Vec<crate::texture::Spectrum> = (0..surface.nx)
+        .map(|ix| {
+            let column: Vec<f64> = (0..surface.ny)
+                .map(|iy| surface.heights_m[iy * surface.nx + ix])
+                .collect();
+            crate::texture::texture_spectrum(&column, surface.spacing_y_m)
+        })
+        .collect();
+    Ok(SurfaceMetricsReport {
+        areal: crate::texture::areal::areal_parameters(surface),
+        mpd_mm: AcrossLines::of(lines.iter().map(|l| l.mpd_mm)),
+        rms_mm: AcrossLines::of(lines.iter().map(|l| Some(l.rms_mm))),
+        lma_db: AcrossLines::of(lines.iter().map(|l| l.lma_db)),
+        lme_db: AcrossLines::of(lines.iter().map(|l| l.lme_db)),
+        lines,
+        spacing_mm: surface.spacing_x_m * 1e3,
+        line_spacing_mm: surface.spacing_y_m * 1e3,
+        length_m: surface.length_m(),
+        width_m: surface.width_m(),
+        spectrum_along: mean_spectrum(&spectra),
+        spectrum_across: mean_spectrum(&across),
+        read: surface.report.clone(),
+    })
+}
+
+/// Reads an area scan and computes its metrics (`texroll metrics` of a 3D file).
+pub fn analyse_surface_file(bytes: &[u8], request: &AnalysisRequest) -> Result<SurfaceMetricsReport, Error> {
+    let surface = crate::profile::read_surface(bytes, &request.read)?;
+    surface_metrics_report(&surface, request)
+}
+
+/// Whether bytes hold an area scan (a point list x, y, z or a height
+/// matrix) rather than a profile.
+pub fn is_area_scan(bytes: &[u8]) -> bool {
+    crate::profile::surface::shape_of(bytes) != crate::profile::surface::Shape::Line
+}

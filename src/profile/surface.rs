@@ -109,7 +109,7 @@ impl Surface {
 
 /// The shape of a text file's data, decided from its first data lines.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum Shape {
+pub enum Shape {
     /// A profile (one line), for the profile reader.
     Line,
     PointList,
@@ -156,7 +156,7 @@ fn numbers(line: &str, delim: Delimiter, decimal_comma: bool) -> Vec<Option<f64>
 /// four or more columns are a matrix; three are a point list unless the
 /// first counts the points (1, 2, 3, …: a profile with point numbers, as
 /// CAPTIF writes); the CAPTIF format and fewer columns are profiles.
-pub(crate) fn shape_of(bytes: &[u8]) -> Shape {
+pub fn shape_of(bytes: &[u8]) -> Shape {
     let Ok(text) = decode(&bytes[..bytes.len().min(MAX_FILE_BYTES)]) else {
         return Shape::Line;
     };
@@ -176,7 +176,9 @@ pub(crate) fn shape_of(bytes: &[u8]) -> Shape {
         3 => {
             let counts = data.len() >= 2
                 && data[0][0].is_some_and(|a| a.fract() == 0.0)
-                && data.windows(2).all(|w| matches!((w[0][0], w[1][0]), (Some(a), Some(b)) if b - a == 1.0));
+                && data
+                    .windows(2)
+                    .all(|w| matches!((w[0][0], w[1][0]), (Some(a), Some(b)) if b - a == 1.0));
             if counts {
                 Shape::Line
             } else {
@@ -287,7 +289,10 @@ fn decide_units(
         (None, Some(z)) => (x_units_from_step(&x_steps_of()), z),
         (None, None) => {
             let x = x_units_from_step(&x_steps_of());
-            let z = (x.0, format!("as x, whose unit was {}: nothing names the height unit", x.1));
+            let z = (
+                x.0,
+                format!("as x, whose unit was {}: nothing names the height unit", x.1),
+            );
             (x, z)
         }
     }
@@ -316,7 +321,10 @@ fn read_points(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
         if fields.len() != 3 {
             return Err(ReadError::Line {
                 line,
-                message: format!("expected 3 columns (x, y, z) like the first data line, found {}", fields.len()),
+                message: format!(
+                    "expected 3 columns (x, y, z) like the first data line, found {}",
+                    fields.len()
+                ),
             });
         }
         let x = field_value(fields[0], t.decimal_comma, line, 1)?;
@@ -417,7 +425,15 @@ fn read_points(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
         dropout_points: 0,
         empty_lines: 0,
     };
-    finish(nx, ny, dx / x_units.per_m(), dy / x_units.per_m(), y0 / x_units.per_m(), z, report)
+    finish(
+        nx,
+        ny,
+        dx / x_units.per_m(),
+        dy / x_units.per_m(),
+        y0 / x_units.per_m(),
+        z,
+        report,
+    )
 }
 
 fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
@@ -431,7 +447,10 @@ fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
         if fields.len() != nx {
             return Err(ReadError::Line {
                 line,
-                message: format!("expected {nx} heights like the first row of the matrix, found {}", fields.len()),
+                message: format!(
+                    "expected {nx} heights like the first row of the matrix, found {}",
+                    fields.len()
+                ),
             });
         }
         for (c, f) in fields.iter().enumerate() {
@@ -460,7 +479,11 @@ fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
             return Ok(mm / 1e3);
         }
         let (v, unit) = stated_spacing(&header, key).ok_or_else(|| need(name))?;
-        let unit = unit.or(options.x_units).or(options.units).or(file_unit).unwrap_or(LengthUnit::Mm);
+        let unit = unit
+            .or(options.x_units)
+            .or(options.units)
+            .or(file_unit)
+            .unwrap_or(LengthUnit::Mm);
         Ok(v / unit.per_m())
     };
     let dx = spacing(options.spacing_mm, "dx", "spacing_mm")?;
@@ -476,7 +499,9 @@ fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
     }
     let named_z = header.iter().rev().find_map(|l| {
         let lower = l.to_lowercase();
-        (lower.contains('z') || lower.contains("height")).then(|| unit_named_in(l)).flatten()
+        (lower.contains('z') || lower.contains("height"))
+            .then(|| unit_named_in(l))
+            .flatten()
     });
     let ((_, _), (z_units, z_units_source)) = decide_units(
         &ReadOptions {
@@ -599,7 +624,8 @@ mod tests {
             assert!((s.spacing_x_m - 0.5e-3).abs() < 1e-15 && (s.spacing_y_m - 2e-3).abs() < 1e-15);
             assert_eq!(s.report.z_units_source, "named in the column header");
             let z = s.heights_m[5 * 400 + 5];
-            let expect = 1.5e-3 * (2.5 / 10.0 * std::f64::consts::TAU).sin() * (10.0 / 20.0 * std::f64::consts::TAU).sin();
+            let expect =
+                1.5e-3 * (2.5 / 10.0 * std::f64::consts::TAU).sin() * (10.0 / 20.0 * std::f64::consts::TAU).sin();
             assert!((z - expect).abs() < 1e-9, "{z} vs {expect}");
         }
     }
@@ -612,7 +638,11 @@ mod tests {
                 if iy == 1 && ix == 7 {
                     continue; // missing
                 }
-                let z = if iy == 2 && ix == 9 { "NaN".to_string() } else { format!("{}", ix % 5) };
+                let z = if iy == 2 && ix == 9 {
+                    "NaN".to_string()
+                } else {
+                    format!("{}", ix % 5)
+                };
                 text += &format!("{},{},{z}\n", ix as f64 * 0.5, iy as f64);
             }
         }
@@ -642,7 +672,9 @@ mod tests {
         assert!((s.spacing_x_m - 0.5e-3).abs() < 1e-15 && (s.spacing_y_m - 2e-3).abs() < 1e-15);
         assert_eq!(s.heights_m[300 + 2], 3e-3);
         let bare: String = text.lines().skip(3).map(|l| format!("{l}\n")).collect();
-        let err = read_surface(bare.as_bytes(), &ReadOptions::default()).unwrap_err().to_string();
+        let err = read_surface(bare.as_bytes(), &ReadOptions::default())
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("a height matrix needs its spacings"), "{err}");
     }
 

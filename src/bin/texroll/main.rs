@@ -140,6 +140,78 @@ fn print_table(file: &std::path::Path, r: &MetricsReport) {
     }
 }
 
+fn print_surface_table(file: &std::path::Path, r: &texroll::report::SurfaceMetricsReport) {
+    println!("texroll metrics — {} (area scan)", file.display());
+    println!(
+        "  read: {} ({} delimited{}), {} rows; x, y in {} ({}), z in {} ({})",
+        r.read.format,
+        r.read.delimiter,
+        if r.read.decimal_comma { ", decimal comma" } else { "" },
+        r.read.rows,
+        unit_name(r.read.x_units),
+        r.read.x_units_source,
+        unit_name(r.read.z_units),
+        r.read.z_units_source
+    );
+    println!(
+        "  grid: {} lines {:.3} mm apart ({:.1} mm across), {:.4} mm along ({:.3} m); {} points interpolated, {} empty lines",
+        r.lines.len(),
+        r.line_spacing_mm,
+        r.width_m * 1e3,
+        r.spacing_mm,
+        r.length_m,
+        r.read.dropout_points,
+        r.read.empty_lines
+    );
+    println!();
+    let a = &r.areal;
+    println!("  ISO 25178-2 (levelled by the least-squares plane):");
+    println!(
+        "    Sq {:.3} mm  Sa {:.3} mm  Ssk {}  Sku {}  Sp {:.3} mm  Sv {:.3} mm  Sz {:.3} mm",
+        a.sq_mm,
+        a.sa_mm,
+        fmt_opt(a.ssk, 3),
+        fmt_opt(a.sku, 3),
+        a.sp_mm,
+        a.sv_mm,
+        a.sz_mm
+    );
+    println!();
+    println!(
+        "  across the {} lines (mean ± sample standard deviation):",
+        r.lines.len()
+    );
+    for (name, unit, m, digits) in [
+        ("MPD", "mm", &r.mpd_mm, 3),
+        ("RMS", "mm", &r.rms_mm, 3),
+        ("Lma", "dB", &r.lma_db, 1),
+        ("Lme", "dB", &r.lme_db, 1),
+    ] {
+        println!(
+            "    {name}  {} ± {} {unit}  ({} lines)",
+            fmt_opt(m.mean, digits),
+            fmt_opt(m.stdev, digits),
+            m.lines
+        );
+    }
+    println!();
+    println!("  1/3-octave texture spectrum along (mean over lines) and across:");
+    for (k, l) in r.spectrum_along.centre_wavelength_mm.iter().enumerate() {
+        let across = r
+            .spectrum_across
+            .centre_wavelength_mm
+            .iter()
+            .position(|c| c == l)
+            .map(|j| r.spectrum_across.level_db[j])
+            .filter(|db| *db > -290.0); // the spectrum's floor: no texture there
+        println!(
+            "    {l:>7} mm  {:>6.1} dB  {:>6} dB",
+            r.spectrum_along.level_db[k],
+            fmt_opt(across, 1)
+        );
+    }
+}
+
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Metrics {
@@ -159,6 +231,16 @@ fn run(cli: Cli) -> Result<(), String> {
             request.texture.envelope = envelope.then_some(EnvelopeOptions {
                 max_curvature_per_m: envelope_curvature_per_m,
             });
+            if texroll::report::is_area_scan(&bytes) {
+                let report = texroll::report::analyse_surface_file(&bytes, &request)
+                    .map_err(|e| format!("{}: {e}", file.display()))?;
+                if json {
+                    println!("{}", serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?);
+                } else {
+                    print_surface_table(&file, &report);
+                }
+                return Ok(());
+            }
             let report = analyse_file(&bytes, &request).map_err(|e| format!("{}: {e}", file.display()))?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?);

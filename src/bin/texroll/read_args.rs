@@ -36,9 +36,12 @@ pub struct ReadArgs {
     /// Unit of the height column (overrides --units).
     #[arg(long, value_enum)]
     pub z_units: Option<Units>,
-    /// Sample spacing of a one-column file, mm.
+    /// Sample spacing of a one-column file, or dx of a height matrix, mm.
     #[arg(long)]
     pub spacing_mm: Option<f64>,
+    /// Line spacing dy of a height matrix (an area scan), mm.
+    #[arg(long)]
+    pub line_spacing_mm: Option<f64>,
     /// Resample the profile to this spacing, mm (default: native).
     #[arg(long)]
     pub grid_mm: Option<f64>,
@@ -54,6 +57,7 @@ impl ReadArgs {
             x_units: self.x_units.map(Into::into),
             z_units: self.z_units.map(Into::into),
             spacing_mm: self.spacing_mm,
+            line_spacing_mm: self.line_spacing_mm,
             grid: self.grid_mm.map_or(GridChoice::Native, GridChoice::SpacingMm),
             trim_plates: !self.keep_plates,
             ..ReadOptions::default()
