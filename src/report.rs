@@ -162,6 +162,9 @@ pub struct RrcRequest {
     /// contact run, mm (`None`: off); default 500 mm, the upper end of
     /// megatexture (docs/model.md, "Unevenness").
     pub unevenness_cutoff_mm: Option<f64>,
+    /// On an area scan, the tread's centre line in the scan's y, mm
+    /// (`None`: the scan's centre; [`crate::rolling::wheel_path`]).
+    pub wheel_path_mm: Option<f64>,
 }
 
 impl Default for RrcRequest {
@@ -172,6 +175,7 @@ impl Default for RrcRequest {
             run: RunParams::default(),
             clear_texture_peaks: true,
             unevenness_cutoff_mm: Some(crate::texture::unevenness::DEFAULT_CUTOFF_MM),
+            wheel_path_mm: None,
         }
     }
 }
@@ -468,6 +472,52 @@ pub struct SurfaceMetricsReport {
     pub spectrum_along: SpectrumArrays,
     pub spectrum_across: SpectrumArrays,
     pub read: crate::profile::surface::SurfaceReport,
+    /// A coarser view of the height map for plotting (when the request asks
+    /// for a preview): the mean of each cell of a grid of at most 600 × 120.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub preview: Option<SurfacePreview>,
+}
+
+/// The height map of an area scan, averaged onto a coarser grid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SurfacePreview {
+    /// Cell centres along, m, and across, mm (the file's y).
+    pub x_m: Vec<f64>,
+    pub y_mm: Vec<f64>,
+    /// Mean height of each cell, mm, one row per y.
+    pub z_mm: Vec<Vec<f64>>,
+}
+
+/// The mean of each cell of a grid of at most `max_x` × `max_y` over the scan.
+pub fn surface_preview(surface: &crate::profile::Surface, max_x: usize, max_y: usize) -> SurfacePreview {
+    let (bx, by) = (surface.nx.div_ceil(max_x).max(1), surface.ny.div_ceil(max_y).max(1));
+    let (cx, cy) = (surface.nx.div_ceil(bx), surface.ny.div_ceil(by));
+    let z_mm = (0..cy)
+        .map(|j| {
+            (0..cx)
+                .map(|i| {
+                    let (mut sum, mut count) = (0.0, 0usize);
+                    for y in j * by..((j + 1) * by).min(surface.ny) {
+                        for x in i * bx..((i + 1) * bx).min(surface.nx) {
+                            sum += surface.heights_m[y * surface.nx + x];
+                            count += 1;
+                        }
+                    }
+                    sum / count.max(1) as f64 * 1e3
+                })
+                .collect()
+        })
+        .collect();
+    let centre = |k: usize, b: usize, n: usize| (k * b) as f64 + ((b.min(n - k * b)) as f64 - 1.0) / 2.0;
+    SurfacePreview {
+        x_m: (0..cx)
+            .map(|i| centre(i, bx, surface.nx) * surface.spacing_x_m)
+            .collect(),
+        y_mm: (0..cy)
+            .map(|j| (surface.y0_m + centre(j, by, surface.ny) * surface.spacing_y_m) * 1e3)
+            .collect(),
+        z_mm,
+    }
 }
 
 /// The energetic mean of several spectra, band by band (bands missing from
@@ -541,6 +591,7 @@ pub fn surface_metrics_report(
         spectrum_along: mean_spectrum(&spectra),
         spectrum_across: mean_spectrum(&across),
         read: surface.report.clone(),
+        preview: (request.preview_points > 0).then(|| surface_preview(surface, 600, 120)),
     })
 }
 
@@ -554,4 +605,87 @@ pub fn analyse_surface_file(bytes: &[u8], request: &AnalysisRequest) -> Result<S
 /// matrix) rather than a profile.
 pub fn is_area_scan(bytes: &[u8]) -> bool {
     crate::profile::surface::shape_of(bytes) != crate::profile::surface::Shape::Line
+}
+
+/// The texture metrics and the rolling resistance of an area scan, and the
+/// path the tyre took on it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SurfaceRrcReport {
+    pub metrics: SurfaceMetricsReport,
+    pub result: RunResult,
+    pub wheel_path: crate::rolling::wheel_path::WheelPath,
+}
+
+/// The rolling resistance of an area scan: each line checked as road
+/// texture and its unevenness removed as a profile's, a tyre whose grid
+/// clears the scan's peaks, each tread column on its own strip of the scan
+/// along the wheel path ([`crate::rolling::wheel_path`]), and the run
+/// ([`crate::rolling::simulate_road`]), once more on a wider grid if the
+/// texture met the grid's edge (as [`run_clearing`]).
+pub fn run_surface(
+    surface: &crate::profile::Surface,
+    request: &RrcRequest,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<(RunResult, crate::rolling::wheel_path::WheelPath), Error> {
+    let dx = surface.spacing_x_m;
+    let mut prepared = surface.clone();
+    let mut removed = Vec::with_capacity(surface.ny);
+    for iy in 0..surface.ny {
+        let line = Profile::from_heights(dx, surface.line(iy).to_vec(), "line");
+        let (road_line, r) = request.road_texture(&line)?;
+        prepared.heights_m[iy * surface.nx..(iy + 1) * surface.nx].copy_from_slice(&road_line.heights_m);
+        removed.push(r);
+    }
+    let lines: Vec<Profile> = (0..prepared.ny)
+        .map(|iy| Profile::from_heights(dx, prepared.line(iy).to_vec(), "line"))
+        .collect();
+    let mut run_on = |spec: &TyreSpec| -> Result<(RunResult, crate::rolling::wheel_path::WheelPath, f64), Error> {
+        let tyre = tyre_for(spec)?;
+        let path = crate::rolling::wheel_path::wheel_path(
+            &prepared,
+            &tyre.grid.column_y_m,
+            tyre.grid.column_pitch_m,
+            request.wheel_path_mm.map(|mm| mm / 1e3),
+        )?;
+        let strips: Vec<Vec<&[f64]>> = path
+            .columns
+            .iter()
+            .map(|c| c.lines.iter().map(|&l| prepared.line(l)).collect())
+            .collect();
+        let road = crate::rolling::Road::from_column_strips(&strips, dx, &request.run.tread, request.run.contact_law)?;
+        let centre = path.columns.len() / 2;
+        let centre_line = &lines[path.columns[centre].lines[0]];
+        let mut result = crate::rolling::simulate_road(centre_line, road, &tyre, &request.run, None, &mut *progress)?;
+        result.unevenness = removed[path.columns[centre].lines[0]].clone();
+        Ok((result, path, tyre.deflection_m))
+    };
+    let spec = request.tyre_spec_clearing(&lines, EXPECTED_RISE_M);
+    let (result, path, deflection) = run_on(&spec)?;
+    if result.grid_clear || !request.clear_texture_peaks {
+        return Ok((result, path));
+    }
+    let rise = (result.final_offset_m - deflection + 0.5e-3).max(EXPECTED_RISE_M + 1e-3);
+    let wider = request.tyre_spec_clearing(&lines, rise);
+    if wider.grid.texture_clearance_m <= spec.grid.texture_clearance_m {
+        return Ok((result, path));
+    }
+    let (result, path, _) = run_on(&wider)?;
+    Ok((result, path))
+}
+
+/// Reads an area scan, computes its metrics and its rolling resistance:
+/// `texroll rrc` of a 3D file.
+pub fn rolling_resistance_surface(
+    bytes: &[u8],
+    request: &RrcRequest,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<SurfaceRrcReport, Error> {
+    let surface = crate::profile::read_surface(bytes, &request.analysis.read)?;
+    let metrics = surface_metrics_report(&surface, &request.analysis)?;
+    let (result, wheel_path) = run_surface(&surface, request, progress)?;
+    Ok(SurfaceRrcReport {
+        metrics,
+        result,
+        wheel_path,
+    })
 }

@@ -60,6 +60,26 @@ fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
         .map_err(|e| JsValue::from_str(&format!("internal error: {e}")))
 }
 
+fn rrc_request_from(request: JsValue) -> Result<RrcRequest, JsValue> {
+    if request.is_undefined() || request.is_null() {
+        return Ok(RrcRequest::default());
+    }
+    serde_wasm_bindgen::from_value(request).map_err(|e| JsValue::from_str(&format!("request: {e}")))
+}
+
+/// A run's progress passed to a JavaScript function, if one is given, which
+/// may return false to cancel.
+fn progress_reporter(progress: JsValue) -> impl FnMut(crate::rolling::Progress) -> bool {
+    let callback = progress.dyn_into::<js_sys::Function>().ok();
+    move |p: crate::rolling::Progress| match (&callback, to_js(&p)) {
+        (Some(f), Ok(v)) => f
+            .call1(&JsValue::NULL, &v)
+            .map(|r| r.as_bool() != Some(false))
+            .unwrap_or(true),
+        _ => true,
+    }
+}
+
 fn request_from(options: JsValue) -> Result<AnalysisRequest, JsValue> {
     if options.is_undefined() || options.is_null() {
         return Ok(AnalysisRequest::default());
@@ -81,21 +101,38 @@ pub fn analyse(bytes: &[u8], options: JsValue) -> Result<JsValue, JsValue> {
 /// phase}; a `false` return cancels the run.
 #[wasm_bindgen]
 pub fn rrc(bytes: &[u8], request: JsValue, progress: JsValue) -> Result<JsValue, JsValue> {
-    let request: RrcRequest = if request.is_undefined() || request.is_null() {
-        RrcRequest::default()
-    } else {
-        serde_wasm_bindgen::from_value(request).map_err(|e| JsValue::from_str(&format!("request: {e}")))?
-    };
-    let callback = progress.dyn_into::<js_sys::Function>().ok();
-    let mut report_progress = |p: crate::rolling::Progress| match (&callback, to_js(&p)) {
-        (Some(f), Ok(v)) => f
-            .call1(&JsValue::NULL, &v)
-            .map(|r| r.as_bool() != Some(false))
-            .unwrap_or(true),
-        _ => true,
-    };
+    let request = rrc_request_from(request)?;
+    let mut report_progress = progress_reporter(progress);
     let started = now_ms();
     let mut report = crate::rolling_resistance(bytes, &request, &mut report_progress)
+        .map_err(|e| JsValue::from_str(&e.to_string()))?;
+    report.result.wall_time_s = (now_ms() - started) / 1e3;
+    to_js(&report)
+}
+
+/// Whether the bytes hold an area scan (a point list x, y, z or a height
+/// matrix) rather than a profile.
+#[wasm_bindgen]
+pub fn is_area_scan(bytes: &[u8]) -> bool {
+    crate::report::is_area_scan(bytes)
+}
+
+/// Texture metrics of an area scan (`texroll metrics` of a 3D file).
+#[wasm_bindgen]
+pub fn analyse_surface(bytes: &[u8], options: JsValue) -> Result<JsValue, JsValue> {
+    let request = request_from(options)?;
+    let report = crate::report::analyse_surface_file(bytes, &request).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    to_js(&report)
+}
+
+/// Metrics, rolling resistance and wheel path of an area scan (`texroll
+/// rrc` of a 3D file); `progress` as for [`rrc`].
+#[wasm_bindgen]
+pub fn rrc_surface(bytes: &[u8], request: JsValue, progress: JsValue) -> Result<JsValue, JsValue> {
+    let request = rrc_request_from(request)?;
+    let mut report_progress = progress_reporter(progress);
+    let started = now_ms();
+    let mut report = crate::report::rolling_resistance_surface(bytes, &request, &mut report_progress)
         .map_err(|e| JsValue::from_str(&e.to_string()))?;
     report.result.wall_time_s = (now_ms() - started) / 1e3;
     to_js(&report)
@@ -118,11 +155,7 @@ pub fn tyre_summary(spec: JsValue) -> Result<JsValue, JsValue> {
 /// to cancel.
 #[wasm_bindgen]
 pub fn band_study(bytes: &[u8], request: JsValue, gain_db: f64, progress: JsValue) -> Result<JsValue, JsValue> {
-    let request: RrcRequest = if request.is_undefined() || request.is_null() {
-        RrcRequest::default()
-    } else {
-        serde_wasm_bindgen::from_value(request).map_err(|e| JsValue::from_str(&format!("request: {e}")))?
-    };
+    let request = rrc_request_from(request)?;
     let err = |e: crate::Error| JsValue::from_str(&e.to_string());
     let profile = crate::profile::read_profile(bytes, &request.analysis.read).map_err(|e| err(e.into()))?;
     let callback = progress.dyn_into::<js_sys::Function>().ok();

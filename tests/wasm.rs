@@ -56,3 +56,28 @@ fn rolling_resistance_in_wasm_equals_native_to_1e_9() {
     )
     .unwrap();
 }
+
+#[wasm_bindgen_test]
+fn an_area_scan_of_one_line_repeated_is_the_2d_golden_in_wasm() {
+    // The generated macrotexture as a point list of 45 copies 5 mm apart:
+    // the 3D run on it is the 2D run (tests/surface.rs natively).
+    let p = texroll::profile::read_profile(common::RANDOM_MACRO, &Default::default()).unwrap();
+    let mut text = String::from("x (m),y (m),z (m)\n");
+    for iy in 0..45 {
+        for (i, z) in p.heights_m.iter().enumerate() {
+            text += &format!("{:e},{:e},{:e}\n", i as f64 * p.spacing_m, iy as f64 * 5e-3, z);
+        }
+    }
+    assert!(texroll::wasm::is_area_scan(text.as_bytes()));
+    let value = texroll::wasm::rrc_surface(text.as_bytes(), JsValue::UNDEFINED, JsValue::UNDEFINED).unwrap();
+    let js: serde_json::Value = serde_wasm_bindgen::from_value(value).unwrap();
+    let golden: serde_json::Value = serde_json::from_str(common::RANDOM_MACRO_RRC_GOLDEN).unwrap();
+    json_close(
+        &js["result"]["rrc_texture"],
+        &golden["rrc_texture"],
+        1e-9,
+        "rrc_texture",
+    )
+    .unwrap();
+    assert_eq!(js["wheel_path"]["columns"].as_array().unwrap().len(), 8);
+}

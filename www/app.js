@@ -12,6 +12,7 @@ import { plotly } from './plotly.js';
 import init, { synth_category } from '../pkg/texroll.js';
 import { applyParams, collectParams, download, paramsFromUrl, paramsToUrl } from './params.js';
 import { checkNumber } from './field.js';
+import { plotSurface, renderSurfaceMetrics } from './surface.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -112,6 +113,10 @@ const plotLayout = (title, xaxis, yaxis) => ({
 function renderPlots(r) {
   if (!window.Plotly) return;
   const cfg = { responsive: true, displaylogo: false };
+  if (r.areal) {
+    plotSurface(r);
+    return;
+  }
   Plotly.react(
     'plot-profile',
     [{ x: r.preview.x_m, y: r.preview.z_mm, type: 'scatter', mode: 'lines', line: { width: 1 }, name: 'profile',
@@ -157,7 +162,8 @@ async function compute() {
   try {
     const { report, ms, version } = await metricsJob.run({ bytes: current.bytes, options });
     if (version) $('version').textContent = version;
-    renderMetrics(current.name, report);
+    if (report.areal) renderSurfaceMetrics(current.name, report);
+    else renderMetrics(current.name, report);
     plotly().then(() => renderPlots(report));
     $('status').textContent = `${current.name}: computed in ${ms.toFixed(0)} ms.`;
     document.body.dataset.state = 'done';

@@ -32,6 +32,7 @@ const FIELDS = {
   measured_windows: ['windows', 'number'],
   load_tolerance_percent: ['load-tolerance', 'number'],
   segment_length_m: ['segment-length', 'number'],
+  wheel_path_mm: ['wheel-path', 'number'],
 };
 
 export function collectParams() {

@@ -8,6 +8,7 @@ import { recordSurface } from './compare.js';
 import { WorkerJob } from './job.js';
 import { checkNumber } from './field.js';
 import { download } from './params.js';
+import { comparableMetrics, plotHeightMap } from './surface.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -71,6 +72,7 @@ export function readRrcRequest(analysis) {
       segment_length_m: f['segment-length'].value,
     },
     unevenness_cutoff_mm: $('unevenness').checked ? f['unevenness-cutoff'].value : null,
+    wheel_path_mm: $('wheel-path').value.trim() === '' ? null : Number($('wheel-path').value),
   };
 }
 
@@ -299,12 +301,13 @@ export async function computeRrc(name, bytes, request, metrics) {
     await plotly();
     renderPlots(r);
     renderAlong(r);
+    if (data.report.wheel_path) plotHeightMap(data.report.wheel_path);
     if (footprint) plotFootprint(footprint);
     $('rrc-source').textContent = `— ${name}, ${r.speed_kmh} km/h, ${r.load_n} N`;
     status.textContent = r.failure
       ? `${name}: simulated in ${data.ms.toFixed(0)} ms, but the run did not converge.`
       : `${name}: simulated in ${data.ms.toFixed(0)} ms.`;
-    recordSurface(name, metrics, r.failure ? null : r, r.failure ? `not converged: ${r.failure}` : undefined);
+    recordSurface(name, comparableMetrics(metrics), r.failure ? null : r, r.failure ? `not converged: ${r.failure}` : undefined);
     document.body.dataset.rrcState = 'done';
     return true;
   } catch (e) {
@@ -316,7 +319,7 @@ export async function computeRrc(name, bytes, request, metrics) {
       error.textContent = `${name}: ${e.message}`;
       error.hidden = false;
       status.textContent = 'The simulation failed.';
-      recordSurface(name, metrics, null, `failed: ${e.message}`);
+      recordSurface(name, comparableMetrics(metrics), null, `failed: ${e.message}`);
       document.body.dataset.rrcState = 'error';
       return true;
     }

@@ -1,25 +1,34 @@
 // The computations run here, off the page's thread, so that a large file or a
 // long simulation never freezes the page. Messages in:
-//   {id, bytes, options}                       texture metrics (`analyse`)
+//   {id, bytes, options}                       texture metrics (`analyse`, or
+//                                              `analyse_surface` of an area scan)
 //   {id, kind: 'rrc', bytes, request}          metrics and rolling resistance
+//                                              (`rrc`, or `rrc_surface`)
 //   {id, kind: 'tyre', spec}                   the tyre model's summary
 //   {id, kind: 'bands', bytes, request, gain_db}  the band sensitivity
 // out: {id, progress} while a simulation runs, then {id, ok, report | error}.
 // The page terminates the worker to cancel.
 
-import init, { analyse, band_study, rrc, tyre_summary, version } from '../pkg/texroll.js';
+import init, {
+  analyse, analyse_surface, band_study, is_area_scan, rrc, rrc_surface, tyre_summary, version,
+} from '../pkg/texroll.js';
 
 const ready = init();
 
 function run({ id, kind, bytes, options, request, spec, gain_db }) {
   switch (kind ?? 'metrics') {
-    case 'metrics':
-      return analyse(new Uint8Array(bytes), options);
-    case 'rrc':
-      return rrc(new Uint8Array(bytes), request, (progress) => {
+    case 'metrics': {
+      const data = new Uint8Array(bytes);
+      return is_area_scan(data) ? analyse_surface(data, options) : analyse(data, options);
+    }
+    case 'rrc': {
+      const data = new Uint8Array(bytes);
+      const report = (progress) => {
         self.postMessage({ id, progress });
         return true;
-      });
+      };
+      return is_area_scan(data) ? rrc_surface(data, request, report) : rrc(data, request, report);
+    }
     case 'tyre':
       return tyre_summary(spec);
     case 'bands':

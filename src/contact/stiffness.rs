@@ -79,13 +79,15 @@ impl ElementLaw {
         let top = heights_m.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         let mut depths: Vec<f64> = heights_m.iter().map(|z| top - z).collect();
         depths.sort_by(f64::total_cmp);
-        let per_point = length_m / heights_m.len() as f64;
-        // Bearing length at indentation s: the points within s of the top,
-        // each standing for its share of the element (the top point counts
-        // from first touch, so a flat element has its full area at once).
+        let points = heights_m.len() as f64;
+        // Bearing length at indentation s: the share of the points within s
+        // of the top, times the element's length (the top point counts from
+        // first touch, so a flat element has its full area at once). As a
+        // ratio of counts, k copies of the points give the same law to the
+        // bit: an area scan's strip of identical lines is the line's law.
         let area = |s: f64| {
             let touching = depths.partition_point(|&d| d <= s);
-            (touching.max(1) as f64 * per_point).min(length_m) * width_m
+            (touching.max(1) as f64 / points * length_m).min(length_m) * width_m
         };
         let d_max = TABLE_DEPTH_FRACTION * tread_height_m;
         let step = d_max / (TABLE_POINTS - 1) as f64;

@@ -302,7 +302,7 @@ pub(super) fn window_ramped(
         if let Some(d) = dumps.as_mut() {
             d.road_height_m.push(
                 (0..nodes)
-                    .map(|i| st.offset_m + road.top_m[road.element(st.material_index(i / cols, st.step))])
+                    .map(|i| st.offset_m + road.top(road.element(st.material_index(i / cols, st.step)), i % cols))
                     .collect(),
             );
             d.force_n.push(st.force_n.clone());
@@ -379,10 +379,10 @@ pub(super) fn initial_offset(tyre: &TyreModel, road: &Road) -> f64 {
     let elements = road.elements();
     let sample: Vec<usize> = (0..elements).step_by((elements / 64).max(1)).collect();
     let n = sample.len() as f64;
-    let mean_top = sample.iter().map(|&e| road.top_m[e]).sum::<f64>() / n;
+    let mean_top = sample.iter().map(|&e| road.top(e, 0)).sum::<f64>() / n;
     let mean_indent = sample
         .iter()
-        .map(|&e| road.laws[e].indentation_for(mean_f))
+        .map(|&e| road.law(e, 0).indentation_for(mean_f))
         .sum::<f64>()
         / n;
     tyre.deflection_m - mean_top + mean_indent

@@ -16,6 +16,7 @@ pub mod road;
 pub mod start;
 pub mod steady;
 pub mod stepper;
+pub mod wheel_path;
 
 pub use result::{RunHistories, RunResult};
 pub use road::Road;
@@ -137,6 +138,21 @@ pub fn simulate_with_reference(
         ));
     }
     let road = Road::from_profile(profile, &params.tread, params.contact_law)?;
+    simulate_road(profile, road, tyre, params, smooth_tread_w, progress)
+}
+
+/// The run of a road already built (from a profile, or from an area scan's
+/// strips): repeated when `profile`, the road's line for the segment
+/// metrics, is at most a segment long, rolled along once when longer.
+pub fn simulate_road(
+    profile: &Profile,
+    road: Road,
+    tyre: &TyreModel,
+    params: &RunParams,
+    smooth_tread_w: Option<f64>,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RunResult, Error> {
+    params.validate()?;
     if profile.length_m() > params.segment_length_m {
         return along::run_along(profile, road, tyre, params, smooth_tread_w, progress);
     }

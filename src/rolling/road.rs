@@ -20,66 +20,137 @@ use crate::profile::Profile;
 /// Fraction of the profile averaged at each end to join the seam.
 const SEAM_AVERAGE_FRACTION: f64 = 0.1;
 
-/// The discretised road.
+/// The discretised road: one line of elements under every tread column
+/// (a profile), or a line of its own under each column (an area scan,
+/// [`Road::from_column_strips`]).
 #[derive(Debug, Clone)]
 pub struct Road {
-    /// Top of each element's texture, m (relative to the profile's mean).
+    /// Top of each element's texture, m (relative to the road's mean),
+    /// element after element, each with its `lines` lines across:
+    /// `top_m[element * lines + line]`.
     pub top_m: Vec<f64>,
     pub laws: Vec<ElementLaw>,
     pub element_length_m: f64,
+    /// 1 for a profile (the same road under every column), else the
+    /// number of tread columns.
+    pub lines: usize,
 }
 
 impl Road {
     /// Elements of length δx (= the tread element) from a profile.
     pub fn from_profile(profile: &Profile, tread: &TreadParams, law: ContactLaw) -> Result<Road, Error> {
+        Road::from_column_strips(&[vec![profile.heights_m.as_slice()]], profile.spacing_m, tread, law)
+    }
+
+    /// Elements of length δx from an area scan: `strips[c]` holds the
+    /// lines of texture under tread column c (one strip for all columns,
+    /// as a profile gives). Each element's contact law is built from all
+    /// the points of its strip over its length, the bearing area of the
+    /// area under the element, and its top is their highest. The lines
+    /// each lose their seam trend; the road's mean plane is the mean of the
+    /// lines' means, so a strip of copies of one line is that line's road.
+    pub fn from_column_strips(
+        strips: &[Vec<&[f64]>],
+        spacing: f64,
+        tread: &TreadParams,
+        law: ContactLaw,
+    ) -> Result<Road, Error> {
         let dx = tread.element_length_m();
-        let h = &profile.heights_m;
-        let spacing = profile.spacing_m;
-        let length = spacing * (h.len() - 1) as f64;
+        let n = strips.iter().flatten().map(|l| l.len()).min().unwrap_or(0);
+        let length = spacing * n.saturating_sub(1) as f64;
         let elements = (length / dx).floor() as usize;
-        if elements < 8 {
+        if elements < 8 || strips.iter().any(|s| s.is_empty()) {
             return Err(Error::Analysis(format!(
                 "profile of {:.1} mm is shorter than 8 tread elements ({:.1} mm)",
                 length * 1e3,
                 8.0 * dx * 1e3
             )));
         }
-        let seamless = remove_seam_trend(h);
-        let mean = seamless.iter().sum::<f64>() / seamless.len() as f64;
+        let seamless: Vec<Vec<Vec<f64>>> = strips
+            .iter()
+            .map(|strip| strip.iter().map(|h| remove_seam_trend(&h[..n])).collect())
+            .collect();
+        let line_means: Vec<f64> = seamless
+            .iter()
+            .flatten()
+            .map(|h| h.iter().sum::<f64>() / h.len() as f64)
+            .collect();
+        // m0 + mean of the differences: exactly m0 when every line is the same.
+        let m0 = line_means[0];
+        let mean = m0 + line_means.iter().map(|m| m - m0).sum::<f64>() / line_means.len() as f64;
         // Points per element: the profile's own, or 4 at least (the bearing
         // curve needs a few); linear interpolation between samples.
         let per_element = ((dx / spacing).round() as usize).max(4);
-        let sample = |x: f64| {
-            let u = (x / spacing).clamp(0.0, (h.len() - 1) as f64);
-            let i = (u.floor() as usize).min(h.len() - 2);
+        let sample = |h: &[f64], x: f64| {
+            let u = (x / spacing).clamp(0.0, (n - 1) as f64);
+            let i = (u.floor() as usize).min(n - 2);
             let t = u - i as f64;
-            seamless[i] * (1.0 - t) + seamless[i + 1] * t - mean
+            h[i] * (1.0 - t) + h[i + 1] * t - mean
         };
-        let mut top = Vec::with_capacity(elements);
-        let mut laws = Vec::with_capacity(elements);
+        let lines = strips.len();
+        let mut top = Vec::with_capacity(elements * lines);
+        let mut laws = Vec::with_capacity(elements * lines);
         for e in 0..elements {
-            let z: Vec<f64> = (0..per_element)
-                .map(|k| sample((e as f64 + (k as f64 + 0.5) / per_element as f64) * dx))
-                .collect();
-            top.push(z.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
-            laws.push(ElementLaw::from_texture(
-                &z,
-                dx,
-                tread.block_width_m,
-                tread.block_height_m,
-                tread.shear_modulus_pa,
-                law,
-            ));
+            for strip in &seamless {
+                let z: Vec<f64> = strip
+                    .iter()
+                    .flat_map(|h| {
+                        (0..per_element)
+                            .map(move |k| sample(h, (e as f64 + (k as f64 + 0.5) / per_element as f64) * dx))
+                    })
+                    .collect();
+                top.push(z.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
+                laws.push(ElementLaw::from_texture(
+                    &z,
+                    dx,
+                    tread.block_width_m,
+                    tread.block_height_m,
+                    tread.shear_modulus_pa,
+                    law,
+                ));
+            }
         }
         Ok(Road {
             top_m: top,
             laws,
             element_length_m: dx,
+            lines,
         })
     }
 
+    /// Top of element `element` under tread column `column`, m.
+    pub fn top(&self, element: usize, column: usize) -> f64 {
+        self.top_m[element * self.lines + self.line_of(column)]
+    }
+
+    /// Contact law of element `element` under tread column `column`.
+    pub fn law(&self, element: usize, column: usize) -> &ElementLaw {
+        &self.laws[element * self.lines + self.line_of(column)]
+    }
+
+    fn line_of(&self, column: usize) -> usize {
+        if self.lines == 1 {
+            0
+        } else {
+            column
+        }
+    }
+
+    /// Whether the road is the same under each column and its mirror across
+    /// the tread's centre line (`columns` columns): then a symmetric tyre's
+    /// solution is symmetric too.
+    pub fn is_mirror_symmetric(&self, columns: usize) -> bool {
+        self.lines == 1
+            || (0..self.elements()).all(|e| {
+                (0..columns / 2).all(|c| {
+                    let m = columns - 1 - c;
+                    self.top(e, c) == self.top(e, m) && self.law(e, c) == self.law(e, m)
+                })
+            })
+    }
+
     pub fn elements(&self) -> usize {
-        self.top_m.len()
+        self.top_m.len() / self.lines
     }
 
     /// Length of one repetition of the road, m.
@@ -96,7 +167,7 @@ impl Road {
     /// of this one: the texture that was at index 0 is at `shift`.
     pub fn rotated(mut self, shift: i64) -> Road {
         let e = self.elements();
-        let k = shift.rem_euclid(e as i64) as usize;
+        let k = shift.rem_euclid(e as i64) as usize * self.lines;
         self.top_m.rotate_right(k);
         self.laws.rotate_right(k);
         self

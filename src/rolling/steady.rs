@@ -61,14 +61,14 @@ pub fn flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Re
     }
     let solver = StepSolver::new(matrix, n, params.tolerance_m);
     let nodes: Vec<usize> = (0..n).collect();
-    let law = &road.laws[0];
+    let law = road.law(0, 0);
     let laws = vec![law; n];
     let no_compliance = vec![0.0; n];
     let weight = st.mirror_weight();
     let mut guess: Option<Vec<f64>> = None;
     let mut solve = |offset: f64| -> Result<(f64, Vec<f64>), Error> {
         let e: Vec<f64> = (0..n)
-            .map(|u| offset + road.top_m[0] - tyre.undeformed_height_m[solved[u]] - belt_base_m[u])
+            .map(|u| offset + road.top(0, 0) - tyre.undeformed_height_m[solved[u]] - belt_base_m[u])
             .collect();
         let problem = StepProblem {
             nodes: &nodes,

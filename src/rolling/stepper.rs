@@ -89,8 +89,10 @@ impl<'a> Stepper<'a> {
         // M_ij = G1_ij + G1_i,mirror(j).
         // Only the built-in plate is symmetric by construction; modal data
         // from a file is solved in full.
-        let symmetric =
-            params.tread.column_stagger_elements == 0 && cols % 2 == 0 && matches!(tyre.belt, Belt::Plate(_));
+        let symmetric = params.tread.column_stagger_elements == 0
+            && cols % 2 == 0
+            && matches!(tyre.belt, Belt::Plate(_))
+            && road.is_mirror_symmetric(cols);
         // Symmetric loads excite only the belt's symmetric lateral modes.
         let model = match (&tyre.belt, symmetric) {
             (Belt::Plate(b), true) => Belt::Plate(b.symmetric_lateral_only()),
@@ -212,8 +214,8 @@ impl<'a> Stepper<'a> {
         for &u in &solid {
             let i = self.solved[u];
             let element = self.road.element(self.material_index(i / cols, step));
-            e.push(e_of(u, i, offset_m + self.road.top_m[element]));
-            laws.push(&self.road.laws[element]);
+            e.push(e_of(u, i, offset_m + self.road.top(element, i % cols)));
+            laws.push(self.road.law(element, i % cols));
         }
         (solid, e, laws)
     }

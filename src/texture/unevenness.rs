@@ -14,14 +14,13 @@
 //! - the texture kept is the profile minus it, gain (λc/λ)⁴ / (1 + (λc/λ)⁴):
 //!   the zero-phase Butterworth high-pass. Kept plus removed is the profile.
 //!
-//! The gain is applied in the frequency domain to the profile less its
-//! end-to-end line, extended oddly about both ends ([`split_unevenness`]),
-//! so the ends need no start-up: a level or a slope at an end passes into
-//! the removed part without the transient of a recursive filter, whose
-//! time constant is hundreds of samples at these cut-offs. What is left at
-//! an end is the jump in curvature of the long waves there, spread over
-//! about λc, and the end samples' own texture (tested: below 0.35 mm for a
-//! ±10 mm, 5 m wave under ±1 mm texture).
+//! The gain is applied in the frequency domain to the profile less a
+//! quadratic that carries the long waves' slopes at its ends, mirrored
+//! about both ends ([`split_unevenness`]), so the ends need no start-up: a
+//! level or a slope at an end passes into the removed part without the
+//! transient of a recursive filter, whose time constant is hundreds of
+//! samples at these cut-offs, and the end samples' own texture stays
+//! texture.
 
 use rustfft::{num_complex::Complex, FftPlanner};
 use serde::{Deserialize, Serialize};
@@ -44,33 +43,49 @@ pub struct UnevennessRemoved {
     pub rms_after_mm: f64,
 }
 
+/// The least-squares slope of `z` per sample.
+fn slope_per_sample(z: &[f64]) -> f64 {
+    let n = z.len() as f64;
+    let mi = (n - 1.0) / 2.0;
+    let mz = z.iter().sum::<f64>() / n;
+    let (mut sxz, mut sxx) = (0.0, 0.0);
+    for (i, v) in z.iter().enumerate() {
+        let d = i as f64 - mi;
+        sxz += d * (v - mz);
+        sxx += d * d;
+    }
+    if sxx > 0.0 {
+        sxz / sxx
+    } else {
+        0.0
+    }
+}
+
 /// The profile split into texture (λ shorter than about `cutoff_m`) and
 /// unevenness: `(kept, removed)`, kept + removed = `heights_m`.
 ///
-/// The straight line through the two end samples goes to the removed part
-/// whole (a trend is the longest wave). The texture of those two samples
-/// it carries comes back as a ramp of the rest, a long wave the filter
-/// removes again, except within about λc of the ends, where the kept
-/// texture is pulled to zero at the end sample. The rest, zero at both ends, is
-/// extended oddly about each end (period 2N − 2), so that it continues with
-/// its own slope and the only discontinuity left at an end is one of
-/// curvature: a mirror (even) extension would put a kink there, which the
-/// filter spreads into the texture band over about λc.
+/// The long waves' slope at each end is the least-squares slope over the
+/// end's λc/2. The quadratic g with those slopes at the two ends,
+/// g(i) = s0 i + (s1 − s0) i² / (2(N − 1)), goes to the removed part whole
+/// (over a profile of 2 m or more it is a wave of metres). The rest has no
+/// long-wave slope at its ends, so its mirror image about each end (even
+/// extension, period 2N) continues it without a jump or a kink: the only
+/// discontinuity left at an end is in the third derivative. A mirror puts
+/// no step at an end whatever the end sample's own texture is, as an odd
+/// extension would (it pulls the end sample to zero), and no kink where a
+/// long wave meets the end with a slope, as a bare mirror would.
 pub fn split_unevenness(heights_m: &[f64], spacing_m: f64, cutoff_m: f64) -> (Vec<f64>, Vec<f64>) {
     let n = heights_m.len();
-    if n < 3 {
+    if n < 8 {
         return (heights_m.to_vec(), vec![0.0; n]);
     }
-    let (first, last) = (heights_m[0], heights_m[n - 1]);
-    let line = |i: usize| first + (last - first) * i as f64 / (n - 1) as f64;
-    let d: Vec<f64> = heights_m.iter().enumerate().map(|(i, z)| z - line(i)).collect();
-    // d0 … d(N-1), −d(N-2) … −d1: odd about both ends.
-    let m = 2 * n - 2;
-    let mut buf: Vec<Complex<f64>> = d
-        .iter()
-        .copied()
-        .chain(d[1..n - 1].iter().rev().map(|v| -v))
-        .map(|v| Complex::new(v, 0.0))
+    let w = ((cutoff_m / 2.0 / spacing_m).round() as usize).clamp(3, n / 4);
+    let (s0, s1) = (slope_per_sample(&heights_m[..w]), slope_per_sample(&heights_m[n - w..]));
+    let g = |i: usize| s0 * i as f64 + (s1 - s0) * (i * i) as f64 / (2.0 * (n - 1) as f64);
+    let m = 2 * n;
+    let mut buf: Vec<Complex<f64>> = (0..n)
+        .chain((0..n).rev())
+        .map(|i| Complex::new(heights_m[i] - g(i), 0.0))
         .collect();
     let mut planner = FftPlanner::new();
     planner.plan_fft_forward(m).process(&mut buf);
@@ -86,7 +101,7 @@ pub fn split_unevenness(heights_m: &[f64], spacing_m: f64, cutoff_m: f64) -> (Ve
         *c *= gain / m as f64;
     }
     planner.plan_fft_inverse(m).process(&mut buf);
-    let removed: Vec<f64> = buf[..n].iter().enumerate().map(|(i, c)| c.re + line(i)).collect();
+    let removed: Vec<f64> = buf[..n].iter().enumerate().map(|(i, c)| c.re + g(i)).collect();
     let kept = heights_m.iter().zip(&removed).map(|(z, r)| z - r).collect();
     (kept, removed)
 }
@@ -140,19 +155,25 @@ mod tests {
 
     #[test]
     fn sines_pass_with_the_butterworth_gain() {
-        // Whole periods between the end samples: the odd extension of the
-        // sine is the sine, and the gain is exact.
-        let (dx, n) = (1e-3, 20_001); // 20 m at 1 mm
+        // Whole periods over the mirrored record, so the gain is exact where
+        // the end slopes' quadratic (estimated over λc/2) leaves no trace:
+        // beyond 4λc from the ends (a wave at λc misleads the slope
+        // estimate most: 1e-4 of its amplitude at 2λc).
+        let (dx, n) = (1e-3, 20_000); // 20 m at 1 mm
         for (lambda, kept_gain) in [(0.05, 1e4 / (1.0 + 1e4)), (0.5, 0.5), (2.0, 1.0 / 257.0)] {
-            let z = sine(lambda, 1.0, n, dx);
+            let z: Vec<f64> = (0..n)
+                .map(|i| (2.0 * PI * (i as f64 + 0.5) * dx / lambda).cos())
+                .collect();
             let (kept, removed) = split_unevenness(&z, dx, 0.5);
-            for i in (0..n).step_by(997) {
+            for i in (2000..n - 2000).step_by(997) {
                 assert!(
-                    (kept[i] - kept_gain * z[i]).abs() < 1e-9,
+                    (kept[i] - kept_gain * z[i]).abs() < 1e-5,
                     "λ {lambda} sample {i}: {} vs {}",
                     kept[i],
                     kept_gain * z[i]
                 );
+            }
+            for i in 0..n {
                 assert!((kept[i] + removed[i] - z[i]).abs() < 1e-12);
             }
         }
@@ -162,7 +183,7 @@ mod tests {
     fn a_line_is_removed_whole() {
         let z: Vec<f64> = (0..5000).map(|i| 0.3 + 2e-3 * i as f64).collect();
         let (kept, _) = split_unevenness(&z, 1e-3, 0.5);
-        assert!(kept.iter().all(|k| k.abs() < 1e-12));
+        assert!(kept.iter().all(|k| k.abs() < 1e-9), "{:?}", &kept[..4]);
     }
 
     #[test]
@@ -178,10 +199,22 @@ mod tests {
         let err = |range: std::ops::Range<usize>| range.map(|i| (kept[i] - texture[i]).abs()).fold(0.0, f64::max);
         // Inside: (λc/λ)⁴ = 1e-4 of the wave is left, 1e-6 m.
         assert!(err(2000..n - 2000) < 5e-6, "{}", err(2000..n - 2000));
-        // At the ends, the wave's jump in curvature, spread over about λc,
-        // and the end sample's texture (here −0.31 mm at the last sample).
-        assert!(err(0..n) < 0.35e-3, "{}", err(0..n));
+        // At the ends, what the end slopes' estimate and the third
+        // derivative leave.
+        assert!(err(0..n) < 0.15e-3, "{}", err(0..n));
         assert!((report.removed_rms_mm - 10.0 / 2f64.sqrt()).abs() < 0.2, "{report:?}");
-        assert!((report.rms_after_mm - 1.0 / 2f64.sqrt()).abs() < 0.02, "{report:?}");
+        assert!((report.rms_after_mm - 1.0 / 2f64.sqrt()).abs() < 0.01, "{report:?}");
+    }
+
+    #[test]
+    fn a_texture_profile_without_unevenness_keeps_its_ends() {
+        // 2 m of 20 mm texture whose ends are not at zero crossings: almost
+        // nothing goes (an odd extension took 0.2 mm RMS from such ends).
+        let (dx, n) = (0.2e-3, 10_001);
+        let z: Vec<f64> = (0..n)
+            .map(|i| 1e-3 * (2.0 * PI * i as f64 * dx / 0.02 + 1.0).sin())
+            .collect();
+        let (_, report) = remove_unevenness(&z, dx, DEFAULT_CUTOFF_MM);
+        assert!(report.removed_rms_mm < 0.01, "{report:?}");
     }
 }

@@ -78,6 +78,10 @@ pub struct RrcArgs {
     /// still says `converged: false` and why, in `failure`).
     #[arg(long)]
     allow_unconverged: bool,
+    /// On an area scan: the tread's centre line in the scan's y, mm
+    /// (default: the scan's centre).
+    #[arg(long)]
+    wheel_path_mm: Option<f64>,
     /// Length of the segments a profile longer than one is rolled along
     /// in, m (default 10; shorter profiles are repeated).
     #[arg(long)]
@@ -143,6 +147,10 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     }
     params.measured_windows = args.windows;
     params.keep_node_histories = args.dump.is_some();
+    request.wheel_path_mm = args.wheel_path_mm;
+    if texroll::report::is_area_scan(&bytes) {
+        return run_area_scan(&args, &request, &bytes);
+    }
     let started = Instant::now();
     let modal_model = match &args.modal {
         Some(path) => {
@@ -216,6 +224,65 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
         println!("{}", serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?);
     } else {
         print_result(&args.file, &result, metrics.rms_mm, metrics.mpd_mm);
+    }
+    match &result.failure {
+        Some(why) if !args.allow_unconverged => Err(format!(
+            "{}: the run did not converge, its RRC is no result: {why} (--allow-unconverged to exit 0)",
+            args.file.display()
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// `texroll rrc` of an area scan: each tread column on its own strip.
+fn run_area_scan(args: &RrcArgs, request: &RrcRequest, bytes: &[u8]) -> Result<(), String> {
+    if args.modal.is_some() || args.dump.is_some() {
+        return Err(format!(
+            "{}: --modal and --dump take profiles; an area scan runs on the built-in tyre",
+            args.file.display()
+        ));
+    }
+    let started = Instant::now();
+    let report = texroll::report::rolling_resistance_surface(bytes, request, &mut |_| true)
+        .map_err(|e| format!("{}: {e}", args.file.display()))?;
+    let mut result = report.result;
+    result.wall_time_s = started.elapsed().as_secs_f64();
+    if let Some(path) = &args.segments_csv {
+        write_segments_csv(path, &result)?;
+    }
+    if args.json {
+        let mut value = serde_json::to_value(&result).map_err(|e| e.to_string())?;
+        if let Some(obj) = value.as_object_mut() {
+            obj.insert(
+                "metrics".into(),
+                serde_json::to_value(&report.metrics).map_err(|e| e.to_string())?,
+            );
+            obj.insert(
+                "wheel_path".into(),
+                serde_json::to_value(&report.wheel_path).map_err(|e| e.to_string())?,
+            );
+        }
+        println!("{}", serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?);
+    } else {
+        print_result(
+            &args.file,
+            &result,
+            report.metrics.rms_mm.mean.unwrap_or(f64::NAN),
+            report.metrics.mpd_mm.mean,
+        );
+        println!(
+            "  area scan: {} lines {:.2} mm apart; wheel path at y = {:.1} mm, lines per column {}",
+            report.metrics.lines.len(),
+            report.metrics.line_spacing_mm,
+            report.wheel_path.centre_mm,
+            report
+                .wheel_path
+                .columns
+                .iter()
+                .map(|c| c.lines.len().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
     }
     match &result.failure {
         Some(why) if !args.allow_unconverged => Err(format!(

@@ -1,0 +1,75 @@
+//! Area scans in the contact run (src/rolling/wheel_path.rs,
+//! Road::from_column_strips): a scan that is one line repeated across is
+//! that line's 2D run, and a scan whose lines differ runs each column on
+//! its own strip.
+#![cfg(not(target_arch = "wasm32"))]
+
+use texroll::profile::{read_profile, Surface};
+use texroll::report::{run_profile, run_surface};
+use texroll::texture::synth::surrogate;
+use texroll::RrcRequest;
+
+fn sample() -> texroll::profile::Profile {
+    read_profile(
+        include_bytes!("../www/samples/generated_random_macrotexture.txt"),
+        &Default::default(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_scan_of_one_line_repeated_across_is_the_2d_run() {
+    let line = sample();
+    // 45 lines 5 mm apart: 220 mm, four lines under each 20 mm column.
+    let scan = Surface::extruded(line.spacing_m, &line.heights_m, 45, 5e-3);
+    let request = RrcRequest::default();
+    let two_d = run_profile(&line, &request, &mut |_| true).unwrap();
+    let (three_d, path) = run_surface(&scan, &request, &mut |_| true).unwrap();
+    assert!(path.columns.iter().all(|c| c.lines.len() == 4), "{path:?}");
+    let rel = ((three_d.rrc_texture - two_d.rrc_texture) / two_d.rrc_texture).abs();
+    assert!(
+        rel < 1e-12,
+        "3D {} vs 2D {} ({rel:e})",
+        three_d.rrc_texture,
+        two_d.rrc_texture
+    );
+    assert_eq!(three_d.mean_contact_force_n, two_d.mean_contact_force_n);
+}
+
+#[test]
+fn a_scan_whose_lines_differ_runs_each_column_on_its_own_strip() {
+    // Random-phase surrogates of the sample, one a line: the same spectrum
+    // along, independent across.
+    let line = sample();
+    let n = line.heights_m.len();
+    let lines: Vec<Vec<f64>> = (0..45)
+        .map(|k| surrogate(&line, k + 1).heights_m[..n].to_vec())
+        .collect();
+    let mut scan = Surface::extruded(line.spacing_m, &line.heights_m, 45, 5e-3);
+    for (k, l) in lines.iter().enumerate() {
+        scan.heights_m[k * n..(k + 1) * n].copy_from_slice(&l[..n]);
+    }
+    let request = RrcRequest::default();
+    let (r, path) = run_surface(&scan, &request, &mut |_| true).unwrap();
+    assert!(r.converged, "{:?}", r.failure);
+    assert!(r.rrc_texture > 0.0);
+    // The path is centred and each column has its own lines.
+    assert!((path.centre_mm - 110.0).abs() < 1e-9, "{}", path.centre_mm);
+    let mut all: Vec<usize> = path.columns.iter().flat_map(|c| c.lines.clone()).collect();
+    all.dedup();
+    assert_eq!(all.len(), 32);
+    // A path off the scan is refused, naming the parameter.
+    let off = RrcRequest {
+        wheel_path_mm: Some(30.0),
+        ..RrcRequest::default()
+    };
+    let err = run_surface(&scan, &off, &mut |_| true).unwrap_err().to_string();
+    assert!(
+        err.contains("wheel_path_mm") && err.contains("outside the scan"),
+        "{err}"
+    );
+    eprintln!(
+        "3D of surrogates: RRC_texture {:.4e}, {:.2} s",
+        r.rrc_texture, r.wall_time_s
+    );
+}
