@@ -57,7 +57,7 @@ enum Command {
     Tyre(tyre_cmd::TyreArgs),
     /// Rolling resistance of a profile: texture part from the contact
     /// model plus the smooth-road part.
-    Rrc(rrc_cmd::RrcArgs),
+    Rrc(Box<rrc_cmd::RrcArgs>),
     /// Metrics and rolling resistance of many surfaces, one CSV row each.
     Batch(batch_cmd::BatchArgs),
     /// Band sensitivity: RRC_texture with each 1/3-octave band removed,
@@ -250,7 +250,7 @@ fn run(cli: Cli) -> Result<(), String> {
             Ok(())
         }
         Command::Tyre(args) => tyre_cmd::run(args),
-        Command::Rrc(args) => rrc_cmd::run(args),
+        Command::Rrc(args) => rrc_cmd::run(*args),
         Command::Batch(args) => batch_cmd::run(args),
         Command::Bands(args) => bands_cmd::run(args),
         Command::Regress(args) => regress_cmd::run(args),
