@@ -645,3 +645,42 @@ test('a 20 m road is rolled along once: its segments, table and plot are the CLI
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('an area scan reads as the CLI reads it, runs each column on its strip, and shows its height map with the wheel path', async () => {
+  const bin = process.env.TEXROLL_BIN ?? join(root, 'target', 'ci', 'texroll');
+  // The bundled random macrotexture as 45 lines 5 mm apart, every second
+  // line a random-phase surrogate: a scan whose columns differ.
+  const { readFileSync } = await import('node:fs');
+  const sample = join(root, 'www', 'samples', 'generated_random_macrotexture.txt');
+  const surrogate = join(artifacts, 'surrogate.csv');
+  execFileSync(bin, ['synth', '--surrogate-of', sample, '--seed', '4', '--out', surrogate]);
+  const read = (file, sep, scale) => readFileSync(file, 'utf8').split('\n').filter((l) => /^-?\d/.test(l))
+    .map((l) => l.split(sep).map((v) => Number(v.replace(',', '.')) * scale));
+  const a = read(sample, ';', 1e-3); // µm → mm
+  const b = read(surrogate, ',', 1);
+  const rows = ['x (mm),y (mm),z (mm)'];
+  for (let iy = 0; iy < 45; iy++) {
+    const line = iy % 2 ? b : a;
+    for (let k = 0; k < a.length; k++) rows.push(`${a[k][0].toFixed(3)},${iy * 5},${line[k][1].toFixed(5)}`);
+  }
+  const file = join(artifacts, 'area_scan.xyz');
+  writeFileSync(file, rows.join('\n') + '\n');
+  const native = JSON.parse(execFileSync(bin, ['metrics', file, '--json'], { encoding: 'utf8' }));
+  const nativeRrc = cliJson('rrc', file);
+  assert.equal(nativeRrc.wheel_path.columns.length, 8);
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  await page.evaluate(() => { document.body.dataset.rrcState = ''; });
+  await page.setInputFiles('#file', file);
+  const onPage = await rrcOnPage(page);
+  assertRrcAsCli(onPage, nativeRrc);
+  const metrics = await metricsOnPage(page);
+  assert.equal(metrics.mpd_mm, native.mpd_mm.mean.toFixed(3));
+  assert.equal(metrics.rms_mm, native.rms_mm.mean.toFixed(3));
+  assert.match(await page.textContent('#read-summary'), new RegExp(`Sq ${native.areal.sq_mm.toFixed(3)} mm`));
+  await page.waitForFunction(() => document.querySelector('#plot-profile').dataset.wheelPath === '110', null, { timeout: 30000 });
+  assert.equal(await page.locator('#plot-profile .heatmaplayer').count() > 0, true, 'the height map is drawn');
+  await page.screenshot({ path: join(artifacts, 'area-scan.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
