@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Recomputes the numbers of docs/validation.md with the native CLI, one
 # section at a time: `scripts/validation.sh [SECTION...]` (default: all).
-# Sections: footprint, surfaces, grid, margin, categories, sweep, bands, alpha.
+# Sections: footprint, surfaces, grid, margin, categories, sweep, bands, alpha,
+# threed (2D against 3D of the categories in 3D).
 # Needs the CLI built (scripts/test.sh builds target/ci/texroll; or set
 # TEXROLL_BIN). Extra CLI options for every rrc-like call go in
 # TEXROLL_OPTS, e.g. TEXROLL_OPTS="--belt-edges pinned" for the earlier tyre.
@@ -126,6 +127,32 @@ print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95
   done
 }
 
+threed() {
+  echo "## threed: each category in 3D (2.8 m x 200 mm at 0.5 x 1 mm, seed 1): the area against its centre line laid across (about 10 s a 3D run)"
+  echo "| category | chip cover | Sq [mm] | RMS line [mm] | RRC_texture 2D (one line) | RRC_texture 3D (area) | 3D / 2D |"
+  echo "| --- | --- | --- | --- | --- | --- | --- |"
+  for c in ISO TLA DAC SMA DPAC PAC DRESSING; do
+    "$BIN" synth --category "$c" --seed 1 --length-m 2.8 --spacing-mm 0.5 --width-mm 200 --line-spacing-mm 1 --out "$WORK/$c-3d.txt" >/dev/null
+    python3 - "$WORK/$c-3d.txt" "$WORK/$c-line.csv" <<'PY'
+import sys
+rows = [l.split() for l in open(sys.argv[1]) if l[:1] not in "#" and l.strip()]
+line = rows[len(rows) // 2]
+with open(sys.argv[2], "w") as f:
+    f.write("x (mm),z (mm)\n")
+    for i, z in enumerate(line):
+        f.write(f"{i * 0.5},{z}\n")
+PY
+    cover=$(head -1 "$WORK/$c-3d.txt" | sed -E 's/.*chip cover ([0-9.]+).*/\1/')
+    two=$(rrc "$WORK/$c-line.csv" | field "['rrc_texture']" "['rms_mm']")
+    three=$(rrc "$WORK/$c-3d.txt" | field "['rrc_texture']" "['metrics']['areal']['sq_mm']")
+    python3 -c "
+c, cover = '$c', '$cover'
+r2, rms = [float(v) for v in '$two'.split(' | ')]
+r3, sq = [float(v) for v in '$three'.split(' | ')]
+print(f'| {c} | {cover} | {sq:.3f} | {rms:.3f} | {r2:.3e} | {r3:.3e} | {r3 / r2:.2f} |')"
+  done
+}
+
 sections=("$@")
-[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha)
+[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha threed)
 for s in "${sections[@]}"; do "$s"; done

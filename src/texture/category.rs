@@ -267,15 +267,21 @@ impl Chip {
     fn face_m(&self, x_m: f64) -> f64 {
         let dx = x_m - self.centre_m;
         let rho2 = (dx * dx + self.offset_m * self.offset_m) / (self.radius_m * self.radius_m);
-        if rho2 > 1.0 {
-            return f64::NEG_INFINITY;
-        }
-        let p = CHIP_SHAPE_EXPONENT;
-        self.top_m - 0.5 * self.thickness_m * (1.0 - (1.0 - rho2.powi(p / 2)).powf(1.0 / p as f64))
+        chip_face_m(self.top_m, self.thickness_m, rho2)
     }
 }
 
-fn mean_chip_m(recipe: &Recipe) -> f64 {
+/// Height of a chip's upper face at squared plan radius ρ² (over the
+/// chip's radius²), −∞ off the chip (module docs of [`Chip::face_m`]).
+pub(crate) fn chip_face_m(top_m: f64, thickness_m: f64, rho2: f64) -> f64 {
+    if rho2 > 1.0 {
+        return f64::NEG_INFINITY;
+    }
+    let p = CHIP_SHAPE_EXPONENT;
+    top_m - 0.5 * thickness_m * (1.0 - (1.0 - rho2.powi(p / 2)).powf(1.0 / p as f64))
+}
+
+pub(crate) fn mean_chip_m(recipe: &Recipe) -> f64 {
     0.5 * (recipe.chip_min_mm + recipe.chip_max_mm) * 1e-3
 }
 

@@ -5,6 +5,7 @@
 mod amplitude;
 pub mod areal;
 pub mod category;
+pub mod category_area;
 mod detrend;
 mod envelope;
 mod filter;

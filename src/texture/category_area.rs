@@ -1,0 +1,218 @@
+//! The synthesized categories in 3D: the same chips, as stones on a plane.
+//!
+//! Each chip is a disc in plan of a size drawn from the category's grading
+//! (uniform in d-D, as along the line, [`super::category`]), thickness 0.6 ×
+//! size, with the superellipsoid face of the line model. Chips are laid by
+//! random sequential addition: a centre uniform on the plane, kept if its
+//! disc overlaps no chip laid before (Widom 1966; Feder 1980 for discs).
+//! Laying stops at the areal chip cover that the line model has along its
+//! line, A_A = L_L (Delesse's principle of stereology: for an isotropic
+//! arrangement the area share equals the line share), that is
+//! (π/4) / (π/4 + gap ratio) with a disc's mean chord π/4 of its size, or
+//! where random sequential addition jams (about 0.55-0.65 for these
+//! gradings): then the cover is the jammed one, and the report says so.
+//! Between chips lies the category's floor: mortar or binder at one level,
+//! or, for open mixes, a pore floor at a depth drawn for each chip and
+//! taken by the points nearest to it, so that a pore meets its chips
+//! without a step under their faces.
+
+use rand::Rng;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::category::{chip_face_m, mean_chip_m, Build, Recipe, CHIP_THICKNESS_RATIO};
+use crate::error::{check_range, Error};
+use crate::profile::Surface;
+
+/// Consecutive rejected placements after which the plane counts as jammed.
+const JAMMED_AFTER: usize = 5_000;
+
+struct Stone {
+    x_m: f64,
+    y_m: f64,
+    radius_m: f64,
+    thickness_m: f64,
+    top_m: f64,
+    /// Depth of the pore floor around it (open mixes), m below the top plane.
+    pore_m: f64,
+}
+
+/// A synthesized area of `recipe`: `length_m` along at `spacing_m`,
+/// `width_m` across at `line_spacing_m`, reproducible by `seed`. Returns
+/// the surface and the chip cover reached.
+pub fn synthesize_area(
+    recipe: &Recipe,
+    seed: u64,
+    length_m: f64,
+    width_m: f64,
+    spacing_m: f64,
+    line_spacing_m: f64,
+) -> Result<(Surface, f64), Error> {
+    check_range("length_m", length_m, 0.1, 20.0)?;
+    check_range("width_mm", width_m * 1e3, 10.0, 1000.0)?;
+    check_range("spacing_mm", spacing_m * 1e3, 0.01, recipe.chip_min_mm / 4.0)?;
+    check_range("line_spacing_mm", line_spacing_m * 1e3, 0.01, recipe.chip_min_mm / 2.0)?;
+    let (nx, ny) = (
+        (length_m / spacing_m).round() as usize + 1,
+        (width_m / line_spacing_m).round() as usize + 1,
+    );
+    if nx * ny > crate::profile::MAX_SAMPLES {
+        return Err(Error::parameter(
+            "length_m × width_mm",
+            format!("{nx} × {ny} points"),
+            format!("more than {} points", crate::profile::MAX_SAMPLES),
+        ));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (stones, cover, grid) = lay_stones(recipe, &mut rng, length_m, width_m);
+    let mut s = Surface::extruded(spacing_m, &vec![0.0; nx], ny, line_spacing_m);
+    s.report.format = "synthesized".into();
+    fill_heights(recipe, &stones, &grid, &mut s);
+    let mean = s.heights_m.iter().sum::<f64>() / s.heights_m.len() as f64;
+    s.heights_m.iter_mut().for_each(|z| *z -= mean);
+    Ok((s, cover))
+}
+
+/// Cells of side `cell` over the plane, each with the stones whose centre lies in it.
+struct Grid {
+    cell: f64,
+    cols: usize,
+    rows: usize,
+    x0: f64,
+    y0: f64,
+    cells: Vec<Vec<usize>>,
+}
+
+impl Grid {
+    fn new(cell: f64, x0: f64, y0: f64, x1: f64, y1: f64) -> Grid {
+        let cols = ((x1 - x0) / cell).ceil() as usize + 1;
+        let rows = ((y1 - y0) / cell).ceil() as usize + 1;
+        Grid {
+            cell,
+            cols,
+            rows,
+            x0,
+            y0,
+            cells: vec![Vec::new(); cols * rows],
+        }
+    }
+
+    fn at(&self, x: f64, y: f64) -> (usize, usize) {
+        let c = (((x - self.x0) / self.cell).floor().max(0.0) as usize).min(self.cols - 1);
+        let r = (((y - self.y0) / self.cell).floor().max(0.0) as usize).min(self.rows - 1);
+        (c, r)
+    }
+
+    /// The stones in the 3 × 3 cells around (x, y).
+    fn near(&self, x: f64, y: f64) -> impl Iterator<Item = usize> + '_ {
+        let (c, r) = self.at(x, y);
+        let cs = c.saturating_sub(1)..=(c + 1).min(self.cols - 1);
+        cs.flat_map(move |cc| {
+            (r.saturating_sub(1)..=(r + 1).min(self.rows - 1))
+                .flat_map(move |rr| self.cells[rr * self.cols + cc].iter().copied())
+        })
+    }
+}
+
+/// The stones, the cover they reached, and their grid (for the floor).
+fn lay_stones(recipe: &Recipe, rng: &mut ChaCha8Rng, length_m: f64, width_m: f64) -> (Vec<Stone>, f64, Grid) {
+    let d_max = recipe.chip_max_mm * 1e-3;
+    let target = std::f64::consts::FRAC_PI_4 / (std::f64::consts::FRAC_PI_4 + recipe.gap_ratio);
+    // Stones may stand out over the edges, so the plane's edges look like its middle.
+    let (x0, y0, x1, y1) = (-d_max, -d_max, length_m + d_max, width_m + d_max);
+    let area = (x1 - x0) * (y1 - y0);
+    let mut grid = Grid::new(d_max, x0, y0, x1, y1);
+    let mut stones: Vec<Stone> = Vec::new();
+    let (mut covered, mut misses) = (0.0, 0);
+    let thick_mean = CHIP_THICKNESS_RATIO * mean_chip_m(recipe);
+    while covered / area < target && misses < JAMMED_AFTER {
+        let size_m = rng.gen_range(recipe.chip_min_mm..=recipe.chip_max_mm) * 1e-3;
+        let r = 0.5 * size_m;
+        let (x, y) = (rng.gen_range(x0..x1), rng.gen_range(y0..y1));
+        let free = grid.near(x, y).all(|k| {
+            let o = &stones[k];
+            (o.x_m - x).powi(2) + (o.y_m - y).powi(2) >= (o.radius_m + r).powi(2)
+        });
+        if !free {
+            misses += 1;
+            continue;
+        }
+        misses = 0;
+        let thickness_m = CHIP_THICKNESS_RATIO * size_m;
+        let (top_m, pore_m) = match recipe.build {
+            Build::Spread { .. } => (thickness_m, 0.0),
+            Build::RolledOpen { pore_depth_min } => (0.0, rng.gen_range(pore_depth_min..=1.0) * thick_mean),
+            Build::RolledDense { .. } => (0.0, 0.0),
+        };
+        let (c, row) = grid.at(x, y);
+        grid.cells[row * grid.cols + c].push(stones.len());
+        stones.push(Stone {
+            x_m: x,
+            y_m: y,
+            radius_m: r,
+            thickness_m,
+            top_m,
+            pore_m,
+        });
+        covered += std::f64::consts::PI * r * r;
+    }
+    (stones, covered / area, grid)
+}
+
+fn fill_heights(recipe: &Recipe, stones: &[Stone], grid: &Grid, s: &mut Surface) {
+    let thick_mean = CHIP_THICKNESS_RATIO * mean_chip_m(recipe);
+    let (nx, dx, dy) = (s.nx, s.spacing_x_m, s.spacing_y_m);
+    for iy in 0..s.ny {
+        let y = iy as f64 * dy;
+        for ix in 0..nx {
+            let x = ix as f64 * dx;
+            s.heights_m[iy * nx + ix] = match recipe.build {
+                Build::RolledDense { mortar_depth } => -mortar_depth * thick_mean,
+                Build::Spread { binder_rise } => binder_rise * thick_mean,
+                Build::RolledOpen { .. } => {
+                    let d = |k: usize| (stones[k].x_m - x).powi(2) + (stones[k].y_m - y).powi(2);
+                    let nearest = grid.near(x, y).min_by(|&a, &b| d(a).total_cmp(&d(b)));
+                    -nearest.map_or(thick_mean, |k| stones[k].pore_m)
+                }
+            };
+        }
+    }
+    for st in stones {
+        let (ix0, ix1) = (
+            ((st.x_m - st.radius_m) / dx).floor().max(0.0) as usize,
+            ((st.x_m + st.radius_m) / dx).ceil().max(0.0) as usize,
+        );
+        let (iy0, iy1) = (
+            ((st.y_m - st.radius_m) / dy).floor().max(0.0) as usize,
+            ((st.y_m + st.radius_m) / dy).ceil().max(0.0) as usize,
+        );
+        for iy in iy0..=iy1.min(s.ny - 1) {
+            for ix in ix0..=ix1.min(nx - 1) {
+                let (ddx, ddy) = (ix as f64 * dx - st.x_m, iy as f64 * dy - st.y_m);
+                let rho2 = (ddx * ddx + ddy * ddy) / (st.radius_m * st.radius_m);
+                let z = &mut s.heights_m[iy * nx + ix];
+                *z = z.max(chip_face_m(st.top_m, st.thickness_m, rho2));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::texture::category::Category;
+
+    #[test]
+    fn chips_do_not_overlap_and_cover_what_the_line_model_covers_or_jam() {
+        let r = Category::Sma.recipe();
+        let (s, cover) = synthesize_area(&r, 1, 0.5, 0.2, 0.5e-3, 1e-3).unwrap();
+        let target = std::f64::consts::FRAC_PI_4 / (std::f64::consts::FRAC_PI_4 + r.gap_ratio);
+        assert!(
+            cover <= target + 0.01 && cover > 0.45,
+            "cover {cover}, line model {target}"
+        );
+        assert_eq!((s.nx, s.ny), (1001, 201));
+        let (a, _) = synthesize_area(&r, 1, 0.5, 0.2, 0.5e-3, 1e-3).unwrap();
+        assert_eq!(a.heights_m, s.heights_m, "reproducible by seed");
+    }
+}
