@@ -316,12 +316,7 @@ fn decide_units(
 ) -> ((LengthUnit, String), (LengthUnit, String)) {
     let (x_named, z_named) = column_units_from_header(header, delim, columns, table.layout);
     let file_unit = unit_stated_for_file(header);
-    let pick = |own: Option<LengthUnit>, named: Option<LengthUnit>| {
-        own.map(|u| (u, "given".to_string()))
-            .or_else(|| options.units.map(|u| (u, "given for both columns".to_string())))
-            .or_else(|| named.map(|u| (u, "named in the column header".to_string())))
-            .or_else(|| file_unit.map(|u| (u, "stated in the file header".to_string())))
-    };
+    let pick = |own: Option<LengthUnit>, named: Option<LengthUnit>| chosen_unit(own, options.units, named, file_unit);
     let has_x = table.layout != Layout::Z;
     let x = if has_x {
         pick(options.x_units, x_named)
@@ -509,8 +504,8 @@ fn road_between_plates(x: &[f64], z: &[f64]) -> Option<(f64, f64)> {
     (end > start).then_some((start, end))
 }
 
-/// Parses the bytes of a profile file into raw samples in metres.
-pub(crate) fn parse(bytes: &[u8], options: &ReadOptions) -> Result<RawSamples, ReadError> {
+/// The file's text, refused when it is beyond the size limit or empty.
+pub(super) fn text_within_limits(bytes: &[u8]) -> Result<String, ReadError> {
     if bytes.len() > MAX_FILE_BYTES {
         return Err(ReadError::TooLarge {
             size: bytes.len(),
@@ -520,7 +515,27 @@ pub(crate) fn parse(bytes: &[u8], options: &ReadOptions) -> Result<RawSamples, R
     if bytes.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(ReadError::Empty);
     }
-    let text = decode(bytes)?;
+    decode(bytes)
+}
+
+/// A unit as the options, the column header or the file's metadata give it,
+/// with where it came from: the column's own option, the option for both,
+/// the name in the column header, a unit the file states.
+pub(super) fn chosen_unit(
+    own: Option<LengthUnit>,
+    both: Option<LengthUnit>,
+    named: Option<LengthUnit>,
+    file_unit: Option<LengthUnit>,
+) -> Option<(LengthUnit, String)> {
+    own.map(|u| (u, "given".to_string()))
+        .or_else(|| both.map(|u| (u, "given for both columns".to_string())))
+        .or_else(|| named.map(|u| (u, "named in the column header".to_string())))
+        .or_else(|| file_unit.map(|u| (u, "stated in the file header".to_string())))
+}
+
+/// Parses the bytes of a profile file into raw samples in metres.
+pub(crate) fn parse(bytes: &[u8], options: &ReadOptions) -> Result<RawSamples, ReadError> {
+    let text = text_within_limits(bytes)?;
     let lines: Vec<&str> = text.split('\n').collect();
 
     let marker = lines.iter().position(|l| l.trim_start().starts_with("*****DATA"));

@@ -15,8 +15,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::reader::{
-    decode, detect_format, is_comment, is_data_line, median, parse_field, quote_number, truncate, unit_named_in,
-    unit_stated_for_file, x_units_from_step, z_units_from_range, Delimiter, Field,
+    chosen_unit, decode, detect_format, is_comment, is_data_line, median, parse_field, quote_number,
+    text_within_limits, truncate, unit_named_in, unit_stated_for_file, x_units_from_step, z_units_from_range,
+    Delimiter, Field,
 };
 use super::{LengthUnit, ReadError, ReadOptions, MAX_FILE_BYTES, MAX_SAMPLES};
 
@@ -221,16 +222,7 @@ fn plausible(v: f64, line: usize, column: usize, field: &str) -> Result<f64, Rea
 
 /// Reads an area scan (point list or height matrix) into a [`Surface`].
 pub fn read_surface(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadError> {
-    if bytes.len() > MAX_FILE_BYTES {
-        return Err(ReadError::TooLarge {
-            size: bytes.len(),
-            limit: MAX_FILE_BYTES,
-        });
-    }
-    if bytes.iter().all(|b| b.is_ascii_whitespace()) {
-        return Err(ReadError::Empty);
-    }
-    let text = decode(bytes)?;
+    let text = text_within_limits(bytes)?;
     let t = text_of(&text)?;
     match shape_of(bytes) {
         Shape::Matrix => read_matrix(&t, options),
@@ -275,12 +267,7 @@ fn decide_units(
     z_values: &[f64],
 ) -> ((LengthUnit, String), (LengthUnit, String)) {
     let file_unit = unit_stated_for_file(header);
-    let pick = |own: Option<LengthUnit>, named: Option<LengthUnit>| {
-        own.map(|u| (u, "given".to_string()))
-            .or_else(|| options.units.map(|u| (u, "given for both columns".to_string())))
-            .or_else(|| named.map(|u| (u, "named in the column header".to_string())))
-            .or_else(|| file_unit.map(|u| (u, "stated in the file header".to_string())))
-    };
+    let pick = |own: Option<LengthUnit>, named: Option<LengthUnit>| chosen_unit(own, options.units, named, file_unit);
     let x = pick(options.x_units, named.0);
     let z = pick(options.z_units, named.1);
     match (x, z) {

@@ -43,24 +43,6 @@ pub struct UnevennessRemoved {
     pub rms_after_mm: f64,
 }
 
-/// The least-squares slope of `z` per sample.
-fn slope_per_sample(z: &[f64]) -> f64 {
-    let n = z.len() as f64;
-    let mi = (n - 1.0) / 2.0;
-    let mz = z.iter().sum::<f64>() / n;
-    let (mut sxz, mut sxx) = (0.0, 0.0);
-    for (i, v) in z.iter().enumerate() {
-        let d = i as f64 - mi;
-        sxz += d * (v - mz);
-        sxx += d * d;
-    }
-    if sxx > 0.0 {
-        sxz / sxx
-    } else {
-        0.0
-    }
-}
-
 /// The profile split into texture (λ shorter than about `cutoff_m`) and
 /// unevenness: `(kept, removed)`, kept + removed = `heights_m`.
 ///
@@ -80,7 +62,8 @@ pub fn split_unevenness(heights_m: &[f64], spacing_m: f64, cutoff_m: f64) -> (Ve
         return (heights_m.to_vec(), vec![0.0; n]);
     }
     let w = ((cutoff_m / 2.0 / spacing_m).round() as usize).clamp(3, n / 4);
-    let (s0, s1) = (slope_per_sample(&heights_m[..w]), slope_per_sample(&heights_m[n - w..]));
+    let slope = |z: &[f64]| super::detrend::line_fit(z).1;
+    let (s0, s1) = (slope(&heights_m[..w]), slope(&heights_m[n - w..]));
     let g = |i: usize| s0 * i as f64 + (s1 - s0) * (i * i) as f64 / (2.0 * (n - 1) as f64);
     let m = 2 * n;
     let mut buf: Vec<Complex<f64>> = (0..n)

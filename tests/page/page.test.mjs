@@ -49,12 +49,12 @@ after(async () => {
   server?.close();
 });
 
-async function openPage() {
+async function openPage(site = base) {
   const page = await browser.newPage({ viewport: { width: 1366, height: 900 } });
   const problems = [];
   page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
   page.on('pageerror', (e) => problems.push(e.message));
-  await page.goto(`${base}/`);
+  await page.goto(`${site}/`);
   await page.waitForFunction(() => document.body.dataset.state === 'done', null, { timeout: 60000 });
   return { page, problems };
 }
@@ -537,12 +537,7 @@ test('the built site (scripts/build-site.sh) works from a plain static server: p
       } catch { /* not up yet */ }
       await new Promise((r) => setTimeout(r, 100));
     }
-    const page = await browser.newPage({ viewport: { width: 1366, height: 900 } });
-    const problems = [];
-    page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
-    page.on('pageerror', (e) => problems.push(e.message));
-    await page.goto(`${siteBase}/`);
-    await page.waitForFunction(() => document.body.dataset.state === 'done', null, { timeout: 60000 });
+    const { page, problems } = await openPage(siteBase);
     assertSameAsCli(await metricsOnPage(page), cli(bundledProfile));
     assertRrcAsCli(await rrcOnPage(page), cliJson('rrc', bundledProfile));
     await page.waitForSelector('#plot-profile .main-svg', { timeout: 30000 });
