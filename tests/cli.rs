@@ -496,3 +496,44 @@ fn the_dump_alone_gives_back_the_tread_law_and_the_tread_dampers_dissipation() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn area_scans_go_through_metrics_rrc_and_batch() {
+    // The random macrotexture as a point list of 45 copies 5 mm apart: the
+    // same RRC as the profile (tests/surface.rs), through every command.
+    let dir = scratch_dir("scan");
+    let p = texroll::profile::read_profile(&std::fs::read(RANDOM).unwrap(), &Default::default()).unwrap();
+    let mut text = String::from("x (m),y (m),z (m)\n");
+    for iy in 0..45 {
+        for (i, z) in p.heights_m.iter().enumerate() {
+            text += &format!("{:e},{:e},{:e}\n", i as f64 * p.spacing_m, iy as f64 * 5e-3, z);
+        }
+    }
+    let scan = dir.join("scan.xyz");
+    std::fs::write(&scan, text).unwrap();
+    let s = scan.to_str().unwrap();
+    let golden: serde_json::Value = serde_json::from_str(include_str!("golden/random_macro_rrc.json")).unwrap();
+    let want = golden["rrc_texture"].as_f64().unwrap();
+    let out = texroll(&["metrics", s, "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let m: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(m["lines"].as_array().unwrap().len(), 45);
+    assert!((m["areal"]["sq_mm"].as_f64().unwrap() - 1.206).abs() < 2e-3);
+    let out = texroll(&["rrc", s, "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!((r["rrc_texture"].as_f64().unwrap() - want).abs() < 1e-9 * want);
+    assert_eq!(r["wheel_path"]["columns"].as_array().unwrap().len(), 8);
+    let csv = dir.join("rows.csv");
+    let out = texroll(&["batch", s, "--csv", csv.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = rows.lines().collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let row: Vec<&str> = lines[1].split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rrc: f64 = row[col("rrc_texture")].parse().unwrap();
+    assert!((rrc - want).abs() < 1e-9 * want);
+    assert!(row[col("rsk")].is_empty(), "a scan's row has no line Rsk");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -58,28 +58,63 @@ const HEADER: [&str; 18] = [
     "error",
 ];
 
-/// A surface's report and its wall time, s, or the error that stopped it.
-type Outcome = Result<(RrcReport, f64), String>;
+/// The metric cells of a row: MPD, ETD, RMS, Ra, Rsk, Rku, Lmi, Lma, Lme
+/// (an area scan's: the means over its lines, and none of Ra, Rsk, Rku, Lmi).
+type MetricCells = [Option<f64>; 9];
+
+/// A surface's metric cells, run and wall time, s, or the error that stopped it.
+type Outcome = Result<(MetricCells, texroll::rolling::RunResult, f64), String>;
+
+fn profile_cells(m: &texroll::MetricsReport) -> MetricCells {
+    [
+        m.mpd_mm,
+        m.etd_mm,
+        Some(m.rms_mm),
+        Some(m.ra_mm),
+        m.rsk,
+        m.rku,
+        m.lmi_db,
+        m.lma_db,
+        m.lme_db,
+    ]
+}
+
+fn scan_cells(m: &texroll::report::SurfaceMetricsReport) -> MetricCells {
+    let etd = m.mpd_mm.mean.map(texroll::texture::estimated_texture_depth_mm);
+    [
+        m.mpd_mm.mean,
+        etd,
+        m.rms_mm.mean,
+        None,
+        None,
+        None,
+        None,
+        m.lma_db.mean,
+        m.lme_db.mean,
+    ]
+}
+
+/// One file's run: a profile's, or an area scan's with each column on its strip.
+fn run_file(bytes: &[u8], request: &RrcRequest) -> Result<(MetricCells, texroll::rolling::RunResult), String> {
+    if texroll::report::is_area_scan(bytes) {
+        let r =
+            texroll::report::rolling_resistance_surface(bytes, request, &mut |_| true).map_err(|e| e.to_string())?;
+        return Ok((scan_cells(&r.metrics), r.result));
+    }
+    let r: RrcReport = rolling_resistance(bytes, request, &mut |_| true).map_err(|e| e.to_string())?;
+    Ok((profile_cells(&r.metrics), r.result))
+}
 
 fn row(name: &str, outcome: &Outcome) -> Vec<String> {
     let num = |v: Option<f64>| v.filter(|x| x.is_finite()).map_or(String::new(), |x| format!("{x}"));
     match outcome {
-        Ok((r, secs)) => {
-            let (m, x) = (&r.metrics, &r.result);
+        Ok((m, x, secs)) => {
             // A run that failed has no RRC: its cells stay empty and the
             // error column says why (the JSON of `texroll rrc` keeps them).
             let rrc = |v: Option<f64>| if x.failure.is_some() { String::new() } else { num(v) };
-            vec![
-                name.to_string(),
-                num(m.mpd_mm),
-                num(m.etd_mm),
-                num(Some(m.rms_mm)),
-                num(Some(m.ra_mm)),
-                num(m.rsk),
-                num(m.rku),
-                num(m.lmi_db),
-                num(m.lma_db),
-                num(m.lme_db),
+            let mut cells = vec![name.to_string()];
+            cells.extend(m.iter().map(|v| num(*v)));
+            cells.extend([
                 rrc(Some(x.rrc_total)),
                 rrc(Some(x.rrc_texture)),
                 rrc(x.rrc_texture_standard_error),
@@ -90,7 +125,8 @@ fn row(name: &str, outcome: &Outcome) -> Vec<String> {
                 x.failure
                     .clone()
                     .map_or(String::new(), |why| format!("not converged: {why}")),
-            ]
+            ]);
+            cells
         }
         Err(e) => {
             let mut v = vec![name.to_string()];
@@ -113,8 +149,8 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
         let started = std::time::Instant::now();
         std::fs::read(file)
             .map_err(|e| e.to_string())
-            .and_then(|bytes| rolling_resistance(&bytes, &request, &mut |_| true).map_err(|e| e.to_string()))
-            .map(|r| (r, started.elapsed().as_secs_f64()))
+            .and_then(|bytes| run_file(&bytes, &request))
+            .map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
     });
     let out: Box<dyn std::io::Write> = match &args.csv {
         Some(path) => Box::new(std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?),
@@ -125,7 +161,7 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
     let (mut failed, mut unconverged) = (0, 0);
     for (file, outcome) in files.iter().zip(results) {
         failed += usize::from(outcome.is_err());
-        unconverged += usize::from(matches!(&outcome, Ok((r, _)) if r.result.failure.is_some()));
+        unconverged += usize::from(matches!(&outcome, Ok((_, r, _)) if r.failure.is_some()));
         w.write_record(row(&file.display().to_string(), &outcome))
             .map_err(|e| e.to_string())?;
     }
