@@ -689,3 +689,13 @@ pub fn rolling_resistance_surface(
         wheel_path,
     })
 }
+
+/// The line of an area scan nearest to `y_m` (the file's y) as a profile
+/// file, and its y, m: the scan's 2D counterpart along a wheel path.
+pub fn surface_line_file(surface: &crate::profile::Surface, y_m: f64) -> (String, f64) {
+    let iy = (((y_m - surface.y0_m) / surface.spacing_y_m).round().max(0.0) as usize).min(surface.ny - 1);
+    let y = surface.y0_m + iy as f64 * surface.spacing_y_m;
+    let line = Profile::from_heights(surface.spacing_x_m, surface.line(iy).to_vec(), "scan line");
+    let origin = format!("line {iy} of an area scan, at y = {:.3} mm", y * 1e3);
+    (crate::texture::synth::to_csv(&line, &origin), y)
+}

@@ -138,6 +138,15 @@ pub fn rrc_surface(bytes: &[u8], request: JsValue, progress: JsValue) -> Result<
     to_js(&report)
 }
 
+/// The line of an area scan nearest to `y_mm` as the text of a profile
+/// file: the scan's 2D counterpart, for the comparison.
+#[wasm_bindgen]
+pub fn surface_line(bytes: &[u8], options: JsValue, y_mm: f64) -> Result<String, JsValue> {
+    let request = request_from(options)?;
+    let surface = crate::profile::read_surface(bytes, &request.read).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    Ok(crate::report::surface_line_file(&surface, y_mm / 1e3).0)
+}
+
 /// The summary of the tyre model for an operating point (`texroll tyre`).
 #[wasm_bindgen]
 pub fn tyre_summary(spec: JsValue) -> Result<JsValue, JsValue> {

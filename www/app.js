@@ -9,10 +9,10 @@ import { wireBands } from './bands.js';
 import { wireSweep } from './sweep.js';
 import { WorkerJob } from './job.js';
 import { plotly } from './plotly.js';
-import init, { synth_category } from '../pkg/texroll.js';
+import init, { surface_line, synth_category } from '../pkg/texroll.js';
 import { applyParams, collectParams, download, paramsFromUrl, paramsToUrl } from './params.js';
 import { checkNumber } from './field.js';
-import { plotSurface, renderSurfaceMetrics } from './surface.js';
+import { leaveSurface, onPathPicked, plotSurface, renderSurfaceMetrics } from './surface.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -163,7 +163,10 @@ async function compute() {
     const { report, ms, version } = await metricsJob.run({ bytes: current.bytes, options });
     if (version) $('version').textContent = version;
     if (report.areal) renderSurfaceMetrics(current.name, report);
-    else renderMetrics(current.name, report);
+    else {
+      leaveSurface();
+      renderMetrics(current.name, report);
+    }
     plotly().then(() => renderPlots(report));
     $('status').textContent = `${current.name}: computed in ${ms.toFixed(0)} ms.`;
     document.body.dataset.state = 'done';
@@ -248,7 +251,30 @@ async function loadCategory(category) {
   await compute();
 }
 
+/** The scan line under the wheel path's centre, run as a 2D profile into the comparison. */
+async function runScanLine() {
+  const y = Number(document.querySelector('#plot-profile').dataset.wheelPath);
+  if (!current || !Number.isFinite(y)) return;
+  const options = readOptions();
+  if (!options) return;
+  wasmReady ??= init();
+  await wasmReady;
+  try {
+    const text = surface_line(current.bytes, options, y);
+    const base = current.name.replace(/ · line at y = .*$/, '');
+    current = { name: `${base} · line at y = ${y.toFixed(1)} mm (2D)`, bytes: new TextEncoder().encode(text) };
+    await compute();
+  } catch (e) {
+    showError(`${current.name}: ${e.message ?? e}`);
+  }
+}
+
 function wire() {
+  $('scan-line-2d').addEventListener('click', runScanLine);
+  onPathPicked((y) => {
+    $('wheel-path').value = y.toFixed(1);
+    compute();
+  });
   $('file').addEventListener('change', (e) => e.target.files.length && loadFiles(e.target.files));
   const drop = $('drop');
   drop.addEventListener('dragover', (e) => {

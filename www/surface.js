@@ -49,6 +49,12 @@ export function comparableMetrics(r) {
 }
 
 let lastSurface = null;
+let pathPicked = null;
+
+/** Calls `f(y_mm)` when the user clicks the height map (a new wheel path). */
+export function onPathPicked(f) {
+  pathPicked = f;
+}
 
 /** The height map of an area scan, with the wheel path's column strips if a run gave them. */
 export function plotHeightMap(wheelPath) {
@@ -71,7 +77,22 @@ export function plotHeightMap(wheelPath) {
     layout(`Height map${wheelPath ? `, wheel path at y = ${wheelPath.centre_mm.toFixed(1)} mm` : ''}`,
       { title: { text: 'distance x [m]' } }, { title: { text: 'across y [mm]' } }),
     { responsive: true, displaylogo: false });
-  document.querySelector('#plot-profile').dataset.wheelPath = wheelPath ? String(wheelPath.centre_mm) : '';
+  const plot = document.querySelector('#plot-profile');
+  plot.dataset.wheelPath = wheelPath ? String(wheelPath.centre_mm) : '';
+  $('scan-actions').hidden = !wheelPath;
+  if (!plot.dataset.clickWired) {
+    plot.dataset.clickWired = 'yes';
+    plot.on('plotly_click', (e) => {
+      const y = e.points?.[0]?.y;
+      if (lastSurface && Number.isFinite(y) && pathPicked) pathPicked(y);
+    });
+  }
+}
+
+/** Hides the scan's actions (a profile is on screen). */
+export function leaveSurface() {
+  lastSurface = null;
+  $('scan-actions').hidden = true;
 }
 
 /** The height map and the spectra along and across of an area scan's metrics. */

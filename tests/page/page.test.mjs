@@ -676,6 +676,14 @@ test('an area scan reads as the CLI reads it, runs each column on its strip, and
   await page.waitForFunction(() => document.querySelector('#plot-profile').dataset.wheelPath === '110', null, { timeout: 30000 });
   assert.equal(await page.locator('#plot-profile .heatmaplayer').count() > 0, true, 'the height map is drawn');
   await page.screenshot({ path: join(artifacts, 'area-scan.png'), fullPage: true });
+  // Its centre line (y = 110 mm: line 22, the sample itself) in 2D, beside
+  // the 3D run in the comparison.
+  await page.evaluate(() => { document.body.dataset.rrcState = ''; });
+  await page.click('#scan-line-2d');
+  const twoD = await rrcOnPage(page);
+  assertRrcAsCli(twoD, cliJson('rrc', sample));
+  const names = await page.evaluate(() => [...document.querySelectorAll('#compare tbody tr')].map((tr) => tr.cells[0].textContent));
+  assert.ok(names.includes('area_scan.xyz') && names.includes('area_scan.xyz · line at y = 110.0 mm (2D)'), names.join(' | '));
   assert.deepEqual(problems, []);
   await page.close();
 });
