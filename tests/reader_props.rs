@@ -112,7 +112,9 @@ fn errors_name_the_problem() {
     let short_then_bad = "0 1\n0.5 2\n1.0 x\n";
     assert_eq!(msg(short_then_bad), "line 3: column 2: `x` is not a number");
     let too_many_columns = "0 1 2 3\n";
-    assert!(msg(too_many_columns).starts_with("line 1: 4 columns"));
+    // Four columns are a height matrix, which the profile reader leaves to
+    // the area-scan reader, saying so.
+    assert!(msg(too_many_columns).starts_with("this is an area scan (a height matrix), not a profile"));
     let all_nan: String = (0..400).map(|i| format!("{} NaN\n", i as f64 * 0.5)).collect();
     assert_eq!(msg(&all_nan), "every height is a drop-out: there is nothing to measure");
     let big = vec![b' '; texroll::profile::MAX_FILE_BYTES + 1];
@@ -158,5 +160,40 @@ fn baselines_follow_the_file_x_wherever_it_starts() {
         assert_eq!(r.total_segments, base.total_segments);
         assert!((r.mpd_mm.unwrap() - base.mpd_mm.unwrap()).abs() < 1e-9, "start {x0}");
         assert_eq!(r.segments[0].start_mm, x0);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// The area-scan reader takes any bytes without panicking, and what it
+    /// reads is finite.
+    #[test]
+    fn any_bytes_give_a_surface_or_an_error(bytes in proptest::collection::vec(any::<u8>(), 0..4096)) {
+        if let Ok(s) = texroll::profile::read_surface(&bytes, &ReadOptions::default()) {
+            prop_assert!(s.heights_m.iter().all(|z| z.is_finite()));
+        }
+    }
+
+    #[test]
+    fn numeric_point_lists_and_matrices_give_a_surface_or_an_error(
+        rows in proptest::collection::vec(
+            proptest::collection::vec(
+                prop_oneof![
+                    Just("NaN".to_string()), Just("".to_string()),
+                    (-1e4f64..1e4).prop_map(|v| format!("{v}")),
+                    (0u32..50).prop_map(|v| format!("{}", v as f64 * 0.5)),
+                ],
+                3..6,
+            ),
+            0..400,
+        ),
+        header in prop_oneof![Just(""), Just("x (mm),y (mm),z (mm)\n"), Just("# dx = 0.5 mm\n# dy = 1 mm\n")],
+    ) {
+        let text = String::from(header) + &rows.iter().map(|r| r.join(",") + "\n").collect::<String>();
+        if let Ok(report) = texroll::report::analyse_surface_file(text.as_bytes(), &AnalysisRequest::default()) {
+            prop_assert!(report.areal.sq_mm.is_finite() && report.areal.sz_mm.is_finite());
+            prop_assert!(report.rms_mm.mean.is_none_or(f64::is_finite));
+        }
     }
 }

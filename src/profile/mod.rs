@@ -261,10 +261,25 @@ pub enum ReadError {
     TooManySamples { samples: usize, limit: usize },
     #[error("every height is a drop-out: there is nothing to measure")]
     AllDropouts,
+    #[error("this is an area scan ({shape}), not a profile: `texroll metrics`, `rrc` and `batch` and the page take it; this reads profiles only")]
+    AreaScan { shape: &'static str },
 }
 
 /// Reads a profile from the bytes of a file.
 pub fn read_profile(bytes: &[u8], options: &ReadOptions) -> Result<Profile, ReadError> {
+    match surface::shape_of(bytes) {
+        surface::Shape::PointList => {
+            return Err(ReadError::AreaScan {
+                shape: "a point list x, y, z",
+            })
+        }
+        surface::Shape::Matrix => {
+            return Err(ReadError::AreaScan {
+                shape: "a height matrix",
+            })
+        }
+        surface::Shape::Line => {}
+    }
     let raw = reader::parse(bytes, options)?;
     grid::to_uniform_grid(raw, options)
 }
