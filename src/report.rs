@@ -557,8 +557,9 @@ pub fn surface_metrics_report(
     let mut spectra = Vec::with_capacity(surface.ny);
     for iy in 0..surface.ny {
         let p = Profile::from_heights(surface.spacing_x_m, surface.line(iy).to_vec(), "line");
-        crate::texture::plausible::check_texture(&p)?;
-        let m = analyse_texture(&p, &request.texture)?;
+        let at = |e: Error| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy)));
+        crate::texture::plausible::check_texture(&p).map_err(at)?;
+        let m = analyse_texture(&p, &request.texture).map_err(at)?;
         lines.push(LineMetrics {
             y_mm: (surface.y0_m + iy as f64 * surface.spacing_y_m) * 1e3,
             mpd_mm: m.mpd.mpd_mm,
@@ -593,6 +594,15 @@ pub fn surface_metrics_report(
         read: surface.report.clone(),
         preview: (request.preview_points > 0).then(|| surface_preview(surface, 600, 120)),
     })
+}
+
+/// How an error names a line of an area scan: its number and its y.
+fn scan_line_name(surface: &crate::profile::Surface, iy: usize) -> String {
+    format!(
+        "scan line {} (y = {:.2} mm):",
+        iy + 1,
+        (surface.y0_m + iy as f64 * surface.spacing_y_m) * 1e3
+    )
 }
 
 /// Reads an area scan and computes its metrics (`texroll metrics` of a 3D file).
@@ -632,7 +642,9 @@ pub fn run_surface(
     let mut removed = Vec::with_capacity(surface.ny);
     for iy in 0..surface.ny {
         let line = Profile::from_heights(dx, surface.line(iy).to_vec(), "line");
-        let (road_line, r) = request.road_texture(&line)?;
+        let (road_line, r) = request
+            .road_texture(&line)
+            .map_err(|e| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy))))?;
         prepared.heights_m[iy * surface.nx..(iy + 1) * surface.nx].copy_from_slice(&road_line.heights_m);
         removed.push(r);
     }

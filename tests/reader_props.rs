@@ -164,6 +164,34 @@ fn baselines_follow_the_file_x_wherever_it_starts() {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig { cases: 120, ..ProptestConfig::default() })]
+
+    /// Height matrices long enough to read (250 columns at 0.5 mm), with
+    /// drop-outs, empty lines and any heights: read, and finite.
+    #[test]
+    fn height_matrices_read_to_finite_metrics(
+        rows in proptest::collection::vec(
+            proptest::collection::vec(
+                prop_oneof![Just("NaN".to_string()), (-5f64..5.0).prop_map(|v| format!("{v:.3}"))],
+                250,
+            ),
+            2..6,
+        ),
+    ) {
+        let text = String::from("# dx = 0.5 mm\n# dy = 1 mm\n# z (mm)\n")
+            + &rows.iter().map(|r| r.join(" ") + "\n").collect::<String>();
+        let report = texroll::report::analyse_surface_file(text.as_bytes(), &AnalysisRequest::default());
+        if rows.iter().flatten().all(|v| v == "NaN") {
+            prop_assert!(report.is_err());
+        } else {
+            let report = report.unwrap();
+            prop_assert!(report.areal.sq_mm.is_finite() && report.areal.sz_mm.is_finite());
+            prop_assert!(report.rms_mm.mean.is_some_and(f64::is_finite));
+        }
+    }
+}
+
+proptest! {
     #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
 
     /// The area-scan reader takes any bytes without panicking, and what it

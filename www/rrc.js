@@ -82,7 +82,8 @@ const fmt = (v, digits) => (v === null || v === undefined || !Number.isFinite(v)
  * An RRC as the page shows it: a number only for a run that is a result
  * (the core's `failure` is null). A texture part within the core's rounding
  * tolerance below zero (|RRC| < 1e-6, docs/model.md) shows as 0; anything
- * further below is a failure and never reaches here as a number.
+ * further below is a failure (`RunResult::failure_reason`) and never
+ * reaches here as a number.
  */
 const fmtRrc = (r, v, digits) => (r.failure ? 'not a result' : fmt(v < 0 && v > -1e-6 ? 0 : v, digits));
 

@@ -142,10 +142,13 @@ fn text_of(text: &str) -> Result<Text<'_>, ReadError> {
 }
 
 fn numbers(line: &str, delim: Delimiter, decimal_comma: bool) -> Vec<Option<f64>> {
-    delim
-        .split(line)
+    let mut fields = delim.split(line);
+    // A trailing delimiter (spreadsheet exports) adds no column.
+    while fields.len() > 1 && fields.last().is_some_and(|f| f.is_empty()) {
+        fields.pop();
+    }
+    fields
         .iter()
-        .filter(|f| !f.is_empty() || delim != Delimiter::Whitespace)
         .map(|f| match parse_field(f, decimal_comma) {
             Some(Field::Number(v)) => Some(v),
             _ => None,
@@ -175,11 +178,16 @@ pub fn shape_of(bytes: &[u8]) -> Shape {
     match columns {
         0..=2 => Shape::Line,
         3 => {
+            // Point numbers count 1, 2, 3 while x rises beside them; a
+            // point list whose x steps by 1 has its y constant there.
             let counts = data.len() >= 2
                 && data[0][0].is_some_and(|a| a.fract() == 0.0)
                 && data
                     .windows(2)
-                    .all(|w| matches!((w[0][0], w[1][0]), (Some(a), Some(b)) if b - a == 1.0));
+                    .all(|w| matches!((w[0][0], w[1][0]), (Some(a), Some(b)) if b - a == 1.0))
+                && data
+                    .windows(2)
+                    .all(|w| matches!((w[0][1], w[1][1]), (Some(a), Some(b)) if b > a));
             if counts {
                 Shape::Line
             } else {
@@ -375,9 +383,9 @@ fn read_points(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
         ny = ny.max(iy + 1);
         cells.push((ix, iy));
     }
-    if nx * ny > MAX_SAMPLES {
+    if nx.checked_mul(ny).is_none_or(|c| c > MAX_SAMPLES) {
         return Err(ReadError::TooManySamples {
-            samples: nx * ny,
+            samples: nx.saturating_mul(ny),
             limit: MAX_SAMPLES,
         });
     }
@@ -486,7 +494,10 @@ fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
     }
     let named_z = header.iter().rev().find_map(|l| {
         let lower = l.to_lowercase();
-        (lower.contains('z') || lower.contains("height"))
+        // The height's own name beside its unit: `z (mm)`, `height [µm]`.
+        ["z (", "z [", "z_", "height"]
+            .iter()
+            .any(|k| lower.contains(k))
             .then(|| unit_named_in(l))
             .flatten()
     });
@@ -644,6 +655,10 @@ mod tests {
     fn a_profile_with_point_numbers_is_no_point_list() {
         assert_eq!(shape_of(b"1 0.0 1.5\n2 0.5 1.6\n3 1.0 1.7\n"), Shape::Line);
         assert_eq!(shape_of(b"0.0 1.5\n0.5 1.6\n"), Shape::Line);
+        // A trailing delimiter adds no column.
+        assert_eq!(shape_of(b"x (mm),z (mm),\n0.0,1.5,\n0.5,1.6,\n"), Shape::Line);
+        // A point list at 1 mm steps of x: y constant beside the count.
+        assert_eq!(shape_of(b"0 0 1.5\n1 0 1.6\n2 0 1.7\n"), Shape::PointList);
     }
 
     #[test]

@@ -221,8 +221,7 @@ impl RunResult {
                 self.max_edge_force_n
             ));
         }
-        let floor = -NEGATIVE_RRC_TOLERANCE.max(2.0 * self.rrc_texture_standard_error.unwrap_or(0.0));
-        if self.rrc_texture.is_nan() || self.rrc_texture < floor {
+        if self.rrc_texture.is_nan() || self.rrc_texture < -NEGATIVE_RRC_TOLERANCE {
             reasons.push(format!(
                 "the texture part of the rolling resistance came out negative ({:.2e}, texture power {:.3} W), \
                  which texture cannot do; the run is not physical",

@@ -46,6 +46,13 @@ pub fn wheel_path(
 ) -> Result<WheelPath, Error> {
     let (y0, dy, ny) = (surface.y0_m, surface.spacing_y_m, surface.ny);
     let centre = centre_m.unwrap_or(y0 + surface.width_m() / 2.0);
+    if !centre.is_finite() {
+        return Err(Error::parameter(
+            "wheel_path_mm",
+            centre * 1e3,
+            "must be a finite number",
+        ));
+    }
     let tread_centre = column_y_m.iter().sum::<f64>() / column_y_m.len().max(1) as f64;
     let (lo, hi) = (
         centre + column_y_m.iter().cloned().fold(f64::INFINITY, f64::min) - tread_centre - pitch_m / 2.0,

@@ -46,8 +46,9 @@ pub struct UnevennessRemoved {
 /// The profile split into texture (λ shorter than about `cutoff_m`) and
 /// unevenness: `(kept, removed)`, kept + removed = `heights_m`.
 ///
-/// The long waves' slope at each end is the least-squares slope over the
-/// end's λc/2. The quadratic g with those slopes at the two ends,
+/// On a profile at least 4λc long, the long waves' slope at each end is the
+/// least-squares slope over the end's λc/2 (on a shorter one it is taken
+/// as zero: its end windows hold texture). The quadratic g with those slopes at the two ends,
 /// g(i) = s0 i + (s1 − s0) i² / (2(N − 1)), goes to the removed part whole
 /// (over a profile of 2 m or more it is a wave of metres). The rest has no
 /// long-wave slope at its ends, so its mirror image about each end (even
@@ -61,8 +62,11 @@ pub fn split_unevenness(heights_m: &[f64], spacing_m: f64, cutoff_m: f64) -> (Ve
     if n < 8 {
         return (heights_m.to_vec(), vec![0.0; n]);
     }
-    let w = ((cutoff_m / 2.0 / spacing_m).round() as usize).clamp(3, n / 4);
-    let slope = |z: &[f64]| super::detrend::line_fit(z).1;
+    // On a profile shorter than 4λc the end windows hold texture, not long
+    // waves (a chip flank is no slope of the road): a plain mirror then.
+    let w = ((cutoff_m / 2.0 / spacing_m).round() as usize).min(n / 4).max(3);
+    let long = (n - 1) as f64 * spacing_m >= 4.0 * cutoff_m * (1.0 - 1e-9);
+    let slope = |z: &[f64]| if long { super::detrend::line_fit(z).1 } else { 0.0 };
     let (s0, s1) = (slope(&heights_m[..w]), slope(&heights_m[n - w..]));
     let g = |i: usize| s0 * i as f64 + (s1 - s0) * (i * i) as f64 / (2.0 * (n - 1) as f64);
     let m = 2 * n;
@@ -187,6 +191,25 @@ mod tests {
         assert!(err(0..n) < 0.15e-3, "{}", err(0..n));
         assert!((report.removed_rms_mm - 10.0 / 2f64.sqrt()).abs() < 0.2, "{report:?}");
         assert!((report.rms_after_mm - 1.0 / 2f64.sqrt()).abs() < 0.01, "{report:?}");
+    }
+
+    #[test]
+    fn short_lab_profiles_keep_their_texture() {
+        // 100 mm and 300 mm of a 20 mm sine, ends anywhere: a lab scan's
+        // line. No end slope is taken from them (it would be a flank).
+        for (length, worst_mm) in [(0.1, 0.01), (0.3, 0.03)] {
+            let dx = 0.5e-3;
+            let n = (length / dx) as usize + 1;
+            let z: Vec<f64> = (0..n)
+                .map(|i| 1e-3 * (2.0 * PI * i as f64 * dx / 0.02 + 1.0).sin())
+                .collect();
+            let (kept, _) = split_unevenness(&z, dx, 0.5);
+            let err = kept.iter().zip(&z).map(|(k, z)| (k - z).abs()).fold(0.0, f64::max);
+            assert!(err < worst_mm * 1e-3, "{length} m: {err}");
+        }
+        // And a profile of 8-11 samples does not fail.
+        let (kept, _) = split_unevenness(&[0.0, 1e-3, 0.0, -1e-3, 0.0, 1e-3, 0.0, -1e-3, 0.0, 1e-3], 12e-3, 0.5);
+        assert!(kept.iter().all(|k| k.is_finite()));
     }
 
     #[test]
