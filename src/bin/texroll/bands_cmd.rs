@@ -30,9 +30,7 @@ pub struct BandsArgs {
     #[command(flatten)]
     belt: BeltArgs,
     #[command(flatten)]
-    read: crate::read_args::ReadArgs,
-    #[command(flatten)]
-    unevenness: crate::read_args::UnevennessArgs,
+    road: crate::read_args::RoadArgs,
     /// Level change of a band for its sensitivity, dB (±).
     #[arg(long, default_value_t = 3.0)]
     gain_db: f64,
@@ -50,8 +48,7 @@ pub fn run(args: BandsArgs) -> Result<(), String> {
     let (name, profile, others) = study_profiles(&args)?;
     let fail = |e: texroll::Error| format!("{name}: {e}");
     let mut request = RrcRequest::default();
-    request.analysis.read = args.read.options();
-    request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
+    args.road.apply(&mut request);
     request.tyre.operating_point = args.operating.point();
     args.belt.apply(&mut request.tyre.tyre);
     let started = std::time::Instant::now();
@@ -119,8 +116,8 @@ fn study_profiles(args: &BandsArgs) -> Result<(String, Profile, Others), String>
     }
     let file = args.file.clone().ok_or("give a profile FILE or --category NAME")?;
     let bytes = std::fs::read(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-    let profile =
-        texroll::profile::read_profile(&bytes, &args.read.options()).map_err(|e| format!("{}: {e}", file.display()))?;
+    let profile = texroll::profile::read_profile(&bytes, &args.road.read.options())
+        .map_err(|e| format!("{}: {e}", file.display()))?;
     let original = profile.clone();
     Ok((
         file.display().to_string(),

@@ -20,9 +20,7 @@ pub struct BatchArgs {
     #[command(flatten)]
     belt: BeltArgs,
     #[command(flatten)]
-    read: crate::read_args::ReadArgs,
-    #[command(flatten)]
-    unevenness: crate::read_args::UnevennessArgs,
+    road: crate::read_args::RoadArgs,
     /// Write the table as CSV to this file (default: standard output).
     #[arg(long)]
     csv: Option<PathBuf>,
@@ -139,8 +137,7 @@ fn row(name: &str, outcome: &Outcome) -> Vec<String> {
 
 pub fn run(args: BatchArgs) -> Result<(), String> {
     let mut request = RrcRequest::default();
-    request.analysis.read = args.read.options();
-    request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
+    args.road.apply(&mut request);
     request.tyre.operating_point = args.operating.point();
     args.belt.apply(&mut request.tyre.tyre);
     request.run.measured_windows = args.windows;

@@ -5,6 +5,7 @@
 use clap::{Args, ValueEnum};
 use texroll::profile::{GridChoice, LengthUnit, ReadOptions};
 use texroll::texture::unevenness::DEFAULT_CUTOFF_MM;
+use texroll::RrcRequest;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum Units {
@@ -81,5 +82,23 @@ pub struct UnevennessArgs {
 impl UnevennessArgs {
     pub fn cutoff_mm(&self) -> Option<f64> {
         (!self.keep_unevenness).then_some(self.unevenness_cutoff_mm)
+    }
+}
+
+/// How the commands that run the contact model take their road: the
+/// reading options and the unevenness filter, as one group.
+#[derive(Args, Clone, Debug)]
+pub struct RoadArgs {
+    #[command(flatten)]
+    pub read: ReadArgs,
+    #[command(flatten)]
+    pub unevenness: UnevennessArgs,
+}
+
+impl RoadArgs {
+    /// Sets the request's reading options and unevenness cut-off.
+    pub fn apply(&self, request: &mut RrcRequest) {
+        request.analysis.read = self.read.options();
+        request.unevenness_cutoff_mm = self.unevenness.cutoff_mm();
     }
 }

@@ -32,9 +32,7 @@ pub struct RegressArgs {
     #[command(flatten)]
     belt: BeltArgs,
     #[command(flatten)]
-    read: crate::read_args::ReadArgs,
-    #[command(flatten)]
-    unevenness: crate::read_args::UnevennessArgs,
+    road: crate::read_args::RoadArgs,
 }
 
 pub fn run(args: RegressArgs) -> Result<(), String> {
@@ -45,8 +43,7 @@ pub fn run(args: RegressArgs) -> Result<(), String> {
     }
     let base = args.table.parent().map(PathBuf::from).unwrap_or_default();
     let mut request = RrcRequest::default();
-    request.analysis.read = args.read.options();
-    request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
+    args.road.apply(&mut request);
     args.belt.apply(&mut request.tyre.tyre);
     let reports: Vec<RrcReport> = map_on_all_cores(&rows, |row| {
         let path = base.join(&row.profile);

@@ -19,9 +19,7 @@ pub struct RrcArgs {
     #[command(flatten)]
     belt: BeltArgs,
     #[command(flatten)]
-    read: crate::read_args::ReadArgs,
-    #[command(flatten)]
-    unevenness: crate::read_args::UnevennessArgs,
+    road: crate::read_args::RoadArgs,
     /// Road elements moved per time step, n_t. Above 1 each element skips
     /// nodes and rough textures excite the belt more: on the default grid
     /// n_t = 2 raises the chip seal's RRC_texture by a fifth (docs/model.md,
@@ -105,8 +103,7 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     let bytes = std::fs::read(&args.file).map_err(|e| format!("{}: {e}", args.file.display()))?;
     let fail = |e: texroll::Error| format!("{}: {e}", args.file.display());
     let mut request = RrcRequest::default();
-    request.analysis.read = args.read.options();
-    request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
+    args.road.apply(&mut request);
     request.tyre.operating_point = args.operating.point();
     args.belt.apply(&mut request.tyre.tyre);
     request.tyre.grid.nt = args.nt;
@@ -225,6 +222,11 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     } else {
         print_result(&args.file, &result, metrics.rms_mm, metrics.mpd_mm);
     }
+    exit_status(&args, &result)
+}
+
+/// A run that did not converge fails the command, unless allowed.
+fn exit_status(args: &RrcArgs, result: &RunResult) -> Result<(), String> {
     match &result.failure {
         Some(why) if !args.allow_unconverged => Err(format!(
             "{}: the run did not converge, its RRC is no result: {why} (--allow-unconverged to exit 0)",
@@ -284,13 +286,7 @@ fn run_area_scan(args: &RrcArgs, request: &RrcRequest, bytes: &[u8]) -> Result<(
                 .join(", ")
         );
     }
-    match &result.failure {
-        Some(why) if !args.allow_unconverged => Err(format!(
-            "{}: the run did not converge, its RRC is no result: {why} (--allow-unconverged to exit 0)",
-            args.file.display()
-        )),
-        _ => Ok(()),
-    }
+    exit_status(args, &result)
 }
 
 /// The columns of the segment table and CSV.

@@ -32,9 +32,7 @@ pub struct SweepArgs {
     #[command(flatten)]
     belt: BeltArgs,
     #[command(flatten)]
-    read: crate::read_args::ReadArgs,
-    #[command(flatten)]
-    unevenness: crate::read_args::UnevennessArgs,
+    road: crate::read_args::RoadArgs,
 }
 
 pub fn run(args: SweepArgs) -> Result<(), String> {
@@ -43,7 +41,7 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
         .iter()
         .map(|f| {
             let bytes = std::fs::read(f).map_err(|e| format!("{}: {e}", f.display()))?;
-            read_profile(&bytes, &args.read.options()).map_err(|e| format!("{}: {e}", f.display()))
+            read_profile(&bytes, &args.road.read.options()).map_err(|e| format!("{}: {e}", f.display()))
         })
         .collect::<Result<_, _>>()?;
     let points: Vec<(f64, f64)> = args
@@ -62,8 +60,7 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
     }
     let results: Vec<Result<RunResult, String>> = map_on_all_cores(&jobs, |&(k, speed, load)| {
         let mut request = RrcRequest::default();
-        request.analysis.read = args.read.options();
-        request.unevenness_cutoff_mm = args.unevenness.cutoff_mm();
+        args.road.apply(&mut request);
         request.tyre.operating_point.speed_kmh = speed;
         request.tyre.operating_point.load_n = load;
         args.belt.apply(&mut request.tyre.tyre);
