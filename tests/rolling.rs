@@ -467,3 +467,64 @@ fn the_direct_steady_flat_road_reference_is_what_time_stepping_reaches() {
         );
     }
 }
+
+#[test]
+fn the_animation_clip_is_the_run_at_its_steps_and_follows_the_block_the_block_history_follows() {
+    // Issue 16's patch in motion: frame j is the state of step
+    // `window_step[j]` of the measured window (the per-node histories of
+    // `--dump`), and its block is the block of `histories.block_force_n`.
+    let profile = captif();
+    let tyre = tyre(&profile, 1);
+    let params = RunParams {
+        animation_frames: 400,
+        keep_node_histories: true,
+        ..Default::default()
+    };
+    let r = simulate(&profile, &tyre, &params, &mut |_| true).unwrap();
+    let c = &r.histories.clip;
+    let dump = r.node_histories.as_ref().unwrap();
+    let rows = tyre.grid.rows() as i64;
+    // At stride 1 the clip is every step from the block's entry to its exit.
+    assert_eq!(c.stride_steps, 1);
+    // (The block history keeps one entry more, the block just out.)
+    assert_eq!(c.force_maps_n.len() + 1, r.histories.block_force_n.len());
+    assert!(c.window_step.windows(2).all(|w| w[1] == w[0] + 1));
+    assert_eq!(
+        c.block_rows[0][1], 0,
+        "the block's first element enters row 0 at frame 0"
+    );
+    assert_eq!(
+        c.block_rows.last().unwrap()[0],
+        rows - 1,
+        "its last leaves the trailing row at the last frame"
+    );
+    for (j, &s) in c.window_step.iter().enumerate() {
+        assert_eq!(c.force_maps_n[j], dump.force_n[s], "frame {j}");
+        assert_eq!(c.block_force_n[j], r.histories.block_force_n[j], "frame {j}");
+        assert!((c.time_s[j] - r.histories.measured_time_s[s]).abs() < 1e-15);
+        let [first, last] = c.block_rows[j];
+        assert_eq!(last - first + 1, params.tread.elements_per_block as i64);
+        let centre: Vec<f64> = (0..rows as usize)
+            .map(|row| dump.tip_m[s][row * tyre.grid.columns() + c.column])
+            .collect();
+        assert_eq!(c.centre_tip_m[j], centre);
+    }
+    // The block carries load in the patch: its force peaks inside.
+    let peak = c.block_force_n.iter().cloned().fold(0.0, f64::max);
+    assert!(peak > 50.0, "block peak {peak} N");
+    // Fewer frames than steps: strided, first and last steps kept.
+    let strided = simulate(
+        &profile,
+        &tyre,
+        &RunParams {
+            animation_frames: 30,
+            ..Default::default()
+        },
+        &mut |_| true,
+    )
+    .unwrap();
+    let s = &strided.histories.clip;
+    assert!(s.stride_steps > 1 && s.force_maps_n.len() <= 30);
+    assert_eq!(s.window_step[0], c.window_step[0]);
+    assert_eq!(s.force_maps_n[1], c.force_maps_n[s.stride_steps]);
+}

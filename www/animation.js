@@ -1,9 +1,10 @@
-// The patch in motion (issue 16): play, pause and scrub through the
-// snapshots of the measured window the run recorded: the contact-force map
-// of the patch, and along the centre column the road, the tread tip and the
-// belt. Drawn on a canvas, so that the browser's MediaRecorder can save it
-// as a WebM video. The numbers are the core's (`histories.force_maps_n`,
-// `map_centre_*`); nothing is computed here but the drawing.
+// The patch in motion (issue 16): play, pause and scrub through one tread
+// block's passage through the patch, frame by frame (consecutive steps
+// where the frames asked fit: the core's `histories.clip`). Each frame is
+// the contact-force map of the patch with the block outlined, and along the
+// block's column the road, the tread tip and the belt. Drawn on a canvas,
+// so that the browser's MediaRecorder can save it as a WebM video. Nothing
+// is computed here but the drawing.
 
 const $ = (id) => document.getElementById(id);
 
@@ -30,6 +31,7 @@ function colour(t) {
 function draw(k) {
   const r = run;
   const h = r.histories;
+  const c0 = h.clip;
   const canvas = $('anim-canvas');
   const g = canvas.getContext('2d');
   const [rows, cols] = [r.contact_rows, r.contact_columns];
@@ -41,7 +43,7 @@ function draw(k) {
   const cell = (W - left - 20) / rows;
   const mapTop = 30;
   const rowH = 18;
-  const map = h.force_maps_n[k];
+  const map = c0.force_maps_n[k];
   const fmax = scale.fmax;
   for (let c = 0; c < cols; c++) {
     for (let row = 0; row < rows; row++) {
@@ -50,19 +52,32 @@ function draw(k) {
       g.fillRect(left + row * cell, mapTop + c * rowH, Math.ceil(cell), rowH - 1);
     }
   }
+  // The travelling block: its rows in its column, where they are inside the patch.
+  const [first, last] = c0.block_rows[k];
+  const [b0, b1] = [Math.max(first, 0), Math.min(last, rows - 1)];
+  if (b0 <= b1) {
+    g.strokeStyle = '#d62728';
+    g.lineWidth = 2;
+    g.strokeRect(left + b0 * cell, mapTop + c0.column * rowH - 1, (b1 - b0 + 1) * cell, rowH + 1);
+  }
   g.fillStyle = '#1a1a1a';
   g.font = '13px system-ui, sans-serif';
-  const t = (h.force_map_time_s[k] - h.measured_time_s[0]) * 1e3;
+  const t = (c0.time_s[k] - h.measured_time_s[0]) * 1e3;
   const total = map.reduce((a, b) => a + b, 0);
-  g.fillText(`t = ${t.toFixed(1)} ms into the measured window · frame ${k + 1} of ${h.force_maps_n.length} · ΣF = ${total.toFixed(0)} N (max ${fmax.toFixed(1)} N a node)`, left, 18);
+  const n = c0.force_maps_n.length;
+  g.fillText(`t = ${t.toFixed(2)} ms into the measured window · frame ${k + 1} of ${n} · ΣF = ${total.toFixed(0)} N · block (red) ${c0.block_force_n[k].toFixed(1)} N`, left, 18);
   g.fillText('columns', 4, mapTop + cols * rowH / 2);
   // The centre line, heights in mm relative to the lowest drawn.
   const lineTop = mapTop + cols * rowH + 30;
   const lineH = H - lineTop - 30;
-  const series = [h.map_centre_road_m[k], h.map_centre_tip_m[k], h.map_centre_belt_m[k]];
+  const series = [c0.centre_road_m[k], c0.centre_tip_m[k], c0.centre_belt_m[k]];
   const [lo, hi] = [scale.lo, scale.hi];
   const y = (v) => lineTop + lineH - ((v - lo) / Math.max(hi - lo, 1e-9)) * lineH;
   const xAt = (row) => left + (row + 0.5) * cell;
+  if (b0 <= b1) {
+    g.fillStyle = '#fbe3e3';
+    g.fillRect(left + b0 * cell, lineTop, (b1 - b0 + 1) * cell, lineH);
+  }
   g.fillStyle = '#d9d9d9';
   g.beginPath();
   g.moveTo(xAt(0), lineTop + lineH);
@@ -83,20 +98,22 @@ function draw(k) {
   g.fillText('road (grey)', W - 230, lineTop + 46);
   g.fillStyle = '#1a1a1a';
   g.fillText(`${((hi - lo) * 1e3).toFixed(2)} mm`, 4, lineTop + 12);
-  g.fillText('leading edge ←   rows   → trailing edge', left, H - 8);
-  canvas.setAttribute('aria-label', `The patch in motion, frame ${k + 1} of ${h.force_maps_n.length}: t = ${t.toFixed(1)} ms, total contact force ${total.toFixed(0)} N`);
+  g.fillText(`leading edge ←   rows   → trailing edge · lines along column ${c0.column + 1}, the block's`, left, H - 8);
+  const where = b0 <= b1 ? `the block in rows ${b0 + 1}-${b1 + 1} of ${rows}, carrying ${c0.block_force_n[k].toFixed(1)} N` : 'the block outside the patch';
+  canvas.setAttribute('aria-label', `The patch in motion, frame ${k + 1} of ${n}: t = ${t.toFixed(2)} ms, total contact force ${total.toFixed(0)} N, ${where}`);
   canvas.dataset.frame = String(k);
-  canvas.dataset.frameTime = String(h.force_map_time_s[k]);
+  canvas.dataset.frameTime = String(c0.time_s[k]);
   canvas.dataset.frameForce = String(total);
+  canvas.dataset.blockRows = `${first},${last}`;
   $('anim-frame').value = String(k);
-  $('anim-label').textContent = `frame ${k + 1} / ${h.force_maps_n.length}`;
+  $('anim-label').textContent = `frame ${k + 1} / ${n}`;
 }
 
 /** Seconds of real time per frame at the chosen speed (1×: a revolution in 10 s). */
 function secondsPerFrame() {
-  const h = run.histories;
-  const n = h.force_map_time_s.length;
-  const span = n > 1 ? (h.force_map_time_s[n - 1] - h.force_map_time_s[0]) / (n - 1) : 0;
+  const c = run.histories.clip;
+  const n = c.time_s.length;
+  const span = n > 1 ? (c.time_s[n - 1] - c.time_s[0]) / (n - 1) : 0;
   const revolution = run.revolutions > 0 ? run.time_step_s * run.measured_steps / run.measured_revolutions : 1;
   return (span / revolution) * 10 / Number($('anim-speed').value);
 }
@@ -107,7 +124,7 @@ function tick(now) {
   last = now;
   const per = secondsPerFrame();
   if (clock >= per) {
-    const n = run.histories.force_maps_n.length;
+    const n = run.histories.clip.force_maps_n.length;
     const steps = Math.floor(clock / per);
     clock -= steps * per;
     const next = frame + steps;
@@ -186,19 +203,19 @@ function exportVideo() {
 /** Shows the animation of a run's snapshots (none for a failed run). */
 export function showAnimation(r) {
   const figure = $('anim-figure');
-  const h = r.histories;
-  const usable = !r.failure && h.force_maps_n.length > 1 && h.map_centre_road_m?.length === h.force_maps_n.length;
+  const c = r.histories.clip;
+  const usable = !r.failure && c?.force_maps_n?.length > 1;
   figure.hidden = !usable;
   play(false);
   if (!usable) return;
   run = r;
   frame = 0;
-  const heights = [...h.map_centre_road_m, ...h.map_centre_tip_m, ...h.map_centre_belt_m];
+  const heights = [...c.centre_road_m, ...c.centre_tip_m, ...c.centre_belt_m];
   let [fmax, lo, hi] = [1e-12, Infinity, -Infinity];
-  for (const m of h.force_maps_n) for (const f of m) fmax = Math.max(fmax, f);
+  for (const m of c.force_maps_n) for (const f of m) fmax = Math.max(fmax, f);
   for (const line of heights) for (const z of line) [lo, hi] = [Math.min(lo, z), Math.max(hi, z)];
   scale = { fmax, lo, hi };
-  $('anim-frame').max = String(h.force_maps_n.length - 1);
+  $('anim-frame').max = String(c.force_maps_n.length - 1);
   draw(0);
 }
 

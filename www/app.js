@@ -358,6 +358,10 @@ wireTeach({
     applyParams(params);
     $('road-use').checked = road;
     paramsToUrl();
+    // What the page shows is still the step's run, at the step's settings.
+    const note = $('answer-note');
+    note.textContent = 'Shown: the demonstration\'s last run, at its own settings. Your settings are back in the form; Compute runs them.';
+    note.hidden = false;
   },
   setDefaults: (p) => {
     // Every field at the value the page was written with, then the step's.

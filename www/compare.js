@@ -38,10 +38,23 @@ let sortUp = true;
 
 const fmt = (v, digits) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits));
 
-/** Adds or replaces the row of a surface (metrics and RRC, or its failure). */
-export function recordSurface(name, metrics, result, failure) {
+/**
+ * What a run was computed at, other than its surface: the tyre and the run
+ * parameters of its request, less what only changes what is recorded (the
+ * animation's frames, the force-map snapshots). Two rows with the same key
+ * answer the same question on different surfaces.
+ */
+export function settingsKey(request) {
+  if (!request) return null;
+  const { animation_frames: _a, force_map_instants: _f, ...run } = request.run ?? {};
+  return JSON.stringify({ tyre: request.tyre ?? null, run });
+}
+
+/** Adds or replaces the row of a surface (metrics and RRC, or its failure; `settings`: its settingsKey). */
+export function recordSurface(name, metrics, result, failure, settings = null) {
   surfaces.set(name, {
     name,
+    settings,
     rms_mm: metrics?.rms_mm ?? null,
     mpd_mm: metrics?.mpd_mm ?? null,
     lma_db: metrics?.lma_db ?? null,

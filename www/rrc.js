@@ -4,7 +4,7 @@
 // Rust core (`rrc` of the wasm façade).
 
 import { plotly } from './plotly.js';
-import { comparisonRows, recordSurface } from './compare.js';
+import { comparisonRows, recordSurface, settingsKey } from './compare.js';
 import { WorkerJob } from './job.js';
 import { checkNumber } from './field.js';
 import { download } from './params.js';
@@ -37,7 +37,7 @@ export const RRC_LIMITS = {
 
 let job = null;
 
-/** Snapshots of the measured window the page asks for, to animate the patch. */
+/** Frames of one tread block's passage the page asks for, to animate the patch (consecutive steps when they fit). */
 export const ANIMATION_FRAMES = 96;
 
 export function cancelRrc() {
@@ -76,9 +76,9 @@ export function readRrcRequest(analysis) {
       load_tolerance: f['load-tolerance'].value / 100,
       segment_length_m: f['segment-length'].value,
       flexible_road: flexibleRoad(),
-      // Snapshots of the patch for its animation (the physics is the same
-      // at any number; the CLI's --frames).
-      force_map_instants: ANIMATION_FRAMES,
+      // One block's passage through the patch, for its animation (the
+      // physics is the same at any number; the CLI's --animation-frames).
+      animation_frames: ANIMATION_FRAMES,
     },
     unevenness_cutoff_mm: $('unevenness').checked ? f['unevenness-cutoff'].value : null,
     wheel_path_mm: $('wheel-path').value.trim() === '' ? null : Number($('wheel-path').value),
@@ -331,7 +331,7 @@ function renderForceMap(r, k) {
  * The answer first: the run's RRC and the surface's key metrics at the top
  * of the page, and a one-line verdict against the surfaces computed so far.
  */
-function renderAnswer(name, r, metrics) {
+function renderAnswer(name, r, metrics, settings) {
   const set = (key, text) => {
     document.querySelector(`[data-answer="${key}"]`).textContent = text;
   };
@@ -352,16 +352,20 @@ function renderAnswer(name, r, metrics) {
     verdict.textContent = `This run did not converge, so it has no rolling resistance to compare: ${r.failure}.`;
     return;
   }
-  // Against surfaces run at the same speed only: another speed is another question.
-  const others = comparisonRows().filter((q) => q.name !== name && Number.isFinite(q.rrc_total) && q.speed_kmh === r.speed_kmh);
+  // Against surfaces run at the same settings only (tyre, tread, speed,
+  // load, run parameters): another setting is another question.
+  const computed = comparisonRows().filter((q) => q.name !== name && Number.isFinite(q.rrc_total));
+  const others = computed.filter((q) => q.settings === settings);
   if (!others.length) {
-    verdict.textContent = 'The only surface computed so far at this speed: load more (or "Compute all samples") to compare.';
+    verdict.textContent = computed.length
+      ? `No other surface here was computed at these settings (tyre, tread, speed, load): run them again at these ("Compute all samples") to compare.`
+      : 'The only surface computed so far: load more (or "Compute all samples") to compare.';
     return;
   }
   const best = others.reduce((a, b) => (b.rrc_total < a.rrc_total ? b : a));
   const delta = r.rrc_total - best.rrc_total;
   verdict.textContent = delta >= 0
-    ? `+${(delta * 1e3).toFixed(2)}e-3 over the lowest surface here (${best.name}): ${((delta / best.rrc_total) * 100).toFixed(1)} % more rolling resistance.`
+    ? `+${(delta * 1e3).toFixed(2)}e-3 over the lowest surface here at these settings (${best.name}): ${((delta / best.rrc_total) * 100).toFixed(1)} % more rolling resistance.`
     : `The lowest surface here: ${(-delta * 1e3).toFixed(2)}e-3 below the next (${best.name}), ${((-delta / best.rrc_total) * 100).toFixed(1)} % less rolling resistance.`;
 }
 
@@ -380,6 +384,7 @@ export function forgetLastRun() {
 /** Runs the simulation of `bytes` with `request` in the worker, showing progress. */
 export async function computeRrc(name, bytes, request, metrics) {
   lastRun = null;
+  $('answer-note').hidden = true;
   // The answer card says a new run is on its way, not the last surface's numbers.
   if (!$('answer').hidden) {
     $('answer-name').textContent = `${name} (computing…)`;
@@ -419,9 +424,9 @@ export async function computeRrc(name, bytes, request, metrics) {
     status.textContent = r.failure
       ? `${name}: simulated in ${data.ms.toFixed(0)} ms, but the run did not converge.`
       : `${name}: simulated in ${data.ms.toFixed(0)} ms.`;
-    recordSurface(name, comparableMetrics(metrics), r.failure ? null : r, r.failure ? `not converged: ${r.failure}` : undefined);
+    recordSurface(name, comparableMetrics(metrics), r.failure ? null : r, r.failure ? `not converged: ${r.failure}` : undefined, settingsKey(request));
     lastRun = r.failure ? null : r;
-    renderAnswer(name, r, metrics);
+    renderAnswer(name, r, metrics, settingsKey(request));
     document.body.dataset.rrcState = 'done';
     return true;
   } catch (e) {

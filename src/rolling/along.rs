@@ -124,6 +124,7 @@ pub fn run_along(
     let quiet = RunParams {
         keep_node_histories: false,
         force_map_instants: 0,
+        animation_frames: 0,
         ..params.clone()
     };
     let st = Stepper::new(tyre, &road, params);

@@ -21,6 +21,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::Error;
 use crate::tyre::TyreModel;
 
+use super::clip::ClipPlan;
 use super::result::{EnergyBalance, NodeHistories, RoadBalance, RunHistories, RunResult};
 use super::stepper::Stepper;
 use super::{Progress, Road, RunParams};
@@ -279,6 +280,7 @@ pub(super) fn window_ramped(
     let map_every = steps
         .checked_div(params.force_map_instants)
         .map_or(usize::MAX, |v| v.max(1));
+    let clip = ClipPlan::new(block_m, block_len, rows, nt, params.animation_frames, centre_col);
     for s in 0..steps {
         if let Some(to) = ramp_to_m {
             run.st.offset_m = ramp_from_m + (to - ramp_from_m) * (s + 1) as f64 / steps as f64;
@@ -321,21 +323,9 @@ pub(super) fn window_ramped(
         if s % map_every == map_every / 2 && hist.force_maps_n.len() < params.force_map_instants {
             hist.force_map_time_s.push(t);
             hist.force_maps_n.push(st.force_n.clone());
-            let centre: Vec<usize> = (0..rows).map(|r| r * cols + centre_col).collect();
-            hist.map_centre_road_m.push(
-                centre
-                    .iter()
-                    .map(|&i| {
-                        let top = road.top(road.element(st.material_index(i / cols, st.step)), i % cols);
-                        st.offset_m + top - st.road_deflection_m[i]
-                    })
-                    .collect(),
-            );
-            hist.map_centre_tip_m
-                .push(centre.iter().map(|&i| st.tip_m[i]).collect());
-            let undeformed = &tyre.undeformed_height_m;
-            hist.map_centre_belt_m
-                .push(centre.iter().map(|&i| undeformed[i] + st.belt_m[i]).collect());
+        }
+        if let Some(plan) = &clip {
+            plan.record(&mut hist.clip, st, road, tyre, s);
         }
         if let Some(d) = dumps.as_mut() {
             d.road_height_m.push(

@@ -10,6 +10,7 @@
 //! (power, RRC, histories).
 
 pub mod along;
+pub mod clip;
 pub mod control;
 pub mod result;
 pub mod road;
@@ -56,6 +57,9 @@ pub struct RunParams {
     pub measured_windows: usize,
     /// Snapshots of the contact-force map over the measured window.
     pub force_map_instants: usize,
+    /// Frames of one tread block's passage through the patch, for the
+    /// animation ([`clip`]; 0: none).
+    pub animation_frames: usize,
     /// Keep the full per-node histories (for `--dump`).
     pub keep_node_histories: bool,
     /// A profile longer than this is rolled along once, in segments of
@@ -78,6 +82,7 @@ impl Default for RunParams {
             load_tolerance: 0.005,
             measured_windows: 1,
             force_map_instants: 6,
+            animation_frames: 0,
             keep_node_histories: false,
             segment_length_m: along::DEFAULT_SEGMENT_LENGTH_M,
             flexible_road: None,
@@ -95,6 +100,12 @@ impl RunParams {
         check_range("segment_length_m", self.segment_length_m, 1.0, 1000.0)?;
         check_range("measured_windows", self.measured_windows as f64, 1.0, 10.0)?;
         check_range("force_map_instants", self.force_map_instants as f64, 0.0, 200.0)?;
+        check_range(
+            "animation_frames",
+            self.animation_frames as f64,
+            0.0,
+            clip::MAX_CLIP_FRAMES as f64,
+        )?;
         if let Some(road) = &self.flexible_road {
             road.validate()?;
         }

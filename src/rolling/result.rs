@@ -28,18 +28,10 @@ pub struct RunHistories {
     /// measured window, with their times, s.
     pub force_map_time_s: Vec<f64>,
     pub force_maps_n: Vec<Vec<f64>>,
-    /// At the same instants, along the centre column (the history node's),
-    /// row by row from the leading edge: the road's top under each node
-    /// (deformed, on a flexible road), the tread tip x1, and the belt's
-    /// displacement carried to the tip, s + x2 (the tip without its tread
-    /// compression c = x1 − s − x2), m.
-    /// The page's animation of the patch draws them under the force map.
+    /// One tread block's passage through the patch, frame by frame, for
+    /// the page's animation (`RunParams::animation_frames`; empty at 0).
     #[serde(default)]
-    pub map_centre_road_m: Vec<Vec<f64>>,
-    #[serde(default)]
-    pub map_centre_tip_m: Vec<Vec<f64>>,
-    #[serde(default)]
-    pub map_centre_belt_m: Vec<Vec<f64>>,
+    pub clip: super::clip::PatchClip,
     /// Time-averaged power F ẋ1 of each node over the measured window, W.
     pub node_power_w: Vec<f64>,
 }

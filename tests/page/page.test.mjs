@@ -813,25 +813,31 @@ test('where the energy goes: the parts add up to the texture power and are the C
   await page.close();
 });
 
-test('the patch in motion: frame k shows the forces the run recorded at its instant k, it plays, and it exports as WebM', async () => {
+test('the patch in motion: frame k shows the forces of the step the run recorded for it, with its block, it plays, and it exports as WebM', async () => {
   const { page, problems } = await openPage();
   await rrcOnPage(page);
-  const native = cliJson('rrc', bundledProfile, '--frames', '96');
-  const h = native.histories;
-  assert.equal(h.force_maps_n.length, 96);
+  const native = cliJson('rrc', bundledProfile, '--animation-frames', '96');
+  const c = native.histories.clip;
+  const n = c.force_maps_n.length;
+  assert.ok(n > 40 && n <= 96, `${n} frames`);
   await page.waitForSelector('#anim-figure:not([hidden])');
-  assert.equal(await page.getAttribute('#anim-frame', 'max'), '95');
-  for (const k of [0, 37, 95]) {
+  assert.equal(await page.getAttribute('#anim-frame', 'max'), String(n - 1));
+  for (const k of [0, Math.floor(n / 2), n - 1]) {
     await page.fill('#anim-frame', String(k));
     await page.dispatchEvent('#anim-frame', 'input');
-    const [time, force] = await page.evaluate(() => {
-      const c = document.getElementById('anim-canvas');
-      return [Number(c.dataset.frameTime), Number(c.dataset.frameForce)];
+    const [time, force, rows] = await page.evaluate(() => {
+      const el = document.getElementById('anim-canvas');
+      return [Number(el.dataset.frameTime), Number(el.dataset.frameForce), el.dataset.blockRows];
     });
-    const want = h.force_maps_n[k].reduce((a, b) => a + b, 0);
-    assert.ok(Math.abs(time - h.force_map_time_s[k]) < 1e-12, `frame ${k}: t ${time} vs ${h.force_map_time_s[k]}`);
+    const want = c.force_maps_n[k].reduce((a, b) => a + b, 0);
+    assert.ok(Math.abs(time - c.time_s[k]) < 1e-12, `frame ${k}: t ${time} vs ${c.time_s[k]}`);
     assert.ok(Math.abs(force - want) <= 1e-9 * want, `frame ${k}: ΣF ${force} vs ${want}`);
+    assert.equal(rows, c.block_rows[k].join(','), `frame ${k}: the block's rows`);
   }
+  // Mid-passage the block is in the patch and the canvas says so in words.
+  await page.fill('#anim-frame', String(Math.floor(n / 2)));
+  await page.dispatchEvent('#anim-frame', 'input');
+  assert.match(await page.getAttribute('#anim-canvas', 'aria-label'), /the block in rows \d+-\d+ of \d+, carrying \d/);
   await page.locator('#anim-figure').screenshot({ path: join(artifacts, 'patch-in-motion.png') });
   // Play moves the frames on; pause holds them.
   await page.fill('#anim-frame', '0');
@@ -886,6 +892,9 @@ test('the guided demonstration: each step runs and shows its numbers, and they a
   assert.equal(await page.inputValue('#nt'), '1');
   assert.equal(await page.inputValue('#voids'), '3');
   assert.match(await page.evaluate(() => location.search), /void_elements=3/);
+  // The page still shows the step's run, and says so until the next Compute.
+  assert.match(await page.textContent('#answer-note'), /demonstration's last run, at its own settings/);
+  assert.equal(await page.isVisible('#answer-note'), true);
   // Each run kept its own row: the chip seal's n_t = 2 did not replace another.
   const rows = await page.$$eval('#compare tbody tr th, #compare tbody tr td:first-child', (cells) => cells.map((c) => c.textContent));
   assert.ok(rows.some((t) => /n_t = 2/.test(t)) && rows.some((t) => /n_t = 1/.test(t)), rows.join(' | '));
@@ -918,6 +927,13 @@ test('the answer first: the RRC and key metrics in the first screen at 1280 × 7
     const verdict = await page.textContent('#answer-verdict');
     if (delta >= 0) assert.match(verdict, new RegExp(`^\\+${(delta * 1e3).toFixed(2)}e-3 over the lowest surface here`));
     else assert.match(verdict, new RegExp(`^The lowest surface here: ${(-delta * 1e3).toFixed(2)}e-3 below`));
+    // At another speed the first surface's row answers another question: no verdict against it.
+    await page.fill('#speed', '50');
+    await page.dispatchEvent('#speed', 'input');
+    await page.click('#compute');
+    await page.waitForFunction(() => /No other surface here was computed at these settings/.test(document.getElementById('answer-verdict').textContent), null, { timeout: 120000 });
+    await page.fill('#speed', '80');
+    await page.dispatchEvent('#speed', 'input');
     // The sections are one click away, keyboard-reachable.
     const links = await page.$$eval('nav.sections a', (as) => as.map((a) => a.getAttribute('href')));
     for (const href of links) assert.equal(await page.locator(href).count(), 1, `${href} exists`);

@@ -86,11 +86,16 @@ pub struct RrcArgs {
     /// tread pattern at another phase (docs/model.md, "Noise of one run").
     #[arg(long, default_value_t = 1)]
     windows: usize,
-    /// Snapshots of the patch over the measured window (0-200): the
-    /// contact-force maps and the centre line (road, tip, belt) the page
-    /// animates.
+    /// Snapshots of the contact-force map spread over the measured
+    /// window (0-200).
     #[arg(long, default_value_t = texroll::rolling::RunParams::default().force_map_instants)]
     frames: usize,
+    /// Frames of one tread block's passage through the patch (0-400), of
+    /// consecutive steps where they fit: the force maps, the block's rows
+    /// and the centre line (road, tip, belt) the page animates
+    /// (`histories.clip`).
+    #[arg(long, default_value_t = 0)]
+    animation_frames: usize,
     /// Exit with status 0 even when the run did not converge (the result
     /// still says `converged: false` and why, in `failure`).
     #[arg(long)]
@@ -175,6 +180,7 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     }
     params.measured_windows = args.windows;
     params.force_map_instants = args.frames;
+    params.animation_frames = args.animation_frames;
     params.keep_node_histories = args.dump.is_some();
     request.wheel_path_mm = args.wheel_path_mm;
     if texroll::report::is_area_scan(&bytes) {
