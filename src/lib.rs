@@ -34,6 +34,9 @@ pub mod tyre;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
+#[cfg(feature = "python")]
+mod python;
+
 pub use error::Error;
 pub use report::{
     analyse_file, rolling_resistance, rolling_resistance_with, AnalysisRequest, MetricsReport, RrcReport, RrcRequest,

@@ -327,6 +327,54 @@ pub fn run_clearing(
     profiles: &[Profile],
     run_on: &RunOnTyre,
 ) -> Result<Vec<Result<RunResult, Error>>, Error> {
+    run_clearing_cached(request, profiles, run_on, None)
+}
+
+/// Tyre models kept between runs, keyed by their whole spec, so that a
+/// caller running many profiles at one operating point (the Python
+/// package's `Model`, a Spark task) builds each grid's tyre once. A model
+/// is a function of its spec only ([`tyre_for`]), so a run on a kept model
+/// is the run on a new one, to the bit. At most [`TyreCache::CAPACITY`]
+/// models are kept (each holds its Green's functions), the oldest dropped
+/// first.
+#[derive(Debug, Default)]
+pub struct TyreCache {
+    models: std::sync::Mutex<std::collections::VecDeque<std::sync::Arc<TyreModel>>>,
+    built: std::sync::atomic::AtomicUsize,
+}
+
+impl TyreCache {
+    pub const CAPACITY: usize = 4;
+
+    /// The model of `spec`: a kept one, or a new one built and kept.
+    pub fn tyre(&self, spec: &TyreSpec) -> Result<std::sync::Arc<TyreModel>, Error> {
+        let lock = || self.models.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        if let Some(model) = lock().iter().find(|m| m.spec == *spec) {
+            return Ok(model.clone());
+        }
+        let model = std::sync::Arc::new(tyre_for(spec)?);
+        self.built.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let mut models = lock();
+        if models.len() == Self::CAPACITY {
+            models.pop_front();
+        }
+        models.push_back(model.clone());
+        Ok(model)
+    }
+
+    /// How many models this cache has built.
+    pub fn built(&self) -> usize {
+        self.built.load(std::sync::atomic::Ordering::Relaxed)
+    }
+}
+
+/// [`run_clearing`] taking its tyres from `cache` (none: built afresh).
+pub fn run_clearing_cached(
+    request: &RrcRequest,
+    profiles: &[Profile],
+    run_on: &RunOnTyre,
+    cache: Option<&TyreCache>,
+) -> Result<Vec<Result<RunResult, Error>>, Error> {
     let prepared: Vec<Result<RoadTexture, Error>> = profiles.iter().map(|p| request.road_texture(p)).collect();
     let usable: Vec<usize> = (0..profiles.len()).filter(|&k| prepared[k].is_ok()).collect();
     let roads: Vec<Profile> = usable
@@ -336,7 +384,7 @@ pub fn run_clearing(
     let mut runs = if roads.is_empty() {
         Vec::new()
     } else {
-        run_clearing_roads(request, &roads, run_on)?
+        run_clearing_roads(request, &roads, run_on, cache)?
     }
     .into_iter();
     Ok(prepared
@@ -357,7 +405,12 @@ fn run_clearing_roads(
     request: &RrcRequest,
     profiles: &[Profile],
     run_on: &RunOnTyre,
+    cache: Option<&TyreCache>,
 ) -> Result<Vec<Result<RunResult, Error>>, Error> {
+    let tyre_of = |spec: &TyreSpec| match cache {
+        Some(c) => c.tyre(spec),
+        None => tyre_for(spec).map(std::sync::Arc::new),
+    };
     let run_set = |ps: &[Profile], tyre: &TyreModel| -> Vec<Result<RunResult, Error>> {
         if ps.len() < 2 {
             return run_on(ps, tyre, None);
@@ -368,7 +421,7 @@ fn run_clearing_roads(
         }
     };
     let spec = request.tyre_spec_clearing(profiles, EXPECTED_RISE_M);
-    let tyre = tyre_for(&spec)?;
+    let tyre = tyre_of(&spec)?;
     let mut results = run_set(profiles, &tyre);
     let failed: Vec<usize> = (0..results.len())
         .filter(|&k| matches!(&results[k], Ok(r) if !r.grid_clear))
@@ -388,7 +441,7 @@ fn run_clearing_roads(
     if wider.grid.texture_clearance_m <= spec.grid.texture_clearance_m {
         return Ok(results);
     }
-    let tyre = tyre_for(&wider)?;
+    let tyre = tyre_of(&wider)?;
     for (k, r) in failed.into_iter().zip(run_set(&again, &tyre)) {
         results[k] = r;
     }
@@ -424,10 +477,21 @@ pub fn run_profile(
     request: &RrcRequest,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
-    run_clearing(
+    run_profile_cached(profile, request, None, progress)
+}
+
+/// [`run_profile`] taking its tyre from `cache` (none: built afresh).
+pub fn run_profile_cached(
+    profile: &Profile,
+    request: &RrcRequest,
+    cache: Option<&TyreCache>,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RunResult, Error> {
+    run_clearing_cached(
         request,
         std::slice::from_ref(profile),
         &one_after_another(request, progress),
+        cache,
     )?
     .remove(0)
 }

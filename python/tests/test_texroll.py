@@ -1,0 +1,185 @@
+"""The Python package against the CLI (issue 15): the same numbers to
+1e-12, the same error messages, and no crash on any bytes."""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import subprocess
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import texroll
+
+ROOT = Path(__file__).resolve().parents[2]
+SHARED = ROOT.parent / "shared" / "data" / "captif_slp_chipseal_station1.dat"
+TEXROLL = os.environ.get("TEXROLL_BIN", str(ROOT / "target" / "ci" / "texroll"))
+
+
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([TEXROLL, *args], capture_output=True, text=True)
+
+
+def cli_json(*args: str) -> dict:
+    out = cli(*args, "--json")
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def close(a: float, b: float, rel: float = 1e-12) -> bool:
+    return abs(a - b) <= rel * max(abs(a), abs(b))
+
+
+@pytest.fixture(scope="module")
+def shared() -> texroll.Profile:
+    return texroll.read_profile(SHARED)
+
+
+def test_the_reader_gives_the_clis_profile(shared: texroll.Profile) -> None:
+    native = cli_json("metrics", str(SHARED))
+    assert shared.heights_mm.dtype == np.float64
+    assert len(shared.heights_mm) == native["samples"]
+    assert close(shared.spacing_mm, native["spacing_mm"])
+    assert shared.report == native["read"]
+    assert shared.dropout.sum() == native["interpolated_points"]
+
+
+def test_metrics_equal_the_clis_to_1e_12(shared: texroll.Profile) -> None:
+    native = cli_json("metrics", str(SHARED))
+    m = texroll.metrics(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm)
+    for key in ("mpd_mm", "etd_mm", "rms_mm", "ra_mm", "rsk", "rku", "lmi_db", "lma_db", "lme_db"):
+        assert close(m[key], native[key]), (key, m[key], native[key])
+    assert m["valid_segments"] == native["valid_segments"]
+    levels = m["spectrum"]["level_db"]
+    assert all(close(a, b) for a, b in zip(levels, native["spectrum"]["level_db"]))
+
+
+def test_rrc_equals_the_clis_to_1e_12(shared: texroll.Profile) -> None:
+    native = cli_json("rrc", str(SHARED))
+    r = texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm)
+    for key in ("rrc_total", "rrc_texture", "power_w", "mean_contact_force_n", "final_offset_m", "mpd_mm"):
+        assert close(r[key], native[key]), (key, r[key], native[key])
+    assert r["converged"] and r["contact_nodes"] == native["contact_nodes"]
+    assert "histories" not in r
+    # The operating point by keyword is the CLI's --speed-kmh.
+    slow = cli_json("rrc", str(SHARED), "--speed-kmh", "50")
+    r50 = texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm, speed_kmh=50)
+    assert close(r50["rrc_texture"], slow["rrc_texture"])
+
+
+def test_a_model_builds_its_tyre_once_for_runs_on_one_grid(shared: texroll.Profile) -> None:
+    model = texroll.Model(texroll.make_request(speed_kmh=80))
+    a = model.rrc(shared.heights_mm, shared.spacing_mm, shared.start_mm)
+    b = model.rrc(shared.heights_mm, shared.spacing_mm, shared.start_mm)
+    assert model.tyres_built == 1
+    assert a["rrc_texture"] == b["rrc_texture"]
+
+
+def test_rrc_along_a_long_road_is_the_clis_per_segment(tmp_path: Path) -> None:
+    heights = texroll.synth("DAC", 7, length_m=11.0, spacing_mm=0.5)
+    path = tmp_path / "dac.csv"
+    path.write_text("x [mm],z [mm]\n" + "".join(f"{i * 0.5:.1f},{float(z)!r}\n" for i, z in enumerate(heights)))
+    native = cli_json("rrc", str(path), "--segment-length-m", "5.5")
+    r = texroll.rrc_along(heights, 0.5, segment_m=5.5)
+    assert len(r["segments"]) == len(native["segments"]) == 2
+    for s, n in zip(r["segments"], native["segments"]):
+        assert close(s["rrc_texture"], n["rrc_texture"]), (s, n)
+        assert s["converged"] == n["converged"]
+        assert close(s["end_m"], n["end_m"])
+    assert close(r["rrc_texture"], native["rrc_texture"])
+
+
+def test_a_profile_shorter_than_a_segment_is_one_segment(shared: texroll.Profile) -> None:
+    r = texroll.rrc_along(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm)
+    assert len(r["segments"]) == 1
+    assert r["segments"][0]["rrc_texture"] == r["rrc_texture"]
+    assert close(r["segments"][0]["end_m"], len(shared.heights_mm) * shared.spacing_mm / 1e3)
+
+
+def test_a_bad_file_raises_texroll_error_with_the_clis_message(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.csv"
+    bad.write_text("x,z\n0,1\n1,2\n2,oops\n")
+    out = cli("metrics", str(bad))
+    assert out.returncode != 0
+    with pytest.raises(texroll.TexrollError) as e:
+        texroll.read_profile(bad)
+    assert str(e.value) in out.stderr, (str(e.value), out.stderr)
+    assert "line 4" in str(e.value)
+
+
+def test_bad_parameters_raise_texroll_error_naming_them(shared: texroll.Profile) -> None:
+    with pytest.raises(texroll.TexrollError, match="speed_kmh"):
+        texroll.rrc(shared.heights_mm, shared.spacing_mm, speed_kmh=-5)
+    with pytest.raises(texroll.TexrollError, match=r"heights_mm\[2\]"):
+        texroll.metrics([0.0, 1.0, float("nan"), 0.0], 1.0)
+    with pytest.raises(texroll.TexrollError, match="spacing_mm"):
+        texroll.metrics(np.zeros(1000), 0.0)
+    with pytest.raises(texroll.TexrollError, match="request"):
+        texroll.Model({"run": {"max_revolutions": "many"}})
+    with pytest.raises(texroll.TexrollError):
+        texroll.synth("no such surface", 1)
+    with pytest.raises(TypeError, match="unknown reading option"):
+        texroll.read_profile(SHARED, unit="mm")
+
+
+def test_no_crash_on_random_bytes() -> None:
+    rng = random.Random(15)
+    base = SHARED.read_bytes()[:4000]
+    for k in range(400):
+        if k % 2:
+            data = bytes(rng.randrange(256) for _ in range(rng.randrange(0, 600)))
+        else:
+            data = bytearray(base)
+            for _ in range(rng.randrange(1, 20)):
+                data[rng.randrange(len(data))] = rng.randrange(256)
+            data = bytes(data)
+        try:
+            p = texroll.read_profile(data)
+        except texroll.TexrollError:
+            continue
+        assert np.isfinite(p.heights_mm).all()
+        try:
+            texroll.metrics(p.heights_mm, p.spacing_mm, start_mm=p.start_mm)
+        except texroll.TexrollError:
+            pass
+
+
+def test_runs_release_the_gil(shared: texroll.Profile) -> None:
+    # While a run holds no GIL, another Python thread keeps counting; a run
+    # that held it would stop the count for the whole run (about a second).
+    count = 0
+    done = threading.Event()
+
+    def counter() -> None:
+        nonlocal count
+        while not done.is_set():
+            count += 1
+
+    t = threading.Thread(target=counter)
+    t.start()
+    before = count
+    texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm, speed_kmh=60)
+    during = count - before
+    done.set()
+    t.join()
+    assert during > 10_000, during
+
+
+def test_threads_give_the_sequential_results(shared: texroll.Profile) -> None:
+    speeds = [50.0, 70.0]
+    alone = [texroll.rrc(shared.heights_mm, shared.spacing_mm, speed_kmh=v)["rrc_texture"] for v in speeds]
+    out = [None, None]
+
+    def run(k: int) -> None:
+        out[k] = texroll.rrc(shared.heights_mm, shared.spacing_mm, speed_kmh=speeds[k])["rrc_texture"]
+
+    threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert out == alone

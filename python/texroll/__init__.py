@@ -1,0 +1,241 @@
+"""texroll: road texture metrics and the texture part of a car tyre's rolling resistance.
+
+The same Rust core as the texroll CLI and the browser calculator (the model of
+S. Boere, TU/e 2009; docs/model.md). Arrays in (heights in mm on a uniform
+grid), dicts out with the fields of the CLI's ``--json``. Every error the core
+reports is raised as :class:`TexrollError` with the CLI's message. The runs
+release the GIL, so threads run profiles in parallel.
+
+    >>> import texroll
+    >>> p = texroll.read_profile("profile.dat")
+    >>> texroll.metrics(p.heights_mm, p.spacing_mm, start_mm=p.start_mm)["mpd_mm"]
+    >>> texroll.rrc(p.heights_mm, p.spacing_mm, speed_kmh=80, load_n=4100)["rrc_texture"]
+
+docs/python.md is the guide; ``texroll.spark`` is the network job.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import os
+import threading
+from dataclasses import dataclass, field
+from typing import Any, Dict, Optional, Union
+
+import numpy as np
+
+from . import _texroll
+from ._texroll import Model, TexrollError, __version__
+
+__all__ = [
+    "Model",
+    "Profile",
+    "TexrollError",
+    "__version__",
+    "default_request",
+    "make_request",
+    "metrics",
+    "read_profile",
+    "rrc",
+    "rrc_along",
+    "synth",
+]
+
+#: Reading options of :func:`read_profile` (the CLI's --units, --x-units, ...).
+READING_KEYS = ("units", "x_units", "z_units", "spacing_mm", "line_spacing_mm", "sentinels", "grid", "trim_plates")
+
+
+@dataclass
+class Profile:
+    """A profile as the reader gives it: heights in mm on a uniform grid.
+
+    ``heights_mm[i]`` is at ``start_mm + i * spacing_mm`` along the file's x
+    axis; drop-outs are interpolated and marked in ``dropout``. ``report`` is
+    the reader's account (format, units per column and where they came from,
+    drop-outs, notes), as ``texroll metrics --json`` gives it under ``read``.
+    """
+
+    heights_mm: np.ndarray
+    spacing_mm: float
+    start_mm: float
+    dropout: np.ndarray
+    report: Dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def length_m(self) -> float:
+        return len(self.heights_mm) * self.spacing_mm / 1e3
+
+
+def default_request() -> Dict[str, Any]:
+    """The default request (tyre, operating point, tread, run), as a dict."""
+    return _texroll.default_request()
+
+
+def _merge(base: Dict[str, Any], changes: Dict[str, Any]) -> Dict[str, Any]:
+    for key, value in changes.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _merge(base[key], value)
+        else:
+            base[key] = value
+    return base
+
+
+def make_request(
+    request: Optional[Dict[str, Any]] = None,
+    *,
+    speed_kmh: Optional[float] = None,
+    load_n: Optional[float] = None,
+    segment_m: Optional[float] = None,
+    **run: Any,
+) -> Dict[str, Any]:
+    """A whole request: the default, changed by ``request`` (a partial dict,
+    merged key by key), then the operating point, the segment length and any
+    run parameter given by name (``max_revolutions=..., tread={...}``)."""
+    out = _merge(default_request(), copy.deepcopy(request or {}))
+    if speed_kmh is not None:
+        out["tyre"]["operating_point"]["speed_kmh"] = float(speed_kmh)
+    if load_n is not None:
+        out["tyre"]["operating_point"]["load_n"] = float(load_n)
+    if segment_m is not None:
+        out["run"]["segment_length_m"] = float(segment_m)
+    _merge(out["run"], run)
+    return out
+
+
+# Models by request, so that repeated calls at one operating point reuse
+# their tyres (a tyre model is a function of its spec only).
+_MODELS: "Dict[str, Model]" = {}
+_MODELS_LOCK = threading.Lock()
+
+
+def _model(request: Dict[str, Any]) -> Model:
+    key = json.dumps(request, sort_keys=True)
+    with _MODELS_LOCK:
+        model = _MODELS.get(key)
+        if model is None:
+            if len(_MODELS) >= 4:
+                _MODELS.pop(next(iter(_MODELS)))
+            model = _MODELS[key] = Model(request)
+        return model
+
+
+def _heights(heights_mm: Any) -> np.ndarray:
+    # A float64 C-contiguous array is passed on as it is (no copy).
+    return np.ascontiguousarray(heights_mm, dtype=np.float64)
+
+
+def read_profile(source: Union[str, "os.PathLike[str]", bytes], **reading: Any) -> Profile:
+    """Reads a profile file (a path or the file's bytes) as the CLI does.
+
+    Keyword arguments are the reading options: ``units``, ``x_units``,
+    ``z_units`` ("mm", "m" or "um"), ``spacing_mm`` (one-column files),
+    ``sentinels``, ``trim_plates``, ``grid``. A bad file raises
+    :class:`TexrollError` with the CLI's message (for a path, after the path
+    and a colon, as the CLI prints it).
+    """
+    unknown = set(reading) - set(READING_KEYS)
+    if unknown:
+        raise TypeError(f"read_profile: unknown reading option(s) {sorted(unknown)}; known: {list(READING_KEYS)}")
+    if isinstance(source, (bytes, bytearray, memoryview)):
+        return Profile(**_texroll.read_profile_bytes(bytes(source), reading))
+    path = os.fspath(source)
+    with open(path, "rb") as f:
+        data = f.read()
+    try:
+        return Profile(**_texroll.read_profile_bytes(data, reading))
+    except TexrollError as e:
+        raise TexrollError(f"{path}: {e}") from None
+
+
+def metrics(heights_mm: Any, spacing_mm: float, *, start_mm: float = 0.0, **texture: Any) -> Dict[str, Any]:
+    """The texture metrics of a profile (``texroll metrics --json``): MPD, ETD,
+    RMS, Ra, Rsk, Rku, the 1/3-octave spectrum and its levels.
+
+    ``texture`` takes the texture options by name (the ``texture`` part of an
+    analysis request, e.g. ``spike_alpha``)."""
+    analysis = {"texture": texture} if texture else None
+    return _texroll.metrics(_heights(heights_mm), float(spacing_mm), float(start_mm), analysis)
+
+
+def rrc(
+    heights_mm: Any,
+    spacing_mm: float,
+    *,
+    start_mm: float = 0.0,
+    speed_kmh: Optional[float] = None,
+    load_n: Optional[float] = None,
+    request: Optional[Dict[str, Any]] = None,
+    histories: bool = False,
+    **run: Any,
+) -> Dict[str, Any]:
+    """The rolling resistance of a profile, as ``texroll rrc --json`` gives it.
+
+    ``rrc_total``, ``rrc_texture`` and ``rrc_smooth``, the checks
+    (``converged``, ``load_converged``, ``grid_clear``, ``failure``), the
+    energy balance and the metrics; with ``histories=True`` also the
+    histories behind the plots. A run that did not converge is returned with
+    ``converged = False`` and ``failure`` saying why (the CLI exits 1 on it):
+    check ``converged`` before using the number. A profile longer than a
+    segment (10 m) is rolled along once and reported per segment in
+    ``segments`` (see :func:`rrc_along`).
+    """
+    req = make_request(request, speed_kmh=speed_kmh, load_n=load_n, **run)
+    return _model(req).rrc(_heights(heights_mm), float(spacing_mm), float(start_mm), histories)
+
+
+def rrc_along(
+    heights_mm: Any,
+    spacing_mm: float,
+    *,
+    segment_m: float = 10.0,
+    start_mm: float = 0.0,
+    speed_kmh: Optional[float] = None,
+    load_n: Optional[float] = None,
+    request: Optional[Dict[str, Any]] = None,
+    **run: Any,
+) -> Dict[str, Any]:
+    """RRC along the road: the tyre rolled once along a long profile, and
+    the result per segment of about ``segment_m`` (``texroll rrc
+    --segment-length-m``).
+
+    Returns the run (as :func:`rrc`) whose ``segments`` is a list of dicts
+    with ``start_m``, ``end_m``, ``mpd_mm``, ``rms_mm``, ``rrc_texture``,
+    ``rrc_texture_standard_error``, ``mean_contact_force_n``, ``load_error``,
+    ``converged`` and ``grid_clear``, and whose ``rrc_texture`` is their
+    length-weighted mean. A profile no longer than one segment is run as a
+    repeated profile (the CLI's method for it) and reported as one segment.
+    """
+    r = rrc(
+        heights_mm,
+        spacing_mm,
+        start_mm=start_mm,
+        speed_kmh=speed_kmh,
+        load_n=load_n,
+        request=request,
+        segment_m=segment_m,
+        **run,
+    )
+    if not r.get("segments"):
+        length_m = len(heights_mm) * float(spacing_mm) / 1e3
+        r["segments"] = [
+            {
+                "start_m": 0.0,
+                "end_m": length_m,
+                "mpd_mm": r["mpd_mm"],
+                "rms_mm": r["rms_mm"],
+                "rrc_texture": r["rrc_texture"],
+                "rrc_texture_standard_error": r.get("rrc_texture_standard_error"),
+                "mean_contact_force_n": r["mean_contact_force_n"],
+                "load_error": r["mean_contact_force_n"] / r["load_n"] - 1.0,
+                "converged": r["converged"],
+                "grid_clear": r["grid_clear"],
+            }
+        ]
+    return r
+
+
+def synth(category: str, seed: int, *, length_m: float = 2.8, spacing_mm: float = 0.2) -> np.ndarray:
+    """A synthesized surface of a category (``texroll synth --category``:
+    DAC, SMA, PA, SD, EACC, ...), heights in mm at ``spacing_mm``."""
+    return _texroll.synth(category, int(seed), float(length_m), float(spacing_mm))
