@@ -6,7 +6,7 @@
 //! the core made, and every core error as `texroll.TexrollError` with the
 //! CLI's message. Runs release the GIL, so Python threads run in parallel.
 
-use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1};
+use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -59,12 +59,19 @@ fn profile_from(heights_mm: &PyReadonlyArray1<'_, f64>, spacing_mm: f64, start_m
             "heights_mm[{i}] = {z}: heights must be finite (interpolate drop-outs first)"
         )));
     }
+    // The reader's limits (docs/cli.md, "Profile files"), with its messages.
+    let length_mm = view.len().saturating_sub(1) as f64 * spacing_mm;
+    if length_mm < crate::profile::MIN_LENGTH_MM {
+        return Err(fail(crate::profile::ReadError::TooShort {
+            length_mm,
+            min_mm: crate::profile::MIN_LENGTH_MM,
+        }));
+    }
     if view.len() > crate::profile::MAX_SAMPLES {
-        return Err(fail(format!(
-            "{} samples: more than the limit of {} a profile",
-            view.len(),
-            crate::profile::MAX_SAMPLES
-        )));
+        return Err(fail(crate::profile::ReadError::TooManySamples {
+            samples: view.len(),
+            limit: crate::profile::MAX_SAMPLES,
+        }));
     }
     let mut p = Profile::from_heights(spacing_mm / 1e3, view.iter().map(|z| z / 1e3).collect(), "array");
     p.start_m = start_mm / 1e3;

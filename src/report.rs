@@ -238,6 +238,15 @@ impl RrcRequest {
     /// road texture ([`crate::texture::plausible`]), its unevenness removed
     /// ([`crate::texture::unevenness`]) when the filter is on.
     pub fn road_texture(&self, profile: &Profile) -> Result<RoadTexture, Error> {
+        // The reader's shortest profile, for profiles built in code too.
+        let length_mm = profile.length_m() * 1e3;
+        if profile.len() < 2 || length_mm < crate::profile::MIN_LENGTH_MM {
+            return Err(crate::profile::ReadError::TooShort {
+                length_mm,
+                min_mm: crate::profile::MIN_LENGTH_MM,
+            }
+            .into());
+        }
         if let Some(cutoff) = self.unevenness_cutoff_mm {
             crate::error::check_range("unevenness_cutoff_mm", cutoff, 100.0, 10_000.0)?;
         }

@@ -97,7 +97,7 @@ def test_a_profile_shorter_than_a_segment_is_one_segment(shared: texroll.Profile
     r = texroll.rrc_along(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm)
     assert len(r["segments"]) == 1
     assert r["segments"][0]["rrc_texture"] == r["rrc_texture"]
-    assert close(r["segments"][0]["end_m"], len(shared.heights_mm) * shared.spacing_mm / 1e3)
+    assert close(r["segments"][0]["end_m"], (len(shared.heights_mm) - 1) * shared.spacing_mm / 1e3)
 
 
 def test_a_bad_file_raises_texroll_error_with_the_clis_message(tmp_path: Path) -> None:
@@ -118,6 +118,10 @@ def test_bad_parameters_raise_texroll_error_naming_them(shared: texroll.Profile)
         texroll.metrics([0.0, 1.0, float("nan"), 0.0], 1.0)
     with pytest.raises(texroll.TexrollError, match="spacing_mm"):
         texroll.metrics(np.zeros(1000), 0.0)
+    # Shorter than one ISO 13473-1 baseline (the reader's limit), or empty.
+    for heights in ([], [0.1, -0.1] * 50):
+        with pytest.raises(texroll.TexrollError, match="100 mm"):
+            texroll.rrc(heights, 0.5)
     with pytest.raises(texroll.TexrollError, match="request"):
         texroll.Model({"run": {"max_revolutions": "many"}})
     with pytest.raises(texroll.TexrollError):

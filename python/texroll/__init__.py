@@ -64,7 +64,8 @@ class Profile:
 
     @property
     def length_m(self) -> float:
-        return len(self.heights_mm) * self.spacing_mm / 1e3
+        """From the first sample to the last, m."""
+        return (len(self.heights_mm) - 1) * self.spacing_mm / 1e3
 
 
 def default_request() -> Dict[str, Any]:
@@ -217,7 +218,7 @@ def rrc_along(
         **run,
     )
     if not r.get("segments"):
-        length_m = len(heights_mm) * float(spacing_mm) / 1e3
+        length_m = (len(heights_mm) - 1) * float(spacing_mm) / 1e3
         r["segments"] = [
             {
                 "start_m": 0.0,
@@ -237,5 +238,5 @@ def rrc_along(
 
 def synth(category: str, seed: int, *, length_m: float = 2.8, spacing_mm: float = 0.2) -> np.ndarray:
     """A synthesized surface of a category (``texroll synth --category``:
-    DAC, SMA, PA, SD, EACC, ...), heights in mm at ``spacing_mm``."""
+    ISO, SMA, DAC, TLA, PAC, DPAC, DRESSING), heights in mm at ``spacing_mm``."""
     return _texroll.synth(category, int(seed), float(length_m), float(spacing_mm))

@@ -33,6 +33,13 @@ pub struct BatchArgs {
     /// "Noise of one run").
     #[arg(long, default_value_t = 1)]
     windows: usize,
+    /// The tyre, operating point, tread and run parameters as one JSON
+    /// request (the `RrcRequest` the Python package's `make_request`
+    /// gives; fields left out keep their defaults), in place of the
+    /// operating, belt and window options. The reading and road options
+    /// still apply.
+    #[arg(long, value_name = "REQUEST_JSON", conflicts_with_all = ["speed_kmh", "load_n", "belt_edges", "belt_alpha_per_s", "windows"])]
+    request: Option<PathBuf>,
 }
 
 const HEADER: [&str; 19] = [
@@ -117,11 +124,22 @@ fn row(name: &str, outcome: &Outcome) -> Vec<String> {
 }
 
 pub fn run(args: BatchArgs) -> Result<(), String> {
-    let mut request = RrcRequest::default();
+    let mut request = match &args.request {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let r: RrcRequest = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+            r.run.validate().map_err(|e| format!("{}: {e}", path.display()))?;
+            r
+        }
+        None => {
+            let mut r = RrcRequest::default();
+            r.tyre.operating_point = args.operating.point();
+            args.belt.apply(&mut r.tyre.tyre);
+            r.run.measured_windows = args.windows;
+            r
+        }
+    };
     args.road.apply(&mut request)?;
-    request.tyre.operating_point = args.operating.point();
-    args.belt.apply(&mut request.tyre.tyre);
-    request.run.measured_windows = args.windows;
     let files = &args.files;
     let results: Vec<Outcome> = map_on_all_cores(files, |file| {
         let started = std::time::Instant::now();

@@ -1,0 +1,261 @@
+"""A road network's texture rolling resistance on Apache Spark (issue 15).
+
+The job reads a table of survey lines (or of segments), one row each:
+
+    route: string, lane: string, chainage_m: double (where the row's
+    profile starts), spacing_mm: double, heights_mm: array<double> (or, in
+    CSV, the heights as one text cell of numbers separated by spaces or
+    semicolons)
+
+and writes a Parquet table with one row per segment (:data:`OUTPUT_SCHEMA`):
+route, lane, the row's chainage, chainage from/to of the segment, MPD, RMS,
+RRC total and texture with its window noise, converged, and an error
+message. A row longer than a segment (``segment_m``, default 10 m, the
+ERPUG network-survey unit) is rolled along once and gives a row per
+segment (:func:`texroll.rrc_along`); a shorter row is one segment.
+
+- Each Spark task builds one :class:`texroll.Model` from the broadcast
+  request (tyre, operating point, tread, run) and keeps its tyre models
+  for all the task's rows: a task builds a tyre once per grid
+  (``tyres_built`` in the summary). With ``texture_clearance_mm`` set, every
+  row's grid is the same unless its peaks rise above it, and a task builds
+  one tyre.
+- One bad row never loses the others: it gets a row with its error.
+- The work is written in chunks, each appended to the output when done; a
+  rerun reads the rows already written and skips them, so a run that died
+  resumes where its last chunk ended.
+
+Run it with ``spark-submit``, ``python -m texroll.spark`` (a local Spark
+of its own), or call :func:`run_network` with your session.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+import zlib
+from typing import Any, Dict, Iterator, List, Optional
+
+import numpy as np
+
+import texroll
+
+#: The output table, one row per segment.
+OUTPUT_SCHEMA = (
+    "route string, lane string, line_chainage_m double, chainage_from_m double, chainage_to_m double, "
+    "mpd_mm double, rms_mm double, rrc_total double, rrc_texture double, rrc_texture_standard_error double, "
+    "converged boolean, error string"
+)
+OUTPUT_COLUMNS = [c.strip().split(" ")[0] for c in OUTPUT_SCHEMA.split(",")]
+#: A row of the input is known by these; the output carries them, for resuming.
+KEYS = ["route", "lane", "line_chainage_m"]
+
+
+def _heights(value: Any) -> np.ndarray:
+    """A row's heights: an array, or a CSV cell of numbers separated by spaces, commas or semicolons."""
+    if isinstance(value, str):
+        parts = value.replace(";", " ").replace(",", " ").split()
+        return np.array([float(p) for p in parts], dtype=np.float64)
+    if value is None:
+        raise texroll.TexrollError("heights_mm: missing")
+    return np.ascontiguousarray(value, dtype=np.float64)
+
+
+def _error_row(route: str, lane: str, chainage_m: Any, message: str) -> Dict[str, Any]:
+    row = {c: None for c in OUTPUT_COLUMNS}
+    row.update(route=route, lane=lane, line_chainage_m=chainage_m, converged=False, error=message)
+    return row
+
+
+def segment_rows(model: texroll.Model, route: str, lane: str, chainage_m: float, spacing_mm: float, heights: Any) -> List[Dict[str, Any]]:
+    """The output rows of one input row, run on ``model``; never raises."""
+    try:
+        chainage_m = float(chainage_m)
+        if not math.isfinite(chainage_m):
+            raise texroll.TexrollError(f"chainage_m = {chainage_m}: must be a finite number")
+        if spacing_mm is None:
+            raise texroll.TexrollError("spacing_mm: missing")
+        h = _heights(heights)
+        r = model.rrc(h, float(spacing_mm), 0.0, False)
+    except texroll.TexrollError as e:
+        return [_error_row(route, lane, chainage_m, str(e))]
+    except (KeyboardInterrupt, SystemExit):
+        raise
+    except BaseException as e:  # noqa: BLE001 - one bad row must not lose the others (a core panic is a BaseException)
+        return [_error_row(route, lane, chainage_m, f"{type(e).__name__}: {e}")]
+    failure = r.get("failure")
+    base = dict(route=route, lane=lane, line_chainage_m=chainage_m)
+    if r.get("segments"):
+        rows = []
+        for s in r["segments"]:
+            # Each segment stands on its own convergence (the run's failure
+            # names the segments that missed the load).
+            ok = bool(s["converged"])
+            why = None if ok else f"not converged: {failure or 'the load was not met in this segment'}"
+            rows.append(
+                dict(
+                    base,
+                    chainage_from_m=chainage_m + s["start_m"],
+                    chainage_to_m=chainage_m + s["end_m"],
+                    mpd_mm=s["mpd_mm"],
+                    rms_mm=s["rms_mm"],
+                    rrc_total=r["rrc_smooth"] + s["rrc_texture"] if ok else None,
+                    rrc_texture=s["rrc_texture"] if ok else None,
+                    rrc_texture_standard_error=s["rrc_texture_standard_error"] if ok else None,
+                    converged=bool(ok),
+                    error=why,
+                )
+            )
+        return rows
+    ok = failure is None
+    length_m = (len(h) - 1) * float(spacing_mm) / 1e3
+    # As `texroll batch` writes it: a failed run has no RRC, and says why.
+    return [
+        dict(
+            base,
+            chainage_from_m=chainage_m,
+            chainage_to_m=chainage_m + length_m,
+            mpd_mm=r["mpd_mm"],
+            rms_mm=r["rms_mm"],
+            rrc_total=r["rrc_total"] if ok else None,
+            rrc_texture=r["rrc_texture"] if ok else None,
+            rrc_texture_standard_error=r.get("rrc_texture_standard_error") if ok else None,
+            converged=bool(r["converged"]),
+            error=None if ok else f"not converged: {failure}",
+        )
+    ]
+
+
+def _partition_runner(request_json, tyres, tasks):
+    """The mapInPandas function: one Model a task, for all its batches."""
+
+    def run(batches: Iterator[Any]) -> Iterator[Any]:
+        import pandas as pd
+
+        model = texroll.Model(json.loads(request_json.value))
+        for pdf in batches:
+            rows: List[Dict[str, Any]] = []
+            for route, lane, chainage, spacing, heights in zip(
+                pdf["route"], pdf["lane"], pdf["chainage_m"], pdf["spacing_mm"], pdf["heights_mm"]
+            ):
+                rows.extend(segment_rows(model, route, lane, chainage, spacing, heights))
+            yield pd.DataFrame(rows, columns=OUTPUT_COLUMNS)
+        tyres.add(model.tyres_built)
+        tasks.add(1)
+
+    return run
+
+
+def read_lines(spark, path: str):
+    """The input table: Parquet, or CSV with a header (heights as one text cell)."""
+    from pyspark.sql import functions as F
+
+    if path.endswith(".csv") or path.endswith(".csv/"):
+        df = spark.read.option("header", True).csv(path)
+    else:
+        df = spark.read.parquet(path)
+    missing = {"route", "lane", "chainage_m", "spacing_mm", "heights_mm"} - set(df.columns)
+    if missing:
+        raise ValueError(f"{path}: the survey table has no column(s) {sorted(missing)}")
+    return df.select(
+        F.col("route").cast("string"),
+        F.col("lane").cast("string"),
+        F.col("chainage_m").cast("double"),
+        F.col("spacing_mm").cast("double"),
+        F.col("heights_mm"),
+    )
+
+
+def _chunk_of(route: Any, lane: Any, chainage: Any, chunks: int) -> int:
+    return zlib.crc32(f"{route}|{lane}|{chainage!r}".encode()) % chunks
+
+
+def run_network(
+    spark,
+    lines,
+    output: str,
+    request: Optional[Dict[str, Any]] = None,
+    *,
+    rows_per_chunk: int = 2000,
+    partitions: Optional[int] = None,
+) -> Dict[str, Any]:
+    """Computes every input row not yet in ``output`` and appends its rows.
+
+    ``lines`` is a DataFrame with the input columns (:func:`read_lines`);
+    ``request`` the whole request (:func:`texroll.make_request`). Returns a
+    summary: rows computed and skipped, segments and errors written, tyres
+    built, tasks, seconds.
+    """
+    from pyspark.sql import functions as F
+    from pyspark.sql.utils import AnalysisException
+
+    started = time.perf_counter()
+    request = texroll.make_request(request)
+    texroll.Model(request)  # a bad request fails here, once, not in every task
+    sc = spark.sparkContext
+    lines = lines.withColumnRenamed("chainage_m", "line_chainage_m")
+    try:
+        done = spark.read.parquet(output).select(*KEYS).distinct()
+        todo = lines.join(done, KEYS, "left_anti")
+    except AnalysisException:
+        todo = lines
+    todo = todo.withColumnRenamed("line_chainage_m", "chainage_m").persist()
+    total = lines.count()
+    count = todo.count()
+    chunks = max(1, math.ceil(count / rows_per_chunk))
+    chunk = F.udf(lambda r, l, c: _chunk_of(r, l, c, chunks), "int")
+    todo = todo.withColumn("_chunk", chunk("route", "lane", "chainage_m"))
+    broadcast = sc.broadcast(json.dumps(request))
+    tyres, tasks = sc.accumulator(0), sc.accumulator(0)
+    parts = partitions or sc.defaultParallelism
+    for k in range(chunks if count else 0):
+        part = todo.filter(F.col("_chunk") == k).drop("_chunk").repartition(parts)
+        out = part.mapInPandas(_partition_runner(broadcast, tyres, tasks), OUTPUT_SCHEMA)
+        out.write.mode("append").parquet(output)
+    todo.unpersist()
+    written = spark.read.parquet(output) if count or total else None
+    return {
+        "rows": total,
+        "computed": count,
+        "skipped": total - count,
+        "chunks": chunks if count else 0,
+        "segments_written": written.count() if written is not None else 0,
+        "errors_written": written.filter(F.col("error").isNotNull()).count() if written is not None else 0,
+        "tyres_built": tyres.value,
+        "tasks": tasks.value,
+        "seconds": time.perf_counter() - started,
+    }
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m texroll.spark", description=__doc__.split("\n\n")[0])
+    p.add_argument("input", help="survey table: Parquet, or CSV with a header")
+    p.add_argument("output", help="output Parquet folder (rows already there are skipped)")
+    p.add_argument("--request", help="the whole request as JSON (texroll.make_request); options below change it")
+    p.add_argument("--speed-kmh", type=float)
+    p.add_argument("--load-n", type=float)
+    p.add_argument("--segment-m", type=float, default=10.0, help="segment length along a line, m (default 10)")
+    p.add_argument("--texture-clearance-mm", type=float, help="the grid's texture clearance for every row, mm (one tyre a task)")
+    p.add_argument("--rows-per-chunk", type=int, default=2000, help="input rows written together (the resume step)")
+    p.add_argument("--master", help="Spark master when not run by spark-submit, e.g. local[2]")
+    a = p.parse_args(argv)
+    from pyspark.sql import SparkSession
+
+    request = json.loads(open(a.request).read()) if a.request else None
+    request = texroll.make_request(request, speed_kmh=a.speed_kmh, load_n=a.load_n, segment_m=a.segment_m)
+    if a.texture_clearance_mm is not None:
+        request["tyre"]["grid"]["texture_clearance_m"] = a.texture_clearance_mm / 1e3
+    builder = SparkSession.builder.appName("texroll network")
+    if a.master:
+        builder = builder.master(a.master)
+    spark = builder.getOrCreate()
+    summary = run_network(spark, read_lines(spark, a.input), a.output, request, rows_per_chunk=a.rows_per_chunk)
+    print(json.dumps(summary, indent=2))
+    spark.stop()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
