@@ -17,6 +17,9 @@ WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)
 missing_apt=()
 command -v chromium >/dev/null || missing_apt+=(chromium)
 command -v chromedriver >/dev/null || missing_apt+=(chromium-driver)
+# The Spark job's tests (python/texroll/spark.py) need a Java runtime.
+command -v java >/dev/null || missing_apt+=(openjdk-17-jre-headless)
+python3 -c 'import venv, ensurepip' 2>/dev/null || missing_apt+=(python3-venv)
 if [ ${#missing_apt[@]} -gt 0 ]; then
   log "installing ${missing_apt[*]} (Debian packages)"
   as_root apt-get update -qq
@@ -46,6 +49,18 @@ fi
 if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
   log "installing npm packages"
   npm ci --no-audit --no-fund --loglevel=error
+fi
+
+# Python: maturin (builds the package), pytest, and pyspark, pandas, pyarrow
+# for the Spark job, from PyPI into .venv (python/requirements-dev.txt).
+if [ ! -x .venv/bin/python ]; then
+  log "creating the Python environment .venv"
+  python3 -m venv .venv
+fi
+if [ ! -f .venv/.installed ] || [ python/requirements-dev.txt -nt .venv/.installed ]; then
+  log "installing the Python packages (python/requirements-dev.txt)"
+  .venv/bin/pip install -q --disable-pip-version-check -r python/requirements-dev.txt
+  touch .venv/.installed
 fi
 
 log "building the wasm package (pkg/)"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test: native (cargo test), the core as wasm in headless Chromium
-# (wasm-bindgen-test), and the page in headless Chromium (playwright-core).
+# (wasm-bindgen-test), the page in headless Chromium (playwright-core), and
+# the Python package and its Spark job (pytest, Spark in local mode).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -20,3 +21,8 @@ WASM_BINDGEN_TEST_TIMEOUT=300 CHROMEDRIVER=$(command -v chromedriver) \
 
 echo "== the page in headless Chromium"
 node --test tests/page/
+
+echo "== the Python package and the Spark job (pytest)"
+# Built from this checkout with `pip install .` (maturin, profile ci).
+.venv/bin/pip install -q --disable-pip-version-check --no-build-isolation .
+.venv/bin/python -m pytest -q -p no:cacheprovider python/tests
