@@ -681,3 +681,47 @@ fn campaign_analyses_the_generated_example_and_names_bad_cells() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("row 2 (`B`), column `RRC [-]`: `zero` is not a number"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn batch_reads_json_lines_on_stdin_as_a_map_step_and_gives_the_files_rows() {
+    // issue 15, "Also": `batch --stdin-jsonl` is a plain map step (RDD.pipe,
+    // GNU parallel --pipe): one CSV row per record, in order, a bad record
+    // a row with its error. The record of a file's heights gives the file's row.
+    use std::io::Write;
+    let profile = texroll::profile::read_profile(
+        &std::fs::read(RANDOM).unwrap(),
+        &texroll::profile::ReadOptions::default(),
+    )
+    .unwrap();
+    let heights_mm: Vec<f64> = profile.heights_m.iter().map(|z| z * 1e3).collect();
+    let record = serde_json::json!({
+        "name": "random", "spacing_mm": profile.spacing_m * 1e3,
+        "start_mm": profile.start_m * 1e3, "heights_mm": heights_mm,
+    });
+    let input = format!("{record}\n{{\"spacing_mm\": 0.5, \"heights_mm\": [1, 2]}}\n\nnot json\n");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_texroll"))
+        .args(["batch", "--stdin-jsonl"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(1), "bad records make the exit status 1");
+    let text = String::from_utf8(out.stdout).unwrap();
+    let rows: Vec<Vec<String>> = text.lines().map(|l| l.split(',').map(String::from).collect()).collect();
+    assert_eq!(rows.len(), 4, "{text}");
+    let col = |name: &str| rows[0].iter().position(|c| c == name).unwrap();
+    assert_eq!(rows[1][0], "random");
+    assert_eq!(rows[2][0], "line 2");
+    assert!(rows[2][col("error")].contains("100 mm"), "{}", rows[2][col("error")]);
+    assert_eq!(rows[3][0], "line 4");
+    assert!(rows[3][col("error")].starts_with("line 4:"));
+    let file = String::from_utf8(texroll(&["batch", RANDOM]).stdout).unwrap();
+    let file_row: Vec<&str> = file.lines().nth(1).unwrap().split(',').collect();
+    for key in ["mpd_mm", "rms_mm", "rrc_total", "rrc_texture"] {
+        let (a, b): (f64, f64) = (rows[1][col(key)].parse().unwrap(), file_row[col(key)].parse().unwrap());
+        assert!((a - b).abs() <= 1e-12 * b.abs(), "{key}: {a} vs {b}");
+    }
+}

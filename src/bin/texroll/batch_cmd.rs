@@ -13,8 +13,15 @@ use crate::parallel::map_on_all_cores;
 #[derive(Args)]
 pub struct BatchArgs {
     /// Profile files.
-    #[arg(required = true)]
+    #[arg(required_unless_present = "stdin_jsonl", conflicts_with = "stdin_jsonl")]
     files: Vec<PathBuf>,
+    /// Read the surfaces from standard input instead, one JSON object a
+    /// line: {"name": ..., "spacing_mm": ..., "heights_mm": [...]} (heights
+    /// in mm on a uniform grid; "start_mm" optional), and write one CSV row
+    /// each, in their order: a plain map step (Spark's RDD.pipe, a Slurm
+    /// array, GNU parallel --pipe). A bad line gets a row with its error.
+    #[arg(long)]
+    stdin_jsonl: bool,
     #[command(flatten)]
     operating: OperatingArgs,
     #[command(flatten)]
@@ -90,6 +97,46 @@ fn run_file(bytes: &[u8], request: &RrcRequest) -> Result<(MetricCells, texroll:
     Ok((profile_cells(&r.metrics), r.result))
 }
 
+/// One surface of `--stdin-jsonl`.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Record {
+    name: Option<String>,
+    spacing_mm: f64,
+    heights_mm: Vec<f64>,
+    #[serde(default)]
+    start_mm: f64,
+}
+
+/// One `--stdin-jsonl` record's run: the profile checked as the Python
+/// package checks an array (finite heights, a positive spacing, at least
+/// one 100 mm baseline), then its metrics and RRC.
+fn run_record(line: &str, request: &RrcRequest) -> Result<(MetricCells, texroll::rolling::RunResult), String> {
+    let r: Record = serde_json::from_str(line).map_err(|e| e.to_string())?;
+    if !(r.spacing_mm.is_finite() && r.spacing_mm > 0.0) {
+        return Err(format!("spacing_mm = {}: must be a positive number", r.spacing_mm));
+    }
+    if r.heights_mm.len() > texroll::profile::MAX_SAMPLES {
+        return Err(format!(
+            "{} heights: more than the limit of {} a profile",
+            r.heights_mm.len(),
+            texroll::profile::MAX_SAMPLES
+        ));
+    }
+    if let Some((i, z)) = r.heights_mm.iter().enumerate().find(|(_, z)| !z.is_finite()) {
+        return Err(format!("heights_mm[{i}] = {z}: heights must be finite"));
+    }
+    let mut p = texroll::profile::Profile::from_heights(
+        r.spacing_mm / 1e3,
+        r.heights_mm.iter().map(|z| z / 1e3).collect(),
+        "json",
+    );
+    p.start_m = r.start_mm / 1e3;
+    let metrics = texroll::report::metrics_report(&p, &request.analysis).map_err(|e| e.to_string())?;
+    let result = texroll::report::run_profile(&p, request, &mut |_| true).map_err(|e| e.to_string())?;
+    Ok((profile_cells(&metrics), result))
+}
+
 fn row(name: &str, outcome: &Outcome) -> Vec<String> {
     let num = |v: Option<f64>| v.filter(|x| x.is_finite()).map_or(String::new(), |x| format!("{x}"));
     match outcome {
@@ -140,14 +187,45 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
         }
     };
     args.road.apply(&mut request)?;
-    let files = &args.files;
-    let results: Vec<Outcome> = map_on_all_cores(files, |file| {
-        let started = std::time::Instant::now();
-        std::fs::read(file)
-            .map_err(|e| e.to_string())
-            .and_then(|bytes| run_file(&bytes, &request))
-            .map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
-    });
+    let (names, results): (Vec<String>, Vec<Outcome>) = if args.stdin_jsonl {
+        let lines: Vec<String> = std::io::stdin()
+            .lines()
+            .collect::<Result<_, _>>()
+            .map_err(|e| format!("standard input: {e}"))?;
+        let lines: Vec<(usize, String)> = lines
+            .into_iter()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+            .collect();
+        let results = map_on_all_cores(&lines, |(_, line)| {
+            let started = std::time::Instant::now();
+            run_record(line, &request).map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
+        });
+        let names = lines
+            .iter()
+            .map(|(k, line)| {
+                serde_json::from_str::<Record>(line)
+                    .ok()
+                    .and_then(|r| r.name)
+                    .unwrap_or_else(|| format!("line {}", k + 1))
+            })
+            .collect();
+        let results = results
+            .into_iter()
+            .zip(&lines)
+            .map(|(r, (k, _))| r.map_err(|e| format!("line {}: {e}", k + 1)))
+            .collect();
+        (names, results)
+    } else {
+        let results = map_on_all_cores(&args.files, |file| {
+            let started = std::time::Instant::now();
+            std::fs::read(file)
+                .map_err(|e| e.to_string())
+                .and_then(|bytes| run_file(&bytes, &request))
+                .map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
+        });
+        (args.files.iter().map(|f| f.display().to_string()).collect(), results)
+    };
     let out: Box<dyn std::io::Write> = match &args.csv {
         Some(path) => Box::new(std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?),
         None => Box::new(std::io::stdout()),
@@ -155,11 +233,10 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
     let mut w = csv::Writer::from_writer(out);
     w.write_record(HEADER).map_err(|e| e.to_string())?;
     let (mut failed, mut unconverged) = (0, 0);
-    for (file, outcome) in files.iter().zip(results) {
+    for (name, outcome) in names.iter().zip(results) {
         failed += usize::from(outcome.is_err());
         unconverged += usize::from(matches!(&outcome, Ok((_, r, _)) if r.failure.is_some()));
-        w.write_record(row(&file.display().to_string(), &outcome))
-            .map_err(|e| e.to_string())?;
+        w.write_record(row(name, &outcome)).map_err(|e| e.to_string())?;
     }
     w.flush().map_err(|e| e.to_string())?;
     let counted = if args.allow_unconverged {
@@ -170,7 +247,7 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
     if counted > 0 {
         return Err(format!(
             "{failed} of {} surfaces failed and {unconverged} did not converge; see the error column{}",
-            files.len(),
+            names.len(),
             if failed == 0 {
                 " (--allow-unconverged to exit 0)"
             } else {
@@ -181,7 +258,7 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
     if unconverged > 0 {
         eprintln!(
             "texroll: {unconverged} of {} surfaces did not converge; see the error column",
-            files.len()
+            names.len()
         );
     }
     Ok(())
