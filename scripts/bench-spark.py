@@ -13,6 +13,7 @@ import json
 import os
 import platform
 import shutil
+import sys
 import tempfile
 import time
 
@@ -31,9 +32,14 @@ def main() -> None:
         ("B", str(k), 0.0, 1.0, texroll.synth("SMA", k + 1, length_m=a.line_m, spacing_mm=0.5)[::2].tolist())
         for k in range(a.lines)
     ]
+    os.environ["PYSPARK_PYTHON"] = sys.executable  # the workers' Python, with texroll
     out = {"machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores", "lines": a.lines, "line_m": a.line_m}
     for master in ("local[1]", "local[2]"):
-        spark = SparkSession.builder.master(master).config("spark.ui.enabled", "false").getOrCreate()
+        spark = (
+            SparkSession.builder.master(master)
+            .config("spark.ui.enabled", "false")
+            .getOrCreate()
+        )
         df = spark.createDataFrame(rows, "route string, lane string, chainage_m double, spacing_mm double, heights_mm array<double>")
         folder = tempfile.mkdtemp()
         started = time.perf_counter()

@@ -23,6 +23,8 @@ python3 -c 'import venv, ensurepip' 2>/dev/null || missing_apt+=(python3-venv)
 if [ ${#missing_apt[@]} -gt 0 ]; then
   log "installing ${missing_apt[*]} (Debian packages)"
   as_root apt-get update -qq
+  # openjdk's post-install links into man1, which slim images lack.
+  as_root mkdir -p /usr/share/man/man1
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing_apt[@]}" >/dev/null
 fi
 

@@ -362,8 +362,12 @@ impl TyreCache {
             return Ok(model.clone());
         }
         let model = std::sync::Arc::new(tyre_for(spec)?);
-        self.built.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let mut models = lock();
+        // Another thread may have built the same spec meanwhile: keep one.
+        if let Some(kept) = models.iter().find(|m| m.spec == *spec) {
+            return Ok(kept.clone());
+        }
+        self.built.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         if models.len() == Self::CAPACITY {
             models.pop_front();
         }
@@ -371,7 +375,7 @@ impl TyreCache {
         Ok(model)
     }
 
-    /// How many models this cache has built.
+    /// How many models this cache has built and kept.
     pub fn built(&self) -> usize {
         self.built.load(std::sync::atomic::Ordering::Relaxed)
     }

@@ -526,5 +526,6 @@ fn the_animation_clip_is_the_run_at_its_steps_and_follows_the_block_the_block_hi
     let s = &strided.histories.clip;
     assert!(s.stride_steps > 1 && s.force_maps_n.len() <= 30);
     assert_eq!(s.window_step[0], c.window_step[0]);
+    assert_eq!(s.window_step.last(), c.window_step.last(), "the exit is the last frame");
     assert_eq!(s.force_maps_n[1], c.force_maps_n[s.stride_steps]);
 }

@@ -354,10 +354,11 @@ wireLive();
 // The guided demonstration drives the page as a user would.
 wireTeach({
   saveParams: () => ({ params: collectParams(), road: $('road-use').checked }),
-  restoreParams: ({ params, road }) => {
+  restoreParams: ({ params, road }, ran) => {
     applyParams(params);
     $('road-use').checked = road;
     paramsToUrl();
+    if (!ran) return;
     // What the page shows is still the step's run, at the step's settings.
     const note = $('answer-note');
     note.textContent = 'Shown: the demonstration\'s last run, at its own settings. Your settings are back in the form; Compute runs them.';

@@ -73,8 +73,8 @@ export const STEPS = [
 
 /**
  * `page` gives the page's own actions: `saveParams()` and
- * `restoreParams(saved)` (the form as a parameter set, and the flexible-road
- * box), `setDefaults(p)` (every field at its default, then `p`), and
+ * `restoreParams(saved, ran)` (the form as a parameter set, and the
+ * flexible-road box; `ran`: a step's run is what the page now shows), `setDefaults(p)` (every field at its default, then `p`), and
  * `load(name, bytes)`, `sampleBytes(name)`, `categoryBytes(name)`; `load`
  * computes as the page does and resolves with that run's own result (null
  * if it gave none).
@@ -99,6 +99,7 @@ export function wireTeach(page) {
       out.textContent = 'Running…';
       // The steps run at the defaults; the user's own settings come back after.
       const saved = page.saveParams();
+      let ran = false;
       try {
         const results = [];
         for (const run of step.runs) {
@@ -106,6 +107,7 @@ export function wireTeach(page) {
           // Each run under its own name, so that none replaces another's row.
           const bytes = run.sample ? await page.sampleBytes(run.sample)
             : run.category ? await page.categoryBytes(run.category) : run.bytes();
+          ran = true;
           const r = await page.load(run.name, bytes);
           if (!r) throw new Error(`${run.name}: the run gave no result (another run on the page may have replaced it)`);
           results.push(r);
@@ -118,7 +120,7 @@ export function wireTeach(page) {
         document.body.dataset.teachState = 'error';
       } finally {
         for (const b of list.querySelectorAll('button')) b.disabled = false;
-        page.restoreParams(saved);
+        page.restoreParams(saved, ran);
         button.focus();
       }
     });

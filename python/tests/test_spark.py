@@ -8,6 +8,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +35,9 @@ def write_profile(path: Path, heights: np.ndarray, spacing_mm: float) -> None:
 
 @pytest.fixture(scope="module")
 def spark():
+    # The workers run this interpreter, which has texroll installed (PySpark
+    # starts them as $PYSPARK_PYTHON, else python3).
+    os.environ["PYSPARK_PYTHON"] = sys.executable
     s = (
         SparkSession.builder.master("local[2]")
         .appName("texroll test")
@@ -63,6 +67,8 @@ def network(tmp_path_factory):
         rows.append(("L", str(k + 1), 0.0, 0.5, heights.tolist()))
         files[("L", str(k + 1), 0.0)] = d / f"line{k}.csv"
         write_profile(files[("L", str(k + 1), 0.0)], heights, 0.5)
+    # A good row without a lane (an empty CSV cell): computed once, resumed as done.
+    rows.append(("N", None, 0.0, 0.5, texroll.synth("DAC", 77, length_m=2.0, spacing_mm=0.5).tolist()))
     bad = [
         ("BAD", "1", 0.0, 0.5, [0.0, 1.0, float("nan")] * 2000),  # a NaN height
         ("BAD", "1", 2.0, 0.5, [0.1, -0.1] * 50),  # 50 mm: shorter than a baseline
@@ -87,10 +93,15 @@ def test_the_network_job_gives_the_clis_rows_resumes_and_keeps_bad_rows(spark, n
     # The rerun on the whole network computes only the rest.
     summary = run_network(spark, frame(spark, rows), out, REQUEST, rows_per_chunk=60)
     assert summary["skipped"] == 120 and summary["computed"] == len(rows) - 120
+    # A third run finds everything done, the row without a lane too.
+    again = run_network(spark, frame(spark, rows), out, REQUEST, rows_per_chunk=60)
+    assert again["computed"] == 0 and again["skipped"] == len(rows)
     got = spark.read.parquet(out).toPandas()
     assert list(got.columns) == OUTPUT_COLUMNS
-    # Every input row once: 200 segments, two lines of two segments, 6 errors.
-    assert len(got) == SEGMENTS + 4 + 6
+    # Every input row once: 200 segments, two lines of two segments, the
+    # row without a lane, 6 errors.
+    assert len(got) == SEGMENTS + 4 + 1 + 6
+    assert got[got.route == "N"].lane.isna().all() and got[got.route == "N"].converged.all()
     assert not got.duplicated(["route", "lane", "line_chainage_m", "chainage_from_m"]).any()
     # Each task built its tyres once per grid, not once per row.
     assert 0 < first["tyres_built"] + summary["tyres_built"] < len(rows)
@@ -137,3 +148,24 @@ def test_the_network_job_gives_the_clis_rows_resumes_and_keeps_bad_rows(spark, n
         length = line.chainage_to_m - line.chainage_from_m
         mean = (line.rrc_texture * length).sum() / length.sum()
         assert math.isclose(mean, lines.loc[str(path), "rrc_texture"], rel_tol=1e-12), (mean, lines.loc[str(path)])
+
+
+def test_a_csv_survey_table_is_read_with_its_heights_as_text(spark, tmp_path):
+    h = texroll.synth("DAC", 5, length_m=1.0, spacing_mm=0.5)
+    csv = tmp_path / "survey.csv"
+    csv.write_text(
+        "route,lane,chainage_m,spacing_mm,heights_mm\n"
+        + "C,1,0,0.5," + " ".join(repr(float(z)) for z in h) + "\n"
+        + "C,1,1,0.5,1 2 x\n"
+    )
+    out = str(tmp_path / "out.parquet")
+    summary = run_network(spark, read_lines(spark, str(csv)), out, REQUEST)
+    assert summary["computed"] == 2 and summary["errors_written"] == 1
+    got = spark.read.parquet(out).toPandas().sort_values("line_chainage_m")
+    want = texroll.Model(REQUEST).rrc(h, 0.5, 0.0, False)
+    assert math.isclose(got.rrc_texture.iloc[0], want["rrc_texture"], rel_tol=1e-12)
+    assert "number 3 of the cell, 'x'" in got.error.iloc[1]
+    # A table without the columns is refused before any work, naming them.
+    (tmp_path / "wrong.csv").write_text("route,x\nA,1\n")
+    with pytest.raises(ValueError, match="chainage_m"):
+        read_lines(spark, str(tmp_path / "wrong.csv"))

@@ -128,6 +128,13 @@ def test_bad_parameters_raise_texroll_error_naming_them(shared: texroll.Profile)
         texroll.synth("no such surface", 1)
     with pytest.raises(TypeError, match="unknown reading option"):
         texroll.read_profile(SHARED, unit="mm")
+    # A misspelt or misplaced parameter is refused, not ignored.
+    with pytest.raises(TypeError, match="max_revolution"):
+        texroll.rrc(shared.heights_mm, shared.spacing_mm, max_revolution=20)
+    with pytest.raises(TypeError, match="unevenness_cutoff_mm"):
+        texroll.rrc(shared.heights_mm, shared.spacing_mm, unevenness_cutoff_mm=None)
+    with pytest.raises(TypeError, match="tyres"):
+        texroll.make_request({"tyres": {}})
 
 
 def test_no_crash_on_random_bytes() -> None:
@@ -153,24 +160,29 @@ def test_no_crash_on_random_bytes() -> None:
 
 
 def test_runs_release_the_gil(shared: texroll.Profile) -> None:
-    # While a run holds no GIL, another Python thread keeps counting; a run
-    # that held it would stop the count for the whole run (about a second).
-    count = 0
+    # While a run holds no GIL, another Python thread keeps running: its
+    # longest pause is a small part of the run. A run that held the GIL
+    # would stop it for the whole run (about a second).
+    import time
+
+    stamps: list = []
     done = threading.Event()
 
     def counter() -> None:
-        nonlocal count
         while not done.is_set():
-            count += 1
+            stamps.append(time.perf_counter())
 
     t = threading.Thread(target=counter)
     t.start()
-    before = count
+    time.sleep(0.05)
+    start = time.perf_counter()
     texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm, speed_kmh=60)
-    during = count - before
+    end = time.perf_counter()
     done.set()
     t.join()
-    assert during > 10_000, during
+    during = [x for x in stamps if start <= x <= end]
+    gaps = np.diff([start, *during, end])
+    assert gaps.max() < 0.3 * (end - start), (gaps.max(), end - start)
 
 
 def test_threads_give_the_sequential_results(shared: texroll.Profile) -> None:

@@ -93,7 +93,14 @@ def make_request(
     """A whole request: the default, changed by ``request`` (a partial dict,
     merged key by key), then the operating point, the segment length and any
     run parameter given by name (``max_revolutions=..., tread={...}``)."""
-    out = _merge(default_request(), copy.deepcopy(request or {}))
+    defaults = default_request()
+    unknown = sorted(set(request or {}) - set(defaults))
+    if unknown:
+        raise TypeError(f"request: unknown field(s) {unknown}; known: {sorted(defaults)}")
+    unknown = sorted(set(run) - set(defaults["run"]))
+    if unknown:
+        raise TypeError(f"unknown run parameter(s) {unknown}; known: {sorted(defaults['run'])} (others go in request=)")
+    out = _merge(defaults, copy.deepcopy(request or {}))
     if speed_kmh is not None:
         out["tyre"]["operating_point"]["speed_kmh"] = float(speed_kmh)
     if load_n is not None:
@@ -219,6 +226,7 @@ def rrc_along(
     )
     if not r.get("segments"):
         length_m = (len(heights_mm) - 1) * float(spacing_mm) / 1e3
+        force, load = r.get("mean_contact_force_n"), r.get("load_n")
         r["segments"] = [
             {
                 "start_m": 0.0,
@@ -228,8 +236,8 @@ def rrc_along(
                 "rrc_texture": r["rrc_texture"],
                 "rrc_texture_standard_error": r.get("rrc_texture_standard_error"),
                 "mean_contact_force_n": r["mean_contact_force_n"],
-                "load_error": r["mean_contact_force_n"] / r["load_n"] - 1.0,
-                "converged": r["converged"],
+                "load_error": force / load - 1.0 if force is not None and load else None,
+                "converged": bool(r["converged"]) and r.get("failure") is None,
                 "grid_clear": r["grid_clear"],
             }
         ]

@@ -21,9 +21,10 @@ segment (:func:`texroll.rrc_along`); a shorter row is one segment.
   row's grid is the same unless its peaks rise above it, and a task builds
   one tyre.
 - One bad row never loses the others: it gets a row with its error.
-- The work is written in chunks, each appended to the output when done; a
-  rerun reads the rows already written and skips them, so a run that died
-  resumes where its last chunk ended.
+- The rows still to do are staged once, by chunk, and each chunk is
+  appended to the output when done; a rerun reads the rows already written
+  and skips them, so a run that died resumes where its last chunk ended.
+  An output folder belongs to one request.
 
 Run it with ``spark-submit``, ``python -m texroll.spark`` (a local Spark
 of its own), or call :func:`run_network` with your session.
@@ -34,8 +35,9 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
+import sys
 import time
-import zlib
 from typing import Any, Dict, Iterator, List, Optional
 
 import numpy as np
@@ -57,6 +59,11 @@ def _heights(value: Any) -> np.ndarray:
     """A row's heights: an array, or a CSV cell of numbers separated by spaces, commas or semicolons."""
     if isinstance(value, str):
         parts = value.replace(";", " ").replace(",", " ").split()
+        for i, p in enumerate(parts):
+            try:
+                float(p)
+            except ValueError:
+                raise texroll.TexrollError(f"heights_mm: number {i + 1} of the cell, {p[:40]!r}, is not a number") from None
         return np.array([float(p) for p in parts], dtype=np.float64)
     if value is None:
         raise texroll.TexrollError("heights_mm: missing")
@@ -65,26 +72,35 @@ def _heights(value: Any) -> np.ndarray:
 
 def _error_row(route: str, lane: str, chainage_m: Any, message: str) -> Dict[str, Any]:
     row = {c: None for c in OUTPUT_COLUMNS}
-    row.update(route=route, lane=lane, line_chainage_m=chainage_m, converged=False, error=message)
+    chainage = None if _missing(chainage_m) else chainage_m
+    row.update(route=route, lane=lane, line_chainage_m=chainage, converged=False, error=message)
     return row
+
+
+def _missing(value: Any) -> bool:
+    return value is None or (isinstance(value, float) and math.isnan(value))
 
 
 def segment_rows(model: texroll.Model, route: str, lane: str, chainage_m: float, spacing_mm: float, heights: Any) -> List[Dict[str, Any]]:
     """The output rows of one input row, run on ``model``; never raises."""
     try:
-        chainage_m = float(chainage_m)
-        if not math.isfinite(chainage_m):
-            raise texroll.TexrollError(f"chainage_m = {chainage_m}: must be a finite number")
-        if spacing_mm is None:
-            raise texroll.TexrollError("spacing_mm: missing")
-        h = _heights(heights)
-        r = model.rrc(h, float(spacing_mm), 0.0, False)
+        return _segment_rows(model, route, lane, chainage_m, spacing_mm, heights)
     except texroll.TexrollError as e:
         return [_error_row(route, lane, chainage_m, str(e))]
     except (KeyboardInterrupt, SystemExit):
         raise
     except BaseException as e:  # noqa: BLE001 - one bad row must not lose the others (a core panic is a BaseException)
         return [_error_row(route, lane, chainage_m, f"{type(e).__name__}: {e}")]
+
+
+def _segment_rows(model: texroll.Model, route: str, lane: str, chainage_m: Any, spacing_mm: Any, heights: Any) -> List[Dict[str, Any]]:
+    if _missing(chainage_m) or not math.isfinite(float(chainage_m)):
+        raise texroll.TexrollError(f"chainage_m = {chainage_m}: must be a finite number")
+    chainage_m = float(chainage_m)
+    if _missing(spacing_mm):
+        raise texroll.TexrollError("spacing_mm: missing")
+    h = _heights(heights)
+    r = model.rrc(h, float(spacing_mm), 0.0, False)
     failure = r.get("failure")
     base = dict(route=route, lane=lane, line_chainage_m=chainage_m)
     if r.get("segments"):
@@ -92,7 +108,7 @@ def segment_rows(model: texroll.Model, route: str, lane: str, chainage_m: float,
         for s in r["segments"]:
             # Each segment stands on its own convergence (the run's failure
             # names the segments that missed the load).
-            ok = bool(s["converged"])
+            ok = bool(s["converged"]) and s["rrc_texture"] is not None
             why = None if ok else f"not converged: {failure or 'the load was not met in this segment'}"
             rows.append(
                 dict(
@@ -104,7 +120,7 @@ def segment_rows(model: texroll.Model, route: str, lane: str, chainage_m: float,
                     rrc_total=r["rrc_smooth"] + s["rrc_texture"] if ok else None,
                     rrc_texture=s["rrc_texture"] if ok else None,
                     rrc_texture_standard_error=s["rrc_texture_standard_error"] if ok else None,
-                    converged=bool(ok),
+                    converged=ok,
                     error=why,
                 )
             )
@@ -122,7 +138,7 @@ def segment_rows(model: texroll.Model, route: str, lane: str, chainage_m: float,
             rrc_total=r["rrc_total"] if ok else None,
             rrc_texture=r["rrc_texture"] if ok else None,
             rrc_texture_standard_error=r.get("rrc_texture_standard_error") if ok else None,
-            converged=bool(r["converged"]),
+            converged=bool(r["converged"]) and ok,
             error=None if ok else f"not converged: {failure}",
         )
     ]
@@ -168,23 +184,23 @@ def read_lines(spark, path: str):
     )
 
 
-def _chunk_of(route: Any, lane: Any, chainage: Any, chunks: int) -> int:
-    return zlib.crc32(f"{route}|{lane}|{chainage!r}".encode()) % chunks
-
-
 def run_network(
     spark,
     lines,
     output: str,
     request: Optional[Dict[str, Any]] = None,
     *,
-    rows_per_chunk: int = 2000,
+    rows_per_chunk: Optional[int] = None,
     partitions: Optional[int] = None,
 ) -> Dict[str, Any]:
     """Computes every input row not yet in ``output`` and appends its rows.
 
     ``lines`` is a DataFrame with the input columns (:func:`read_lines`);
-    ``request`` the whole request (:func:`texroll.make_request`). Returns a
+    ``request`` the whole request (:func:`texroll.make_request`). An output
+    folder belongs to one request: rerun it with the same. The rows still to
+    do are staged once, partitioned by chunk (``output + ".todo"``), and
+    each chunk of about ``rows_per_chunk`` rows (default: 2000, or 20 a
+    core on a larger cluster) is computed and appended in turn. Returns a
     summary: rows computed and skipped, segments and errors written, tyres
     built, tasks, seconds.
     """
@@ -195,26 +211,37 @@ def run_network(
     request = texroll.make_request(request)
     texroll.Model(request)  # a bad request fails here, once, not in every task
     sc = spark.sparkContext
-    lines = lines.withColumnRenamed("chainage_m", "line_chainage_m")
+    parts = partitions or sc.defaultParallelism
+    rows_per_chunk = rows_per_chunk or max(2000, 20 * parts)
+    # A NaN chainage is written back as null: the keys compare as nulls.
+    lines = lines.withColumnRenamed("chainage_m", "line_chainage_m").withColumn(
+        "line_chainage_m",
+        F.when(F.isnan("line_chainage_m"), F.lit(None).cast("double")).otherwise(F.col("line_chainage_m")),
+    )
     try:
         done = spark.read.parquet(output).select(*KEYS).distinct()
-        todo = lines.join(done, KEYS, "left_anti")
+        # Null-safe: a row with an empty lane is done once written, too.
+        same = [lines[k].eqNullSafe(done[k]) for k in KEYS]
+        todo = lines.join(done, same, "left_anti")
     except AnalysisException:
         todo = lines
-    todo = todo.withColumnRenamed("line_chainage_m", "chainage_m").persist()
     total = lines.count()
+    todo = todo.withColumnRenamed("line_chainage_m", "chainage_m")
     count = todo.count()
     chunks = max(1, math.ceil(count / rows_per_chunk))
-    chunk = F.udf(lambda r, l, c: _chunk_of(r, l, c, chunks), "int")
-    todo = todo.withColumn("_chunk", chunk("route", "lane", "chainage_m"))
     broadcast = sc.broadcast(json.dumps(request))
     tyres, tasks = sc.accumulator(0), sc.accumulator(0)
-    parts = partitions or sc.defaultParallelism
-    for k in range(chunks if count else 0):
-        part = todo.filter(F.col("_chunk") == k).drop("_chunk").repartition(parts)
-        out = part.mapInPandas(_partition_runner(broadcast, tyres, tasks), OUTPUT_SCHEMA)
-        out.write.mode("append").parquet(output)
-    todo.unpersist()
+    staging = output.rstrip("/") + ".todo"
+    if count:
+        # Staged once, so that each chunk reads only its own rows.
+        key = F.xxhash64(F.coalesce("route", F.lit("")), F.coalesce("lane", F.lit("")), F.coalesce("chainage_m", F.lit(0.0)))
+        todo.withColumn("_chunk", F.pmod(key, F.lit(chunks))).write.mode("overwrite").partitionBy("_chunk").parquet(staging)
+        staged = spark.read.parquet(staging)
+        for k in sorted(r[0] for r in staged.select("_chunk").distinct().collect()):
+            part = staged.filter(F.col("_chunk") == k).drop("_chunk").repartition(parts)
+            out = part.mapInPandas(_partition_runner(broadcast, tyres, tasks), OUTPUT_SCHEMA)
+            out.write.mode("append").parquet(output)
+        _remove(spark, staging)
     written = spark.read.parquet(output) if count or total else None
     return {
         "rows": total,
@@ -229,6 +256,13 @@ def run_network(
     }
 
 
+def _remove(spark, path: str) -> None:
+    """Deletes a folder on whatever file system Spark writes to."""
+    jvm = spark.sparkContext._jvm
+    p = jvm.org.apache.hadoop.fs.Path(path)
+    p.getFileSystem(spark.sparkContext._jsc.hadoopConfiguration()).delete(p, True)
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     p = argparse.ArgumentParser(prog="python -m texroll.spark", description=__doc__.split("\n\n")[0])
     p.add_argument("input", help="survey table: Parquet, or CSV with a header")
@@ -236,9 +270,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     p.add_argument("--request", help="the whole request as JSON (texroll.make_request); options below change it")
     p.add_argument("--speed-kmh", type=float)
     p.add_argument("--load-n", type=float)
-    p.add_argument("--segment-m", type=float, default=10.0, help="segment length along a line, m (default 10)")
+    p.add_argument("--segment-m", type=float, help="segment length along a line, m (default: the request's, 10)")
     p.add_argument("--texture-clearance-mm", type=float, help="the grid's texture clearance for every row, mm (one tyre a task)")
-    p.add_argument("--rows-per-chunk", type=int, default=2000, help="input rows written together (the resume step)")
+    p.add_argument("--rows-per-chunk", type=int, help="input rows written together, the resume step (default 2000, or 20 a core)")
     p.add_argument("--master", help="Spark master when not run by spark-submit, e.g. local[2]")
     a = p.parse_args(argv)
     from pyspark.sql import SparkSession
@@ -249,6 +283,9 @@ def main(argv: Optional[List[str]] = None) -> int:
         request["tyre"]["grid"]["texture_clearance_m"] = a.texture_clearance_mm / 1e3
     builder = SparkSession.builder.appName("texroll network")
     if a.master:
+        # A local Spark's workers run this interpreter, which has texroll;
+        # on a cluster, PYSPARK_PYTHON names the executors' Python.
+        os.environ.setdefault("PYSPARK_PYTHON", sys.executable)
         builder = builder.master(a.master)
     spark = builder.getOrCreate()
     summary = run_network(spark, read_lines(spark, a.input), a.output, request, rows_per_chunk=a.rows_per_chunk)

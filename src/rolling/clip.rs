@@ -57,7 +57,8 @@ pub struct PatchClip {
 pub(super) struct ClipPlan {
     first_step: i64,
     stride: i64,
-    frames: usize,
+    /// The last frame's step after the first.
+    last: i64,
     block_first_m: i64,
     block_len: i64,
     column: usize,
@@ -84,12 +85,18 @@ impl ClipPlan {
         let first_step = (block_m + nt - 1).div_euclid(nt);
         let last_step = (block_m + block_len - 1 + rows as i64 - 1).div_euclid(nt);
         let passage = (last_step - first_step + 1).max(1);
-        let stride = ((passage + frames as i64 - 1) / frames as i64).max(1);
-        let frames = ((passage + stride - 1) / stride) as usize;
+        // Frames at 0, stride, 2·stride, … of the passage and at its last
+        // step, so that the clip shows the block leave: with
+        // stride = ⌈(passage − 1)/(frames − 1)⌉ they are at most `frames`.
+        let stride = if frames == 1 {
+            passage
+        } else {
+            ((passage - 1 + frames as i64 - 2) / (frames as i64 - 1)).max(1)
+        };
         Some(ClipPlan {
             first_step,
             stride,
-            frames,
+            last: if frames == 1 { 0 } else { passage - 1 },
             block_first_m: block_m,
             block_len,
             column,
@@ -98,7 +105,7 @@ impl ClipPlan {
 
     fn takes(&self, step: i64) -> bool {
         let j = step - self.first_step;
-        j >= 0 && j % self.stride == 0 && j / self.stride < self.frames as i64
+        (0..=self.last).contains(&j) && (j % self.stride == 0 || j == self.last)
     }
 
     /// Adds a frame when the stepper's current step is one of the clip's.
@@ -157,12 +164,20 @@ mod tests {
     }
 
     #[test]
-    fn a_longer_passage_is_strided_to_the_frames_asked() {
+    fn a_longer_passage_is_strided_to_the_frames_asked_and_ends_at_the_exit() {
+        // 90 steps in at most 30 frames: stride ⌈89/29⌉ = 4, then the exit.
         let plan = ClipPlan::new(10, 4, 87, 1, 30, 0).unwrap();
-        assert_eq!(plan.stride, 3);
+        assert_eq!(plan.stride, 4);
         let s = steps(&plan);
-        assert_eq!(s.len(), 30);
-        assert_eq!((s[0], s[29]), (10, 97));
+        assert!(s.len() <= 30);
+        assert_eq!(s.len(), 24);
+        assert_eq!((s[0], s[1], s[22], s[23]), (10, 14, 98, 99));
+        // 88 steps in 30 frames: stride ⌈87/29⌉ = 3, frames 0, 3, …, 87: 30 of them.
+        let exact = ClipPlan::new(10, 2, 87, 1, 30, 0).unwrap();
+        let s = steps(&exact);
+        assert_eq!((s.len(), exact.stride, *s.last().unwrap()), (30, 3, 97));
+        let one = ClipPlan::new(10, 4, 87, 1, 1, 0).unwrap();
+        assert_eq!(steps(&one), vec![10]);
     }
 
     #[test]

@@ -45,7 +45,7 @@ pub struct BatchArgs {
     /// gives; fields left out keep their defaults), in place of the
     /// operating, belt and window options. The reading and road options
     /// still apply.
-    #[arg(long, value_name = "REQUEST_JSON", conflicts_with_all = ["speed_kmh", "load_n", "belt_edges", "belt_alpha_per_s", "windows"])]
+    #[arg(long, value_name = "REQUEST_JSON", conflicts_with_all = ["speed_kmh", "load_n", "belt_edges", "belt_alpha_per_s", "windows", "unevenness_cutoff_mm", "keep_unevenness"])]
     request: Option<PathBuf>,
 }
 
@@ -95,6 +95,19 @@ fn run_file(bytes: &[u8], request: &RrcRequest) -> Result<(MetricCells, texroll:
     }
     let r: RrcReport = rolling_resistance(bytes, request, &mut |_| true).map_err(|e| e.to_string())?;
     Ok((profile_cells(&r.metrics), r.result))
+}
+
+/// A surface's run, with a panic of the core turned into its error, so
+/// that one surface never loses the others' rows.
+fn guarded<T>(f: impl FnOnce() -> Result<T, String>) -> Result<T, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or_else(|payload| {
+        let why = payload
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_default();
+        Err(format!("internal error (please report it): {why}"))
+    })
 }
 
 /// One surface of `--stdin-jsonl`.
@@ -186,7 +199,11 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
             r
         }
     };
-    args.road.apply(&mut request)?;
+    if args.request.is_some() {
+        args.road.apply_keeping_unevenness(&mut request)?;
+    } else {
+        args.road.apply(&mut request)?;
+    }
     let (names, results): (Vec<String>, Vec<Outcome>) = if args.stdin_jsonl {
         let lines: Vec<String> = std::io::stdin()
             .lines()
@@ -199,7 +216,7 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
             .collect();
         let results = map_on_all_cores(&lines, |(_, line)| {
             let started = std::time::Instant::now();
-            run_record(line, &request).map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
+            guarded(|| run_record(line, &request)).map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
         });
         let names = lines
             .iter()
@@ -221,7 +238,7 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
             let started = std::time::Instant::now();
             std::fs::read(file)
                 .map_err(|e| e.to_string())
-                .and_then(|bytes| run_file(&bytes, &request))
+                .and_then(|bytes| guarded(|| run_file(&bytes, &request)))
                 .map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
         });
         (args.files.iter().map(|f| f.display().to_string()).collect(), results)

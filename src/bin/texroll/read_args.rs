@@ -102,8 +102,14 @@ pub struct RoadArgs {
 impl RoadArgs {
     /// Sets the request's reading options, unevenness cut-off and road.
     pub fn apply(&self, request: &mut RrcRequest) -> Result<(), String> {
-        request.analysis.read = self.read.options();
         request.unevenness_cutoff_mm = self.unevenness.cutoff_mm();
+        self.apply_keeping_unevenness(request)
+    }
+
+    /// [`RoadArgs::apply`] but for the unevenness filter, which stays the
+    /// request's (`batch --request`).
+    pub fn apply_keeping_unevenness(&self, request: &mut RrcRequest) -> Result<(), String> {
+        request.analysis.read = self.read.options();
         if let Some(path) = &self.flexible_road {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
             let road =
