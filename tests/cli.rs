@@ -725,3 +725,46 @@ fn batch_reads_json_lines_on_stdin_as_a_map_step_and_gives_the_files_rows() {
         assert!((a - b).abs() <= 1e-12 * b.abs(), "{key}: {a} vs {b}");
     }
 }
+
+#[test]
+fn batch_with_a_request_file_runs_that_request_unevenness_filter_included() {
+    // `batch --request` is what the Spark job broadcasts: its fields, the
+    // unevenness filter's among them, are the run's, not the CLI defaults.
+    let chip = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples/captif_chipseal_station1.dat");
+    let dir = scratch_dir("batch-request");
+    let request = dir.join("request.json");
+    std::fs::write(
+        &request,
+        r#"{"tyre": {"operating_point": {"speed_kmh": 60.0}}, "unevenness_cutoff_mm": null}"#,
+    )
+    .unwrap();
+    let cell = |out: std::process::Output, key: &str| -> f64 {
+        let text = String::from_utf8(out.stdout).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+        row[header.iter().position(|h| *h == key).unwrap()].parse().unwrap()
+    };
+    let from_file = cell(
+        texroll(&["batch", "--request", request.to_str().unwrap(), chip]),
+        "rrc_texture",
+    );
+    let rrc = texroll(&["rrc", chip, "--json", "--speed-kmh", "60", "--keep-unevenness"]);
+    let want: serde_json::Value = serde_json::from_slice(&rrc.stdout).unwrap();
+    assert_eq!(from_file, want["rrc_texture"].as_f64().unwrap());
+    let filtered = cell(texroll(&["batch", "--speed-kmh", "60", chip]), "rrc_texture");
+    assert!(
+        (filtered - from_file).abs() > 1e-6 * from_file,
+        "the filter changes the chip seal's RRC"
+    );
+    // The options the request replaces are refused beside it.
+    let both = texroll(&[
+        "batch",
+        "--request",
+        request.to_str().unwrap(),
+        "--speed-kmh",
+        "50",
+        chip,
+    ]);
+    assert!(!both.status.success());
+}
