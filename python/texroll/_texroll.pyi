@@ -1,4 +1,4 @@
-# Type stubs of the extension module (src/python.rs); texroll/__init__.pyi documents the public API.
+# Type stubs of the extension module (src/python.rs). The public API, python/texroll/__init__.py, is annotated inline (py.typed).
 from typing import Any, Dict, Optional
 
 import numpy as np
