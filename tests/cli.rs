@@ -768,3 +768,22 @@ fn batch_with_a_request_file_runs_that_request_unevenness_filter_included() {
     ]);
     assert!(!both.status.success());
 }
+
+#[test]
+fn rrc_takes_the_pattern_across_a_centre_rib_and_staggered_blocks() {
+    // Issue 13's tread options on the CLI: a rib of every column is the
+    // slick (--void-elements 0), to the bit.
+    let sine = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples/generated_sine_10mm.csv");
+    let json = |args: &[&str]| -> serde_json::Value {
+        let out = texroll(&[&["rrc", sine, "--json"], args].concat());
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let ribs = json(&["--rib-columns", "8"]);
+    let slick = json(&["--void-elements", "0"]);
+    assert_eq!(ribs["rrc_texture"], slick["rrc_texture"]);
+    let staggered = json(&["--column-stagger-elements", "3"]);
+    assert_ne!(staggered["rrc_texture"], json(&[])["rrc_texture"]);
+    let bad = texroll(&["rrc", sine, "--rib-columns", "99"]);
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("tread.rib_columns"));
+}

@@ -529,3 +529,86 @@ fn the_animation_clip_is_the_run_at_its_steps_and_follows_the_block_the_block_hi
     assert_eq!(s.window_step.last(), c.window_step.last(), "the exit is the last frame");
     assert_eq!(s.force_maps_n[1], c.force_maps_n[s.stride_steps]);
 }
+
+fn run_tread(profile: &Profile, tyre: &TyreModel, tread: TreadParams) -> RunResult {
+    let params = RunParams {
+        tread,
+        ..Default::default()
+    };
+    let r = simulate(profile, tyre, &params, &mut |_| true).unwrap();
+    assert!(r.converged, "{:?}", r.failure);
+    r
+}
+
+#[test]
+fn a_centre_rib_takes_its_grooves_away_and_a_tread_all_rib_is_the_slick() {
+    // Issue 13, the block pattern across: a rib is rubber all round, so a
+    // tread whose every column is a rib is the slick tread, run for run;
+    // a centre rib takes the grooves away where the load is least, so the
+    // pattern's own loss on a flat road lies between the slick's and the
+    // blocks'. Staggered blocks enter the patch one column at a time.
+    let t = tyre(&captif(), 1);
+    let flat = Profile::flat(2e-4, 2.8);
+    let cols = t.grid.columns();
+    let blocks = TreadParams::default();
+    let slick = run_tread(
+        &flat,
+        &t,
+        TreadParams {
+            void_elements: 0,
+            ..blocks
+        },
+    );
+    let all_rib = run_tread(
+        &flat,
+        &t,
+        TreadParams {
+            rib_columns: cols,
+            ..blocks
+        },
+    );
+    assert_eq!(all_rib.rrc_texture, slick.rrc_texture);
+    assert_eq!(all_rib.histories.total_force_n, slick.histories.total_force_n);
+    let patterned = run_tread(&flat, &t, blocks);
+    let rib = run_tread(
+        &flat,
+        &t,
+        TreadParams {
+            rib_columns: 2,
+            ..blocks
+        },
+    );
+    println!(
+        "flat road: slick {:.3e}, centre rib {:.3e}, blocks {:.3e}",
+        slick.rrc_texture, rib.rrc_texture, patterned.rrc_texture
+    );
+    assert!(slick.rrc_texture.abs() < rib.rrc_texture && rib.rrc_texture < patterned.rrc_texture);
+    // Which columns are the rib: the middle two of eight, symmetric.
+    let ribbed = TreadParams {
+        rib_columns: 2,
+        ..blocks
+    };
+    let which: Vec<bool> = (0..8).map(|c| ribbed.is_rib(c, 8)).collect();
+    assert_eq!(which, [false, false, false, true, true, false, false, false]);
+    assert!((0..8).all(|c| !blocks.is_rib(c, 8)));
+    // Stagger: the total force on a flat road varies less when the blocks
+    // of the columns enter one after another than all at once.
+    let staggered = run_tread(
+        &flat,
+        &t,
+        TreadParams {
+            column_stagger_elements: 3,
+            ..blocks
+        },
+    );
+    let spread = |r: &RunResult| {
+        let f = &r.histories.total_force_n[r.histories.total_force_n.len() / 2..];
+        f.iter().cloned().fold(f64::MIN, f64::max) - f.iter().cloned().fold(f64::MAX, f64::min)
+    };
+    println!(
+        "force spread: straight {:.1} N, staggered {:.1} N",
+        spread(&patterned),
+        spread(&staggered)
+    );
+    assert!(spread(&staggered) < spread(&patterned));
+}

@@ -21,6 +21,8 @@ const FIELDS = {
   block_width_mm: ['block-width', 'number'],
   block_height_mm: ['block-height', 'number'],
   void_elements: ['voids', 'number'],
+  column_stagger_elements: ['stagger', 'number'],
+  rib_columns: ['ribs', 'number'],
   tread_stiffness_n_per_m: ['tread-k', 'number'],
   tread_damping_ns_per_m: ['tread-d', 'number'],
   shear_modulus_mpa: ['tread-g', 'number'],

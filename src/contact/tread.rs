@@ -33,6 +33,13 @@ pub struct TreadParams {
     /// Lateral offset of the pattern between neighbouring columns, in
     /// elements (0: grooves straight across the tread).
     pub column_stagger_elements: usize,
+    /// The central columns that run without grooves: a centre rib, as most
+    /// passenger treads have, the blocks outside it (issue 13, the block
+    /// pattern across). Counted across the centre line: with an even
+    /// number of columns, 2 makes the two middle columns a rib (an odd
+    /// count rounds down to even there). 0: blocks across the whole tread.
+    #[serde(default)]
+    pub rib_columns: usize,
 }
 
 impl Default for TreadParams {
@@ -47,6 +54,7 @@ impl Default for TreadParams {
             damping_ns_per_m: 5.0,
             shear_modulus_pa: 0.6e6,
             column_stagger_elements: 0,
+            rib_columns: 0,
         }
     }
 }
@@ -67,6 +75,7 @@ impl TreadParams {
             0.0,
             100.0,
         )?;
+        check_range("tread.rib_columns", self.rib_columns as f64, 0.0, 64.0)?;
         Ok(())
     }
 
@@ -105,8 +114,16 @@ impl TreadParams {
             block_width_m: self.block_width_m / m,
             stiffness_n_per_m: self.stiffness_n_per_m / m,
             damping_ns_per_m: self.damping_ns_per_m / m,
+            // The rib keeps its width in mm.
+            rib_columns: self.rib_columns * columns_per_column.max(1),
             ..*self
         }
+    }
+
+    /// Whether `column` of `columns` lies in the centre rib: its centre is
+    /// within `rib_columns` / 2 column pitches of the tread's centre line.
+    pub fn is_rib(&self, column: usize, columns: usize) -> bool {
+        (2 * column as i64 + 1 - columns as i64).unsigned_abs() < self.rib_columns as u64
     }
 
     /// Pattern period in elements.
@@ -116,7 +133,10 @@ impl TreadParams {
 
     /// Whether tread element `material_index` (counted along the
     /// circumference) in `column` is rubber (true) or a void.
-    pub fn is_solid(&self, material_index: i64, column: usize) -> bool {
+    pub fn is_solid(&self, material_index: i64, column: usize, columns: usize) -> bool {
+        if self.is_rib(column, columns) {
+            return true;
+        }
         let p = self.period_elements() as i64;
         let shifted = material_index + (column * self.column_stagger_elements) as i64;
         shifted.rem_euclid(p) < self.elements_per_block as i64

@@ -231,7 +231,7 @@ impl<'a> Stepper<'a> {
 
     pub fn is_solid(&self, node: usize, step: i64) -> bool {
         let (row, col) = (node / self.columns, node % self.columns);
-        self.tread.stiffness_n_per_m > 0.0 && self.tread.is_solid(self.material_index(row, step), col)
+        self.tread.stiffness_n_per_m > 0.0 && self.tread.is_solid(self.material_index(row, step), col, self.columns)
     }
 
     /// The solid ones of the solved nodes after `step` steps (as indices

@@ -29,6 +29,14 @@ pub struct RrcArgs {
     /// Void (groove) length between blocks, elements (0: slick).
     #[arg(long)]
     void_elements: Option<usize>,
+    /// Offset of the block pattern from one column to the next, elements
+    /// (0: grooves straight across; staggered blocks otherwise).
+    #[arg(long)]
+    column_stagger_elements: Option<usize>,
+    /// Central columns that run as a rib, without grooves (2: the two
+    /// middle columns of 20 mm; 0: blocks across the whole tread).
+    #[arg(long)]
+    rib_columns: Option<usize>,
     /// Spring-dampers per 15 mm tread block; sets the element length δx
     /// (default 7: δx = 2.14 mm). A refined grid of the same tread, for
     /// convergence studies: voids keep their length, and each element's
@@ -153,6 +161,13 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     let params = &mut request.run;
     if let Some(v) = args.void_elements {
         params.tread.void_elements = v;
+    }
+    if let Some(v) = args.column_stagger_elements {
+        params.tread.column_stagger_elements = v;
+    }
+    if let Some(v) = args.rib_columns {
+        // Given in columns of the grid as asked; a split grid has split them already.
+        params.tread.rib_columns = v * args.columns_per_column;
     }
     if let Some(v) = args.tread_stiffness_n_per_m {
         params.tread.stiffness_n_per_m = v;
