@@ -10,8 +10,8 @@
 // The scan is `texroll synth --category SMA --seed 1 --width-mm 200
 // --line-spacing-mm 1.2` (2.8 m × 200 mm at 0.2 × 1.2 mm, 2.35 million
 // heights, near the readers' limit of 2.5 million points), written as an
-// x, y, z point list in mm: about 62 MB of text, near the reader's limit of
-// 64 MiB. The page then starts the rolling resistance of the scan, which is
+// x, y, z point list in mm: about 53 MiB of text (the reader's limit is
+// 64 MiB). The page then starts the rolling resistance of the scan, which is
 // cancelled.
 
 import { execFileSync } from 'node:child_process';
@@ -68,7 +68,10 @@ try {
     const ms = Date.now() - t0;
     const [maxGap, at, status] = await page.evaluate(() => {
       clearInterval(window.__tick);
-      return [window.__gaps.max, window.__gaps.at, document.getElementById('status').textContent];
+      const g = window.__gaps;
+      const now = performance.now();
+      if (now - g.last > g.max) [g.max, g.at] = [now - g.last, g.last - g.start];
+      return [g.max, g.at, document.getElementById('status').textContent];
     });
     results.push({ ms, maxGap, at, status });
     if (await page.isVisible('#rrc-cancel')) await page.click('#rrc-cancel');

@@ -784,6 +784,20 @@ fn rrc_takes_the_pattern_across_a_centre_rib_and_staggered_blocks() {
     assert_eq!(ribs["rrc_texture"], slick["rrc_texture"]);
     let staggered = json(&["--column-stagger-elements", "3"]);
     assert_ne!(staggered["rrc_texture"], json(&[])["rrc_texture"]);
-    let bad = texroll(&["rrc", sine, "--rib-columns", "99"]);
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("tread.rib_columns"));
+    for bad in [
+        texroll(&["rrc", sine, "--rib-columns", "99"]),
+        texroll(&["rrc", sine, "--rib-columns", "3"]),
+    ] {
+        assert!(!bad.status.success());
+        assert!(String::from_utf8_lossy(&bad.stderr).contains("tread.rib_columns"));
+    }
+    let split = texroll(&[
+        "rrc",
+        sine,
+        "--columns-per-column",
+        "2",
+        "--column-stagger-elements",
+        "3",
+    ]);
+    assert!(!split.status.success() && String::from_utf8_lossy(&split.stderr).contains("--columns-per-column"));
 }

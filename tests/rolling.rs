@@ -544,9 +544,11 @@ fn run_tread(profile: &Profile, tyre: &TyreModel, tread: TreadParams) -> RunResu
 fn a_centre_rib_takes_its_grooves_away_and_a_tread_all_rib_is_the_slick() {
     // Issue 13, the block pattern across: a rib is rubber all round, so a
     // tread whose every column is a rib is the slick tread, run for run;
-    // a centre rib takes the grooves away where the load is least, so the
+    // a centre rib takes the grooves of the middle columns away, so the
     // pattern's own loss on a flat road lies between the slick's and the
     // blocks'. Staggered blocks enter the patch one column at a time.
+    // (All rib and slick meet the road in the same windows: both are
+    // measured over whole road periods, control.rs.)
     let t = tyre(&captif(), 1);
     let flat = Profile::flat(2e-4, 2.8);
     let cols = t.grid.columns();
@@ -583,6 +585,36 @@ fn a_centre_rib_takes_its_grooves_away_and_a_tread_all_rib_is_the_slick() {
         slick.rrc_texture, rib.rrc_texture, patterned.rrc_texture
     );
     assert!(slick.rrc_texture.abs() < rib.rrc_texture && rib.rrc_texture < patterned.rrc_texture);
+    // The rib keeps the pattern symmetric, so the half solve holds: a
+    // stagger of one whole period is the same pattern, solved in full.
+    let full = run_tread(
+        &flat,
+        &t,
+        TreadParams {
+            rib_columns: 2,
+            column_stagger_elements: blocks.period_elements(),
+            ..blocks
+        },
+    );
+    assert!(
+        (full.rrc_texture - rib.rrc_texture).abs() < 1e-6 * rib.rrc_texture,
+        "full {} vs half {}",
+        full.rrc_texture,
+        rib.rrc_texture
+    );
+    // An odd rib would not be symmetric about the centre line: refused.
+    assert!(TreadParams {
+        rib_columns: 3,
+        ..blocks
+    }
+    .validate()
+    .is_err());
+    // A refined grid keeps the stagger's length in mm, as the voids'.
+    let staggered7 = TreadParams {
+        column_stagger_elements: 3,
+        ..blocks
+    };
+    assert_eq!(staggered7.refined(14).column_stagger_elements, 6);
     // Which columns are the rib: the middle two of eight, symmetric.
     let ribbed = TreadParams {
         rib_columns: 2,

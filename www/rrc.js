@@ -473,9 +473,10 @@ function keepTreadOnRefine() {
     blocks.dataset.previous = blocks.value;
     if (!field('block-elements').ok || !(from > 0) || from === to) return;
     const ratio = from / to;
-    $('voids').value = String(Math.round(Number($('voids').value) / ratio));
+    // Voids and stagger keep their length in mm (TreadParams::refined).
+    for (const id of ['voids', 'stagger']) $(id).value = String(Math.round(Number($(id).value) / ratio));
     for (const id of ['tread-k', 'tread-d']) $(id).value = String(Number((Number($(id).value) * ratio).toPrecision(12)));
-    for (const id of ['voids', 'tread-k', 'tread-d']) field(id);
+    for (const id of ['voids', 'stagger', 'tread-k', 'tread-d']) field(id);
   });
 }
 

@@ -35,10 +35,9 @@ pub struct TreadParams {
     pub column_stagger_elements: usize,
     /// The central columns that run without grooves: a centre rib, as most
     /// passenger treads have, the blocks outside it (issue 13, the block
-    /// pattern across). Counted across the centre line: with an even
-    /// number of columns, 2 makes the two middle columns a rib (an odd
-    /// count rounds down to even there). 0: blocks across the whole tread.
-    #[serde(default)]
+    /// pattern across). An even number, counted across the centre line of
+    /// the (even) columns, so that the pattern stays symmetric: 2 makes the
+    /// two middle columns a rib. 0: blocks across the whole tread.
     pub rib_columns: usize,
 }
 
@@ -76,6 +75,13 @@ impl TreadParams {
             100.0,
         )?;
         check_range("tread.rib_columns", self.rib_columns as f64, 0.0, 64.0)?;
+        if self.rib_columns % 2 == 1 {
+            return Err(Error::parameter(
+                "tread.rib_columns",
+                self.rib_columns,
+                "must be even: the rib lies symmetric about the tread's centre line, between its columns",
+            ));
+        }
         Ok(())
     }
 
@@ -98,6 +104,8 @@ impl TreadParams {
         };
         let scale = t.element_length_m() / old_dx;
         t.void_elements = (self.void_elements as f64 * old_dx / t.element_length_m()).round() as usize;
+        t.column_stagger_elements =
+            (self.column_stagger_elements as f64 * old_dx / t.element_length_m()).round() as usize;
         t.stiffness_n_per_m *= scale;
         t.damping_ns_per_m *= scale;
         t

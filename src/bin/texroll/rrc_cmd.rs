@@ -33,8 +33,8 @@ pub struct RrcArgs {
     /// (0: grooves straight across; staggered blocks otherwise).
     #[arg(long)]
     column_stagger_elements: Option<usize>,
-    /// Central columns that run as a rib, without grooves (2: the two
-    /// middle columns of 20 mm; 0: blocks across the whole tread).
+    /// Central columns that run as a rib, without grooves: an even number
+    /// (2: the two middle columns; 0: blocks across the whole tread).
     #[arg(long)]
     rib_columns: Option<usize>,
     /// Spring-dampers per 15 mm tread block; sets the element length δx
@@ -163,11 +163,14 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
         params.tread.void_elements = v;
     }
     if let Some(v) = args.column_stagger_elements {
+        if args.columns_per_column > 1 && v > 0 {
+            return Err("--column-stagger-elements offsets whole 20 mm blocks; with --columns-per-column the halves of a block would be offset from each other".into());
+        }
         params.tread.column_stagger_elements = v;
     }
     if let Some(v) = args.rib_columns {
-        // Given in columns of the grid as asked; a split grid has split them already.
-        params.tread.rib_columns = v * args.columns_per_column;
+        // In columns of the block width; split_columns ran above, so scale here.
+        params.tread.rib_columns = v.saturating_mul(args.columns_per_column);
     }
     if let Some(v) = args.tread_stiffness_n_per_m {
         params.tread.stiffness_n_per_m = v;
