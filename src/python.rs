@@ -40,43 +40,16 @@ fn from_dict<T: DeserializeOwned + Default>(what: &str, value: Option<&Bound<'_,
 /// A value as the CLI's JSON would give it to Python (`json.loads`): tuples
 /// as lists, non-finite numbers as None.
 fn to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
-    let json = serde_json::to_value(value).map_err(fail)?;
-    pythonize::pythonize(py, &json).map_err(fail)
+    json_to_py(py, &serde_json::to_value(value).map_err(fail)?)
 }
 
-/// A profile from heights in mm on a uniform grid of `spacing_mm`, whose
-/// first sample is at `start_mm` (ISO 13473-1 baselines are laid from x = 0).
+fn json_to_py<'py>(py: Python<'py>, value: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    pythonize::pythonize(py, value).map_err(fail)
+}
+
+/// A profile from a numpy array of heights in mm ([`Profile::from_heights_mm`]).
 fn profile_from(heights_mm: &PyReadonlyArray1<'_, f64>, spacing_mm: f64, start_mm: f64) -> PyResult<Profile> {
-    if !(spacing_mm.is_finite() && spacing_mm > 0.0) {
-        return Err(fail(format!("spacing_mm = {spacing_mm}: must be a positive number")));
-    }
-    if !start_mm.is_finite() {
-        return Err(fail(format!("start_mm = {start_mm}: must be a finite number")));
-    }
-    let view = heights_mm.as_array();
-    if let Some((i, z)) = view.iter().enumerate().find(|(_, z)| !z.is_finite()) {
-        return Err(fail(format!(
-            "heights_mm[{i}] = {z}: heights must be finite (interpolate drop-outs first)"
-        )));
-    }
-    // The reader's limits (docs/cli.md, "Profile files"), with its messages.
-    let length_mm = view.len().saturating_sub(1) as f64 * spacing_mm;
-    if length_mm < crate::profile::MIN_LENGTH_MM {
-        return Err(fail(crate::profile::ReadError::TooShort {
-            length_mm,
-            min_mm: crate::profile::MIN_LENGTH_MM,
-        }));
-    }
-    if view.len() > crate::profile::MAX_SAMPLES {
-        return Err(fail(crate::profile::ReadError::TooManySamples {
-            samples: view.len(),
-            limit: crate::profile::MAX_SAMPLES,
-        }));
-    }
-    let mut p = Profile::from_heights(spacing_mm / 1e3, view.iter().map(|z| z / 1e3).collect(), "array");
-    p.start_m = start_mm / 1e3;
-    p.report.native_spacing_mm = spacing_mm;
-    Ok(p)
+    Profile::from_heights_mm(heights_mm.as_array().iter().copied(), spacing_mm, start_mm).map_err(fail)
 }
 
 /// Reads a profile file's bytes: heights (mm, drop-outs interpolated), spacing and start (mm), the drop-out mask and the reader's report.
@@ -194,21 +167,13 @@ impl Model {
                 Ok::<_, crate::Error>((metrics, result))
             })
             .map_err(fail)?;
-        let mut value = serde_json::to_value(&result).map_err(fail)?;
-        let metrics = serde_json::to_value(&metrics).map_err(fail)?;
-        if let Some(obj) = value.as_object_mut() {
-            obj.remove("node_histories");
-            if !histories {
+        let mut value = crate::report::RrcReport { metrics, result }.to_json().map_err(fail)?;
+        if !histories {
+            if let Some(obj) = value.as_object_mut() {
                 obj.remove("histories");
             }
-            for key in [
-                "mpd_mm", "etd_mm", "rms_mm", "ra_mm", "rsk", "rku", "lmi_db", "lma_db", "lme_db",
-            ] {
-                obj.insert(key.into(), metrics[key].clone());
-            }
-            obj.insert("metrics".into(), metrics);
         }
-        to_py(py, &value)
+        json_to_py(py, &value)
     }
 }
 

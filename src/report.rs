@@ -468,6 +468,28 @@ pub struct RrcReport {
     pub result: RunResult,
 }
 
+impl RrcReport {
+    /// The JSON of `texroll rrc --json` (and of the Python package's
+    /// `rrc`): the run's fields without the per-node histories of
+    /// `--dump`, the metrics under `metrics`, and their headline keys
+    /// (`mpd_mm`, `rms_mm`, `lma_db`, …) at the top level too.
+    pub fn to_json(&self) -> Result<serde_json::Value, Error> {
+        let json = |e: serde_json::Error| Error::Analysis(format!("internal error: {e}"));
+        let mut value = serde_json::to_value(&self.result).map_err(json)?;
+        let metrics = serde_json::to_value(&self.metrics).map_err(json)?;
+        if let Some(obj) = value.as_object_mut() {
+            obj.remove("node_histories");
+            for key in [
+                "mpd_mm", "etd_mm", "rms_mm", "ra_mm", "rsk", "rku", "lmi_db", "lma_db", "lme_db",
+            ] {
+                obj.insert(key.into(), metrics[key].clone());
+            }
+            obj.insert("metrics".into(), metrics);
+        }
+        Ok(value)
+    }
+}
+
 /// Reads a profile file, computes its metrics, builds (or takes the bundled)
 /// tyre model for the request's operating point and runs the contact
 /// simulation: the whole of `texroll rrc` and of the page's computation.

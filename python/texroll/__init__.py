@@ -225,23 +225,26 @@ def rrc_along(
         **run,
     )
     if not r.get("segments"):
-        length_m = (len(heights_mm) - 1) * float(spacing_mm) / 1e3
-        force, load = r.get("mean_contact_force_n"), r.get("load_n")
-        r["segments"] = [
-            {
-                "start_m": 0.0,
-                "end_m": length_m,
-                "mpd_mm": r["mpd_mm"],
-                "rms_mm": r["rms_mm"],
-                "rrc_texture": r["rrc_texture"],
-                "rrc_texture_standard_error": r.get("rrc_texture_standard_error"),
-                "mean_contact_force_n": r["mean_contact_force_n"],
-                "load_error": force / load - 1.0 if force is not None and load else None,
-                "converged": bool(r["converged"]) and r.get("failure") is None,
-                "grid_clear": r["grid_clear"],
-            }
-        ]
+        r["segments"] = [_whole_run_segment(r, (len(heights_mm) - 1) * float(spacing_mm) / 1e3)]
     return r
+
+
+def _whole_run_segment(r: Dict[str, Any], length_m: float) -> Dict[str, Any]:
+    """A run of a profile no longer than a segment (repeated, not rolled
+    along) as the one segment of its length, in the fields of ``segments``."""
+    force, load = r.get("mean_contact_force_n"), r.get("load_n")
+    return {
+        "start_m": 0.0,
+        "end_m": length_m,
+        "mpd_mm": r["mpd_mm"],
+        "rms_mm": r["rms_mm"],
+        "rrc_texture": r["rrc_texture"],
+        "rrc_texture_standard_error": r.get("rrc_texture_standard_error"),
+        "mean_contact_force_n": force,
+        "load_error": force / load - 1.0 if force is not None and load else None,
+        "converged": bool(r["converged"]) and r.get("failure") is None,
+        "grid_clear": r["grid_clear"],
+    }
 
 
 def synth(category: str, seed: int, *, length_m: float = 2.8, spacing_mm: float = 0.2) -> np.ndarray:

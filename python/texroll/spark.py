@@ -103,45 +103,31 @@ def _segment_rows(model: texroll.Model, route: str, lane: str, chainage_m: Any, 
     r = model.rrc(h, float(spacing_mm), 0.0, False)
     failure = r.get("failure")
     base = dict(route=route, lane=lane, line_chainage_m=chainage_m)
-    if r.get("segments"):
-        rows = []
-        for s in r["segments"]:
-            # Each segment stands on its own convergence (the run's failure
-            # names the segments that missed the load).
-            ok = bool(s["converged"]) and s["rrc_texture"] is not None
-            why = None if ok else f"not converged: {failure or 'the load was not met in this segment'}"
-            rows.append(
-                dict(
-                    base,
-                    chainage_from_m=chainage_m + s["start_m"],
-                    chainage_to_m=chainage_m + s["end_m"],
-                    mpd_mm=s["mpd_mm"],
-                    rms_mm=s["rms_mm"],
-                    rrc_total=r["rrc_smooth"] + s["rrc_texture"] if ok else None,
-                    rrc_texture=s["rrc_texture"] if ok else None,
-                    rrc_texture_standard_error=s["rrc_texture_standard_error"] if ok else None,
-                    converged=ok,
-                    error=why,
-                )
+    # A row no longer than a segment was run as a repeated profile: its
+    # whole run is its one segment.
+    segments = r.get("segments") or [texroll._whole_run_segment(r, (len(h) - 1) * float(spacing_mm) / 1e3)]
+    rows = []
+    for s in segments:
+        # Each segment stands on its own convergence (the run's failure
+        # names the segments that missed the load). As `texroll batch`
+        # writes it, a failed run has no RRC, and says why.
+        ok = bool(s["converged"]) and s["rrc_texture"] is not None
+        why = None if ok else f"not converged: {failure or 'the load was not met in this segment'}"
+        rows.append(
+            dict(
+                base,
+                chainage_from_m=chainage_m + s["start_m"],
+                chainage_to_m=chainage_m + s["end_m"],
+                mpd_mm=s["mpd_mm"],
+                rms_mm=s["rms_mm"],
+                rrc_total=r["rrc_smooth"] + s["rrc_texture"] if ok else None,
+                rrc_texture=s["rrc_texture"] if ok else None,
+                rrc_texture_standard_error=s["rrc_texture_standard_error"] if ok else None,
+                converged=ok,
+                error=why,
             )
-        return rows
-    ok = failure is None
-    length_m = (len(h) - 1) * float(spacing_mm) / 1e3
-    # As `texroll batch` writes it: a failed run has no RRC, and says why.
-    return [
-        dict(
-            base,
-            chainage_from_m=chainage_m,
-            chainage_to_m=chainage_m + length_m,
-            mpd_mm=r["mpd_mm"],
-            rms_mm=r["rms_mm"],
-            rrc_total=r["rrc_total"] if ok else None,
-            rrc_texture=r["rrc_texture"] if ok else None,
-            rrc_texture_standard_error=r.get("rrc_texture_standard_error") if ok else None,
-            converged=bool(r["converged"]) and ok,
-            error=None if ok else f"not converged: {failure}",
         )
-    ]
+    return rows
 
 
 def _partition_runner(request_json, tyres, tasks):

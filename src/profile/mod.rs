@@ -222,6 +222,59 @@ impl Profile {
         }
     }
 
+    /// A profile from heights given in code, in mm on a uniform grid of
+    /// `spacing_mm` whose first sample is at `start_mm` (ISO 13473-1 lays
+    /// its baselines from x = 0): the Python package's arrays and `batch
+    /// --stdin-jsonl`'s records. Checked as the reader checks a file: a
+    /// positive spacing, finite heights, at least one 100 mm baseline, at
+    /// most [`MAX_SAMPLES`] samples.
+    pub fn from_heights_mm(
+        heights_mm: impl ExactSizeIterator<Item = f64>,
+        spacing_mm: f64,
+        start_mm: f64,
+    ) -> Result<Profile, crate::Error> {
+        use crate::Error;
+        if !(spacing_mm.is_finite() && spacing_mm > 0.0) {
+            return Err(Error::Analysis(format!(
+                "spacing_mm = {spacing_mm}: must be a positive number"
+            )));
+        }
+        if !start_mm.is_finite() {
+            return Err(Error::Analysis(format!(
+                "start_mm = {start_mm}: must be a finite number"
+            )));
+        }
+        let mut heights_m = Vec::with_capacity(heights_mm.len().min(MAX_SAMPLES + 1));
+        for (i, z) in heights_mm.enumerate() {
+            if !z.is_finite() {
+                return Err(Error::Analysis(format!(
+                    "heights_mm[{i}] = {z}: heights must be finite (interpolate drop-outs first)"
+                )));
+            }
+            heights_m.push(z / 1e3);
+        }
+        let n = heights_m.len();
+        let length_mm = n.saturating_sub(1) as f64 * spacing_mm;
+        if length_mm < MIN_LENGTH_MM {
+            return Err(ReadError::TooShort {
+                length_mm,
+                min_mm: MIN_LENGTH_MM,
+            }
+            .into());
+        }
+        if n > MAX_SAMPLES {
+            return Err(ReadError::TooManySamples {
+                samples: n,
+                limit: MAX_SAMPLES,
+            }
+            .into());
+        }
+        let mut p = Profile::from_heights(spacing_mm / 1e3, heights_m, "array");
+        p.start_m = start_mm / 1e3;
+        p.report.native_spacing_mm = spacing_mm;
+        Ok(p)
+    }
+
     pub fn len(&self) -> usize {
         self.heights_m.len()
     }

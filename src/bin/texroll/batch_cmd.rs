@@ -122,29 +122,11 @@ struct Record {
 }
 
 /// One `--stdin-jsonl` record's run: the profile checked as the Python
-/// package checks an array (finite heights, a positive spacing, at least
-/// one 100 mm baseline), then its metrics and RRC.
-fn run_record(line: &str, request: &RrcRequest) -> Result<(MetricCells, texroll::rolling::RunResult), String> {
-    let r: Record = serde_json::from_str(line).map_err(|e| e.to_string())?;
-    if !(r.spacing_mm.is_finite() && r.spacing_mm > 0.0) {
-        return Err(format!("spacing_mm = {}: must be a positive number", r.spacing_mm));
-    }
-    if r.heights_mm.len() > texroll::profile::MAX_SAMPLES {
-        return Err(format!(
-            "{} heights: more than the limit of {} a profile",
-            r.heights_mm.len(),
-            texroll::profile::MAX_SAMPLES
-        ));
-    }
-    if let Some((i, z)) = r.heights_mm.iter().enumerate().find(|(_, z)| !z.is_finite()) {
-        return Err(format!("heights_mm[{i}] = {z}: heights must be finite"));
-    }
-    let mut p = texroll::profile::Profile::from_heights(
-        r.spacing_mm / 1e3,
-        r.heights_mm.iter().map(|z| z / 1e3).collect(),
-        "json",
-    );
-    p.start_m = r.start_mm / 1e3;
+/// package checks an array ([`texroll::profile::Profile::from_heights_mm`]),
+/// then its metrics and RRC.
+fn run_record(r: &Record, request: &RrcRequest) -> Result<(MetricCells, texroll::rolling::RunResult), String> {
+    let p = texroll::profile::Profile::from_heights_mm(r.heights_mm.iter().copied(), r.spacing_mm, r.start_mm)
+        .map_err(|e| e.to_string())?;
     let metrics = texroll::report::metrics_report(&p, &request.analysis).map_err(|e| e.to_string())?;
     let result = texroll::report::run_profile(&p, request, &mut |_| true).map_err(|e| e.to_string())?;
     Ok((profile_cells(&metrics), result))
@@ -184,11 +166,12 @@ fn row(name: &str, outcome: &Outcome) -> Vec<String> {
 }
 
 pub fn run(args: BatchArgs) -> Result<(), String> {
-    let mut request = match &args.request {
+    let request = match &args.request {
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            let r: RrcRequest = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+            let mut r: RrcRequest = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
             r.run.validate().map_err(|e| format!("{}: {e}", path.display()))?;
+            args.road.apply_keeping_unevenness(&mut r)?;
             r
         }
         None => {
@@ -196,41 +179,39 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
             r.tyre.operating_point = args.operating.point();
             args.belt.apply(&mut r.tyre.tyre);
             r.run.measured_windows = args.windows;
+            args.road.apply(&mut r)?;
             r
         }
     };
-    if args.request.is_some() {
-        args.road.apply_keeping_unevenness(&mut request)?;
-    } else {
-        args.road.apply(&mut request)?;
-    }
     let (names, results): (Vec<String>, Vec<Outcome>) = if args.stdin_jsonl {
         let lines: Vec<String> = std::io::stdin()
             .lines()
             .collect::<Result<_, _>>()
             .map_err(|e| format!("standard input: {e}"))?;
-        let lines: Vec<(usize, String)> = lines
-            .into_iter()
+        // Each line parsed once: its record (or why not), by line number.
+        let records: Vec<(usize, Result<Record, String>)> = lines
+            .iter()
             .enumerate()
             .filter(|(_, l)| !l.trim().is_empty())
+            .map(|(k, l)| (k + 1, serde_json::from_str::<Record>(l).map_err(|e| e.to_string())))
             .collect();
-        let results = map_on_all_cores(&lines, |(_, line)| {
+        let results = map_on_all_cores(&records, |(k, record)| {
             let started = std::time::Instant::now();
-            guarded(|| run_record(line, &request)).map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
+            match record {
+                Ok(r) => guarded(|| run_record(r, &request)),
+                Err(e) => Err(e.clone()),
+            }
+            .map(|(m, r)| (m, r, started.elapsed().as_secs_f64()))
+            .map_err(|e| format!("line {k}: {e}"))
         });
-        let names = lines
+        let names = records
             .iter()
-            .map(|(k, line)| {
-                serde_json::from_str::<Record>(line)
+            .map(|(k, r)| {
+                r.as_ref()
                     .ok()
-                    .and_then(|r| r.name)
-                    .unwrap_or_else(|| format!("line {}", k + 1))
+                    .and_then(|r| r.name.clone())
+                    .unwrap_or_else(|| format!("line {k}"))
             })
-            .collect();
-        let results = results
-            .into_iter()
-            .zip(&lines)
-            .map(|(r, (k, _))| r.map_err(|e| format!("line {}: {e}", k + 1)))
             .collect();
         (names, results)
     } else {

@@ -259,26 +259,14 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
         write_segments_csv(path, &result)?;
     }
     if args.json {
-        let mut value = serde_json::to_value(&result).map_err(|e| e.to_string())?;
-        if let Some(obj) = value.as_object_mut() {
-            obj.remove("node_histories");
-            obj.insert(
-                "metrics".into(),
-                serde_json::to_value(&metrics).map_err(|e| e.to_string())?,
-            );
-
-            for key in [
-                "mpd_mm", "etd_mm", "rms_mm", "ra_mm", "rsk", "rku", "lmi_db", "lma_db", "lme_db",
-            ] {
-                let v = serde_json::to_value(&metrics).map_err(|e| e.to_string())?[key].clone();
-                obj.insert(key.into(), v);
-            }
-        }
+        let report = texroll::RrcReport { metrics, result };
+        let value = report.to_json().map_err(|e| e.to_string())?;
         println!("{}", serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?);
+        exit_status(&args, &report.result)
     } else {
         print_result(&args.file, &result, metrics.rms_mm, metrics.mpd_mm);
+        exit_status(&args, &result)
     }
-    exit_status(&args, &result)
 }
 
 /// A run that did not converge fails the command, unless allowed.
