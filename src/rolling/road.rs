@@ -11,7 +11,7 @@
 //! the local texture into a ramp over the whole road, which is long-wave
 //! content the road does not have.
 
-use rustfft::{num_complex::Complex, FftPlanner};
+use rustfft::num_complex::Complex;
 
 use crate::contact::{ContactLaw, ElementLaw, TreadParams};
 use crate::error::Error;
@@ -203,9 +203,8 @@ pub(crate) fn edit_periodic_spectrum(heights_m: &[f64], edit: impl FnOnce(&mut [
     let n = h.len();
     let mean = h.iter().sum::<f64>() / n as f64;
     let mut buf: Vec<Complex<f64>> = h.iter().map(|z| Complex::new(z - mean, 0.0)).collect();
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(n).process(&mut buf);
+    crate::texture::fft::forward(n).process(&mut buf);
     edit(&mut buf);
-    planner.plan_fft_inverse(n).process(&mut buf);
+    crate::texture::fft::inverse(n).process(&mut buf);
     (buf.iter().map(|c| c.re / n as f64).collect(), mean)
 }

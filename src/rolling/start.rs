@@ -104,7 +104,7 @@ impl QuasiStatic {
             let guess = self.warm[j]
                 .clone()
                 .filter(|g| g.len() == solid.len())
-                .unwrap_or_else(|| e.clone());
+                .unwrap_or_else(|| self.smooth_road_guess(st, &solid, &e, &compliance));
             let problem = StepProblem {
                 nodes: &solid,
                 e_m: &e,
@@ -117,6 +117,27 @@ impl QuasiStatic {
             self.warm[j] = Some(sol.indentation_m);
         }
         total / self.steps.len().max(1) as f64
+    }
+
+    /// A first guess at a position's indentations: those the smooth-road
+    /// forces leave on this road, δ = e − (C + a) F_init over the solid
+    /// nodes (the step equation of the module docs with F = F_init). The
+    /// free gaps δ = e lack the belt's deflection under the whole load;
+    /// from here Newton has only the texture's local contact to find (on
+    /// the generated macrotexture 3 iterations a position, against 9 from
+    /// the free gaps). The solution is the same to the solver's tolerance.
+    fn smooth_road_guess(&self, st: &Stepper, solid: &[usize], e: &[f64], compliance: &[f64]) -> Vec<f64> {
+        let f_init = &st.tyre().f_init_n;
+        let force: Vec<f64> = solid.iter().map(|&v| f_init[st.solved_nodes()[v]]).collect();
+        solid
+            .iter()
+            .enumerate()
+            .map(|(r, &u)| {
+                let row = self.solver.matrix_row(u);
+                let belt: f64 = solid.iter().zip(&force).map(|(&v, f)| row[v] * f).sum();
+                e[r] - belt - compliance[r] * force[r]
+            })
+            .collect()
     }
 
     /// The offset at which the mean force over the positions equals

@@ -8,6 +8,7 @@ pub mod category;
 pub mod category_area;
 mod detrend;
 mod envelope;
+pub(crate) mod fft;
 mod filter;
 mod mpd;
 pub mod plausible;

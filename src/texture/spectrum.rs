@@ -17,7 +17,7 @@
 //! Texture ranges (ISO 13473-2 / the M+P report): micro λc ≤ 0.4 mm,
 //! macro 0.5-50 mm, mega 63-500 mm; Lmi, Lma, Lme are their energetic sums.
 
-use rustfft::{num_complex::Complex, FftPlanner};
+use rustfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
 
 use super::detrend::remove_line;
@@ -82,13 +82,6 @@ pub fn energetic_sum(levels: impl IntoIterator<Item = f64>) -> Option<f64> {
     any.then(|| 10.0 * s.log10())
 }
 
-thread_local! {
-    /// One planner for all periodograms: it keeps each size's plan (and its
-    /// twiddle factors), which an area scan's lateral spectrum, one short
-    /// FFT per column of points, would otherwise recompute thousands of times.
-    static PLANNER: std::cell::RefCell<FftPlanner<f64>> = std::cell::RefCell::new(FftPlanner::new());
-}
-
 /// One-sided periodogram: mean-square contribution of each wavenumber bin,
 /// and the bin spacing in cycles per metre.
 fn periodogram(heights_m: &[f64], spacing_m: f64) -> (Vec<f64>, f64) {
@@ -104,7 +97,9 @@ fn periodogram(heights_m: &[f64], spacing_m: f64) -> (Vec<f64>, f64) {
     let sum_w2: f64 = w.iter().map(|v| v * v).sum();
     let mut buf: Vec<Complex<f64>> = z.iter().zip(&w).map(|(v, wi)| Complex::new(v * wi, 0.0)).collect();
     buf.resize(m, Complex::new(0.0, 0.0));
-    PLANNER.with(|p| p.borrow_mut().plan_fft_forward(m)).process(&mut buf);
+    // One plan per size for all periodograms (an area scan's lateral
+    // spectrum is one short FFT per column of points).
+    super::fft::forward(m).process(&mut buf);
     // Parseval: Σ_k |X_k|² = m Σ (w z)²; mean square of z ≈ Σ(wz)² / Σw².
     let scale = 1.0 / (m as f64 * sum_w2);
     let half = m / 2;

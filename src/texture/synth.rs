@@ -90,7 +90,7 @@ pub fn iso8608_unevenness(gd_n0_m3: f64, n: usize, spacing_m: f64, seed: u64) ->
         buf[k] = Complex::from_polar(amplitude / 2.0, phase);
         buf[n - k] = buf[k].conj();
     }
-    rustfft::FftPlanner::new().plan_fft_inverse(n).process(&mut buf);
+    super::fft::inverse(n).process(&mut buf);
     buf.iter().map(|c| c.re).collect()
 }
 

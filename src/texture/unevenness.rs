@@ -22,7 +22,7 @@
 //! samples at these cut-offs, and the end samples' own texture stays
 //! texture.
 
-use rustfft::{num_complex::Complex, FftPlanner};
+use rustfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
 
 /// Cut-off of the unevenness filter by default, mm: the upper end of
@@ -74,8 +74,7 @@ pub fn split_unevenness(heights_m: &[f64], spacing_m: f64, cutoff_m: f64) -> (Ve
         .chain((0..n).rev())
         .map(|i| Complex::new(heights_m[i] - g(i), 0.0))
         .collect();
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(m).process(&mut buf);
+    super::fft::forward(m).process(&mut buf);
     let period_m = m as f64 * spacing_m;
     for (k, c) in buf.iter_mut().enumerate() {
         let harmonic = k.min(m - k) as f64;
@@ -87,7 +86,7 @@ pub fn split_unevenness(heights_m: &[f64], spacing_m: f64, cutoff_m: f64) -> (Ve
         };
         *c *= gain / m as f64;
     }
-    planner.plan_fft_inverse(m).process(&mut buf);
+    super::fft::inverse(m).process(&mut buf);
     let removed: Vec<f64> = buf[..n].iter().enumerate().map(|(i, c)| c.re + g(i)).collect();
     let kept = heights_m.iter().zip(&removed).map(|(z, r)| z - r).collect();
     (kept, removed)
