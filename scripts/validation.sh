@@ -2,7 +2,8 @@
 # Recomputes the numbers of docs/validation.md with the native CLI, one
 # section at a time: `scripts/validation.sh [SECTION...]` (default: all).
 # Sections: footprint, surfaces, grid, margin, categories, sweep, bands, alpha,
-# threed (2D against 3D of the categories in 3D), lateral (finer lateral grids),
+# threed (2D against 3D of the categories in 3D), threedtrend (their slopes
+# against RMS over three seeds), lateral (finer lateral grids),
 # pavement (RRC on flexible roads: stiffness and loss factor).
 # Needs the CLI built (scripts/test.sh builds target/ci/texroll; or set
 # TEXROLL_BIN). Extra CLI options for every rrc-like call go in
@@ -154,6 +155,53 @@ print(f'| {c} | {cover} | {sq:.3f} | {rms:.3f} | {r2:.3e} | {r3:.3e} | {r3 / r2:
   done
 }
 
+threedtrend() {
+  echo "## threedtrend: RRC_texture against RMS over the six categories x three seeds, 2D (centre line laid across) and 3D (the area), 2.8 m x 200 mm at 0.5 x 1 mm (about 2 min)"
+  : >"$WORK/trend.txt"
+  for c in ISO TLA DAC SMA DPAC PAC; do
+    for s in 1 2 3; do
+      "$BIN" synth --category "$c" --seed "$s" --length-m 2.8 --spacing-mm 0.5 --width-mm 200 --line-spacing-mm 1 --out "$WORK/$c-$s-3d.txt" >/dev/null
+      python3 - "$WORK/$c-$s-3d.txt" "$WORK/$c-$s-line.csv" <<'PY'
+import sys
+rows = [l.split() for l in open(sys.argv[1]) if l[:1] not in "#" and l.strip()]
+with open(sys.argv[2], "w") as f:
+    f.write("x (mm),z (mm)\n")
+    f.writelines(f"{i * 0.5},{z}\n" for i, z in enumerate(rows[len(rows) // 2]))
+PY
+      two=$(rrc "$WORK/$c-$s-line.csv" | field "['rms_mm']" "['rrc_texture']")
+      three=$(rrc "$WORK/$c-$s-3d.txt" | field "['metrics']['areal']['sq_mm']" "['rrc_texture']")
+      echo "$c $s | $two | $three" >>"$WORK/trend.txt"
+    done
+  done
+  python3 - "$WORK/trend.txt" <<'PY'
+import math, sys
+rows = [[p.strip() for p in l.split("|")] for l in open(sys.argv[1])]
+def t975(df):
+    # Student's t quantile by bisection on its CDF (Simpson's rule on the density).
+    pdf = lambda x: math.gamma((df + 1) / 2) / (math.sqrt(df * math.pi) * math.gamma(df / 2)) * (1 + x * x / df) ** (-(df + 1) / 2)
+    cdf = lambda t: 0.5 + sum((pdf(a) + 4 * pdf((a + b) / 2) + pdf(b)) * (b - a) / 6 for a, b in ((t * i / 400, t * (i + 1) / 400) for i in range(400)))
+    lo, hi = 0.0, 20.0
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if cdf(mid) < 0.975 else (lo, mid)
+    return lo
+def fit(xy):
+    n = len(xy); mx = sum(x for x, _ in xy) / n; my = sum(y for _, y in xy) / n
+    sxx = sum((x - mx) ** 2 for x, _ in xy); b = sum((x - mx) * (y - my) for x, y in xy) / sxx
+    s2 = sum((y - my - b * (x - mx)) ** 2 for x, y in xy) / (n - 2)
+    h = t975(n - 2) * math.sqrt(s2 / sxx)
+    r2 = 1 - s2 * (n - 2) / sum((y - my) ** 2 for _, y in xy)
+    return b, b - h, b + h, r2, n
+print("| surface | RMS line [mm] | RRC_texture 2D | Sq [mm] | RRC_texture 3D |")
+print("| --- | --- | --- | --- | --- |")
+for r in rows:
+    print(f"| {r[0]} | {r[1]} | {float(r[2]):.3e} | {r[3]} | {float(r[4]):.3e} |")
+for name, xi, yi in (("2D, against the line's RMS", 1, 2), ("3D, against the line's RMS", 1, 4), ("3D, against Sq", 3, 4)):
+    b, lo, hi, r2, n = fit([(float(r[xi]), float(r[yi])) for r in rows])
+    print(f"| slope {name} | {b * 1e3:.4f}e-3 per mm [{lo * 1e3:.4f}, {hi * 1e3:.4f}] | R2 {r2:.3f} | n {n} | seed's measured 0.78e-3 is {0.78e-3 / b:.0f}x |")
+PY
+}
+
 lateral() {
   echo "## lateral: finer lateral grids (--columns-per-column 1, 2, 4: columns of 20, 10, 5 mm); the SMA scan at 1 and 2 (4 takes minutes)"
   echo "| surface | columns | RRC_texture | outer column load [N per mm] | wall time [s] |"
@@ -225,5 +273,5 @@ json.dump({'model': {'kind': 'one-mass', 'm1_kg': 0.0145, 'm2_kg': 0.0, 'stiffne
 }
 
 sections=("$@")
-[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha threed lateral pavement)
+[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha threed threedtrend lateral pavement)
 for s in "${sections[@]}"; do "$s"; done

@@ -23,6 +23,7 @@
 pub mod campaign;
 pub mod contact;
 pub mod error;
+pub mod parallel;
 pub mod pavement;
 pub mod profile;
 pub mod report;

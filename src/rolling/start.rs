@@ -22,7 +22,7 @@
 //! the belt and the tread between the positions; the dynamic windows then
 //! correct the rest, starting from the tangent stiffness found here.
 
-use crate::contact::{StepProblem, StepSolver};
+use crate::contact::{StepProblem, StepSolution, StepSolver};
 use crate::error::Error;
 
 use super::stepper::Stepper;
@@ -90,33 +90,46 @@ impl QuasiStatic {
         );
     }
 
-    /// Mean total contact force over the positions at `offset_m`, N.
+    /// Mean total contact force over the positions at `offset_m`, N. The
+    /// positions are independent static problems, solved on all cores
+    /// ([`crate::parallel`]) and summed in their order, so the result is
+    /// that of solving them one after another.
     fn mean_force(&mut self, st: &Stepper, offset_m: f64) -> f64 {
-        let tyre = st.tyre();
-        let k = st.tread().stiffness_n_per_m;
+        let jobs: Vec<(i64, Option<Vec<f64>>)> = self.steps.iter().copied().zip(self.warm.drain(..)).collect();
+        let solutions = crate::parallel::map_on_all_cores(&jobs, |(step, warm)| {
+            self.solve_at(st, *step, offset_m, warm.as_deref())
+        });
         let mut total = 0.0;
-        for (j, &step) in self.steps.iter().enumerate() {
-            let (solid, e, laws) = st.solid_nodes_at(step, offset_m, |u, i, p| {
-                p - tyre.undeformed_height_m[i] - self.belt_base_m[u]
-            });
-            // A flexible road's static compliance in series with the tread.
-            let compliance = vec![1.0 / k + st.road_static_compliance_m_per_n(); solid.len()];
-            let guess = self.warm[j]
-                .clone()
-                .filter(|g| g.len() == solid.len())
-                .unwrap_or_else(|| self.smooth_road_guess(st, &solid, &e, &compliance));
-            let problem = StepProblem {
-                nodes: &solid,
-                e_m: &e,
-                tread_compliance_m_per_n: &compliance,
-                laws: &laws,
-            };
-            let sol = self.solver.solve(&problem, &guess);
+        for sol in solutions {
             self.unconverged += usize::from(!sol.converged);
             total += st.mirror_weight() * sol.force_n.iter().sum::<f64>();
-            self.warm[j] = Some(sol.indentation_m);
+            self.warm.push(Some(sol.indentation_m));
         }
         total / self.steps.len().max(1) as f64
+    }
+
+    /// The static contact at the road position of `step`, the road's mean
+    /// plane at `offset_m`, from the indentations `warm` of an earlier
+    /// solve there if any.
+    fn solve_at(&self, st: &Stepper, step: i64, offset_m: f64, warm: Option<&[f64]>) -> StepSolution {
+        let tyre = st.tyre();
+        let k = st.tread().stiffness_n_per_m;
+        let (solid, e, laws) = st.solid_nodes_at(step, offset_m, |u, i, p| {
+            p - tyre.undeformed_height_m[i] - self.belt_base_m[u]
+        });
+        // A flexible road's static compliance in series with the tread.
+        let compliance = vec![1.0 / k + st.road_static_compliance_m_per_n(); solid.len()];
+        let guess = match warm {
+            Some(g) if g.len() == solid.len() => g.to_vec(),
+            _ => self.smooth_road_guess(st, &solid, &e, &compliance),
+        };
+        let problem = StepProblem {
+            nodes: &solid,
+            e_m: &e,
+            tread_compliance_m_per_n: &compliance,
+            laws: &laws,
+        };
+        self.solver.solve(&problem, &guess)
     }
 
     /// A first guess at a position's indentations: those the smooth-road

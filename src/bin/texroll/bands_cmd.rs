@@ -17,7 +17,7 @@ use texroll::texture::synth::surrogate;
 use texroll::tyre::TyreModel;
 use texroll::RrcRequest;
 
-use crate::parallel::map_on_all_cores;
+use texroll::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct BandsArgs {

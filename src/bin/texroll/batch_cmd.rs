@@ -8,7 +8,7 @@ use clap::Args;
 use crate::operating::{BeltArgs, OperatingArgs};
 use texroll::{rolling_resistance, RrcReport, RrcRequest};
 
-use crate::parallel::map_on_all_cores;
+use texroll::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct BatchArgs {

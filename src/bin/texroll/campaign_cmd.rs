@@ -11,7 +11,7 @@ use texroll::campaign::{assemble, compute_row, CampaignReport, CampaignRequest};
 use texroll::RrcRequest;
 
 use crate::operating::BeltArgs;
-use crate::parallel::map_on_all_cores;
+use texroll::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct CampaignArgs {

@@ -5,7 +5,6 @@ mod bands_cmd;
 mod batch_cmd;
 mod campaign_cmd;
 mod operating;
-mod parallel;
 mod read_args;
 mod regress_cmd;
 mod road_fit_cmd;

@@ -8,7 +8,7 @@ use crate::operating::BeltArgs;
 use texroll::stats::table::{band_correlation, metric_value, read_surface_table, regress, Regression};
 use texroll::{rolling_resistance, RrcReport, RrcRequest};
 
-use crate::parallel::map_on_all_cores;
+use texroll::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct RegressArgs {

@@ -13,7 +13,7 @@ use texroll::rolling::RunResult;
 use texroll::RrcRequest;
 
 use crate::operating::BeltArgs;
-use crate::parallel::map_on_all_cores;
+use texroll::parallel::map_on_all_cores;
 
 #[derive(Args)]
 pub struct SweepArgs {

@@ -1,10 +1,27 @@
-//! The CLI's one way to run independent simulations on all cores.
+//! The core's one way to run independent computations on all cores: the
+//! CLI's studies of many surfaces, and the quasi-static start's road
+//! positions within one run. In WebAssembly (one thread) the items run one
+//! after another.
 
+#[cfg(not(target_arch = "wasm32"))]
 use std::sync::atomic::{AtomicUsize, Ordering};
+#[cfg(not(target_arch = "wasm32"))]
 use std::sync::Mutex;
 
 /// `f` of every item, in order, with the items shared out over the
-/// machine's cores from one queue (long and short jobs balance).
+/// machine's cores from one queue (long and short jobs balance). The
+/// results are those of a sequential map: each item's `f` runs alone on
+/// its item.
+#[cfg(target_arch = "wasm32")]
+pub fn map_on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    items.iter().map(f).collect()
+}
+
+/// `f` of every item, in order, with the items shared out over the
+/// machine's cores from one queue (long and short jobs balance). The
+/// results are those of a sequential map: each item's `f` runs alone on
+/// its item.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn map_on_all_cores<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
     let out: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
     let next = AtomicUsize::new(0);
