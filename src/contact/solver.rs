@@ -458,9 +458,13 @@ impl StepSolver {
                     step[r] = y[u] / slope[r];
                 }
             }
+            // Δ_I = −R_I − M_IA y; M_IA is G1's alone (the tread's
+            // compliance is on the diagonal), read along each row.
+            let active_nodes: Vec<usize> = active.iter().map(|&s| p.nodes[s]).collect();
             for r in 0..n {
                 if slope[r] == 0.0 {
-                    let coupling: f64 = active.iter().zip(&y).map(|(&s, yv)| self.m(p, r, s) * yv).sum();
+                    let row = self.matrix_row(p.nodes[r]);
+                    let coupling: f64 = active_nodes.iter().zip(&y).map(|(&j, yv)| row[j] * yv).sum();
                     step[r] = -res[r] - coupling;
                 }
             }
