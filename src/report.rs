@@ -709,13 +709,19 @@ pub fn surface_metrics_report(
     surface: &crate::profile::Surface,
     request: &AnalysisRequest,
 ) -> Result<SurfaceMetricsReport, Error> {
-    let mut lines = Vec::with_capacity(surface.ny);
-    let mut spectra = Vec::with_capacity(surface.ny);
-    for iy in 0..surface.ny {
+    // The lines are independent: on all cores, the first bad line (in
+    // order) reported as a sequential pass would.
+    let rows: Vec<usize> = (0..surface.ny).collect();
+    let analysed = crate::parallel::map_on_all_cores(&rows, |&iy| {
         let p = Profile::from_heights(surface.spacing_x_m, surface.line(iy).to_vec(), "line");
         let at = |e: Error| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy)));
         crate::texture::plausible::check_texture(&p).map_err(at)?;
-        let m = analyse_texture(&p, &request.texture).map_err(at)?;
+        analyse_texture(&p, &request.texture).map_err(at)
+    });
+    let mut lines = Vec::with_capacity(surface.ny);
+    let mut spectra = Vec::with_capacity(surface.ny);
+    for (iy, m) in analysed.into_iter().enumerate() {
+        let m = m?;
         lines.push(LineMetrics {
             y_mm: (surface.y0_m + iy as f64 * surface.spacing_y_m) * 1e3,
             mpd_mm: m.mpd.mpd_mm,
@@ -726,14 +732,13 @@ pub fn surface_metrics_report(
         });
         spectra.push(m.spectrum);
     }
-    let across: Vec<crate::texture::Spectrum> = (0..surface.nx)
-        .map(|ix| {
-            let column: Vec<f64> = (0..surface.ny)
-                .map(|iy| surface.heights_m[iy * surface.nx + ix])
-                .collect();
-            crate::texture::texture_spectrum(&column, surface.spacing_y_m)
-        })
-        .collect();
+    let points: Vec<usize> = (0..surface.nx).collect();
+    let across: Vec<crate::texture::Spectrum> = crate::parallel::map_on_all_cores(&points, |&ix| {
+        let column: Vec<f64> = (0..surface.ny)
+            .map(|iy| surface.heights_m[iy * surface.nx + ix])
+            .collect();
+        crate::texture::texture_spectrum(&column, surface.spacing_y_m)
+    });
     Ok(SurfaceMetricsReport {
         areal: crate::texture::areal::areal_parameters(surface),
         mpd_mm: AcrossLines::of(lines.iter().map(|l| l.mpd_mm)),
@@ -796,11 +801,15 @@ pub fn run_surface(
     let dx = surface.spacing_x_m;
     let mut prepared = surface.clone();
     let mut removed = Vec::with_capacity(surface.ny);
-    for iy in 0..surface.ny {
+    let rows: Vec<usize> = (0..surface.ny).collect();
+    let roads = crate::parallel::map_on_all_cores(&rows, |&iy| {
         let line = Profile::from_heights(dx, surface.line(iy).to_vec(), "line");
-        let (road_line, r) = request
+        request
             .road_texture(&line)
-            .map_err(|e| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy))))?;
+            .map_err(|e| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy))))
+    });
+    for (iy, road) in roads.into_iter().enumerate() {
+        let (road_line, r) = road?;
         prepared.heights_m[iy * surface.nx..(iy + 1) * surface.nx].copy_from_slice(&road_line.heights_m);
         removed.push(r);
     }
