@@ -368,14 +368,13 @@ impl StepSolver {
             slope[r] = k;
         }
         // Only the loaded nodes couple: O(nodes × loaded) per evaluation.
-        let loaded: Vec<(usize, f64)> = (0..n)
+        let (loaded, loaded_force): (Vec<usize>, Vec<f64>) = (0..n)
             .filter(|&s| force[s] != 0.0)
             .map(|s| (p.nodes[s], force[s]))
-            .collect();
+            .unzip();
         (0..n)
             .map(|r| {
-                let row = &self.g1[p.nodes[r] * self.nodes..(p.nodes[r] + 1) * self.nodes];
-                let mf: f64 = loaded.iter().map(|&(j, f)| row[j] * f).sum();
+                let mf = super::dense::gather_dot(self.matrix_row(p.nodes[r]), &loaded, &loaded_force);
                 delta[r] - p.e_m[r] + mf + p.tread_compliance_m_per_n[r] * force[r]
             })
             .collect()
@@ -463,8 +462,7 @@ impl StepSolver {
             let active_nodes: Vec<usize> = active.iter().map(|&s| p.nodes[s]).collect();
             for r in 0..n {
                 if slope[r] == 0.0 {
-                    let row = self.matrix_row(p.nodes[r]);
-                    let coupling: f64 = active_nodes.iter().zip(&y).map(|(&j, yv)| row[j] * yv).sum();
+                    let coupling = super::dense::gather_dot(self.matrix_row(p.nodes[r]), &active_nodes, &y);
                     step[r] = -res[r] - coupling;
                 }
             }
