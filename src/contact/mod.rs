@@ -10,6 +10,6 @@ pub mod solver;
 pub mod stiffness;
 pub mod tread;
 
-pub use solver::{StepProblem, StepSolution, StepSolver};
+pub use solver::{NewtonFactors, StepProblem, StepSolution, StepSolver};
 pub use stiffness::{ContactLaw, ElementLaw};
 pub use tread::TreadParams;

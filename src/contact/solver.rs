@@ -63,6 +63,11 @@ struct Factored {
     lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
 }
 
+/// Newton factors kept from one solve to the next
+/// ([`StepSolver::solve_reusing`]); empty by default.
+#[derive(Default)]
+pub struct NewtonFactors(Option<Factored>);
+
 /// Where a node of the union of an old and a new active set stands.
 #[derive(Clone, Copy)]
 enum Member {
@@ -162,6 +167,17 @@ impl Factored {
         const MAX_PRODUCTS: usize = 12;
         let new_nodes: Vec<usize> = active.iter().map(|&r| p.nodes[r]).collect();
         let union = Union::new(&self.nodes, &new_nodes);
+        // Each node that left replaces a row of B_old, each added one adds a
+        // row and a column: B − P has that rank beyond its diagonal, and
+        // GMRES needs about as many products. Past the limit it cannot
+        // converge in time, so factor at once.
+        let left = union.nodes[..union.old]
+            .iter()
+            .filter(|n| matches!(n.1, Member::Left))
+            .count();
+        if left + 2 * (union.nodes.len() - union.old) > MAX_PRODUCTS {
+            return None;
+        }
         // B's diagonal of each node of U that is in the new set.
         let diagonal: Vec<f64> = union
             .nodes
@@ -387,11 +403,22 @@ impl StepSolver {
     /// iterations of both, and `converged` says whether it meets the
     /// tolerance.
     pub fn solve(&self, p: &StepProblem, guess_m: &[f64]) -> StepSolution {
-        let first = self.newton(p, guess_m);
+        self.solve_reusing(p, guess_m, &mut NewtonFactors::default())
+    }
+
+    /// [`Self::solve`], with the factors `factors` holds (those of an
+    /// earlier solve of a nearby problem on the same matrix) as the first
+    /// preconditioner, leaving the last factors it used there. Where a
+    /// sequence of problems differs a little (the quasi-static start's
+    /// secant steps at one road position), their Newton systems are then
+    /// solved in a few m² products instead of m³/3 for new factors; the
+    /// solution is the same to the solver's tolerance.
+    pub fn solve_reusing(&self, p: &StepProblem, guess_m: &[f64], factors: &mut NewtonFactors) -> StepSolution {
+        let first = self.newton(p, guess_m, factors);
         if first.converged {
             return first;
         }
-        let second = self.newton(p, p.e_m);
+        let second = self.newton(p, p.e_m, factors);
         let iterations = first.iterations + second.iterations;
         let best = if second.residual_m < first.residual_m {
             second
@@ -402,7 +429,7 @@ impl StepSolver {
     }
 
     /// Semismooth Newton from `guess_m` (module docs).
-    fn newton(&self, p: &StepProblem, guess_m: &[f64]) -> StepSolution {
+    fn newton(&self, p: &StepProblem, guess_m: &[f64], kept: &mut NewtonFactors) -> StepSolution {
         let n = p.nodes.len();
         let mut delta = guess_m.to_vec();
         let mut force = vec![0.0; n];
@@ -412,9 +439,10 @@ impl StepSolver {
         let sq = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
         let mut iterations = 0;
         let mut blocks: Option<ColumnBlocks> = None;
-        // Factors live within the step: the next step has other elements
-        // under its nodes, and its slopes differ too much to reuse them.
-        let mut factored: Option<Factored> = None;
+        // The rolling stepper's factors live within the step (it keeps
+        // none): the next step has other elements under its nodes, and its
+        // slopes differ too much to reuse them.
+        let mut factored: Option<Factored> = kept.0.take();
         while norm(&res) > self.tolerance_m && iterations < self.max_iterations {
             iterations += 1;
             let active: Vec<usize> = (0..n).filter(|&r| slope[r] > 0.0).collect();
@@ -484,6 +512,7 @@ impl StepSolver {
                 t *= 0.5;
             }
         }
+        kept.0 = factored;
         let residual = norm(&res);
         StepSolution {
             indentation_m: delta,
@@ -552,6 +581,47 @@ mod tests {
             for (a, f) in reused.iter().zip(&fresh) {
                 assert!((a - f).abs() < 1e-9 * scale, "{a} vs {f}");
             }
+        });
+    }
+
+    /// Solving with the factors a nearby problem's solve left gives the new
+    /// problem's own solution, to the solver's tolerance.
+    #[test]
+    fn kept_factors_give_the_fresh_solution() {
+        let s = solver();
+        let law = ElementLaw::from_texture(&[0.0; 8], 2e-3, 0.02, 0.006, 0.6e6, ContactLaw::Tabulated);
+        let nodes: Vec<usize> = (0..12).collect();
+        let laws = vec![&law; 12];
+        let compliance = [5e-6; 12];
+        let problem = |e| StepProblem {
+            nodes: &nodes,
+            e_m: e,
+            tread_compliance_m_per_n: &compliance,
+            laws: &laws,
+        };
+        let near: Vec<f64> = (0..12).map(|r| 1e-4 * (1.2 + (r as f64 * 0.5).sin())).collect();
+        let moved: Vec<f64> = near.iter().map(|e| e + 2e-6).collect();
+        let mut kept = NewtonFactors::default();
+        assert!(s.solve_reusing(&problem(&near), &near, &mut kept).converged);
+        assert!(kept.0.is_some(), "the solve left its factors");
+        let reused = s.solve_reusing(&problem(&moved), &moved, &mut kept);
+        let fresh = s.solve(&problem(&moved), &moved);
+        assert!(reused.converged && fresh.converged);
+        for (a, f) in reused.force_n.iter().zip(&fresh.force_n) {
+            assert!((a - f).abs() < 1e-5, "{a} vs {f}");
+        }
+    }
+
+    /// Old factors far from the new active set (more changed nodes than
+    /// GMRES may take products) are not tried: the caller factors at once.
+    #[test]
+    fn factors_of_a_distant_active_set_are_not_tried() {
+        let s = solver();
+        on_twelve_nodes(|p, slope| {
+            let old = Factored::new(&s, p, &[0, 1, 2, 3], slope);
+            let all: Vec<usize> = (0..12).collect();
+            let b = vec![1e-5; 12];
+            assert!(old.solve_updated(&s, p, &all, &b, slope).is_none());
         });
     }
 

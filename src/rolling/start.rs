@@ -22,7 +22,7 @@
 //! the belt and the tread between the positions; the dynamic windows then
 //! correct the rest, starting from the tangent stiffness found here.
 
-use crate::contact::{StepProblem, StepSolution, StepSolver};
+use crate::contact::{NewtonFactors, StepProblem, StepSolution, StepSolver};
 use crate::error::Error;
 
 use super::stepper::Stepper;
@@ -54,6 +54,10 @@ pub(super) struct QuasiStatic {
     belt_base_m: Vec<f64>,
     /// Last indentations at each position (warm starts).
     warm: Vec<Option<Vec<f64>>>,
+    /// Last Newton factors at each position: the secant's next offset
+    /// moves the contact a little, so they precondition its first Newton
+    /// systems ([`StepSolver::solve_reusing`]).
+    factors: Vec<NewtonFactors>,
     steps: Vec<i64>,
     unconverged: usize,
 }
@@ -67,6 +71,7 @@ impl QuasiStatic {
             solver: StepSolver::new(c, n, 1e-10),
             belt_base_m,
             warm: Vec::new(),
+            factors: Vec::new(),
             steps: Vec::new(),
             unconverged: 0,
         }
@@ -76,6 +81,8 @@ impl QuasiStatic {
     /// neighbouring windows of a road have similar contact).
     pub(super) fn at_steps(&mut self, steps: Vec<i64>) {
         self.warm.resize(steps.len(), None);
+        // Factors are of the old positions' contact: not carried over.
+        self.factors = (0..steps.len()).map(|_| NewtonFactors::default()).collect();
         self.steps = steps;
     }
 
@@ -95,10 +102,22 @@ impl QuasiStatic {
     /// ([`crate::parallel`]) and summed in their order, so the result is
     /// that of solving them one after another.
     fn mean_force(&mut self, st: &Stepper, offset_m: f64) -> f64 {
-        let jobs: Vec<(i64, Option<Vec<f64>>)> = self.steps.iter().copied().zip(self.warm.drain(..)).collect();
-        let solutions = crate::parallel::map_on_all_cores(&jobs, |(step, warm)| {
-            self.solve_at(st, *step, offset_m, warm.as_deref())
+        let jobs: Vec<(i64, Option<Vec<f64>>, std::sync::Mutex<NewtonFactors>)> = self
+            .steps
+            .iter()
+            .copied()
+            .zip(self.warm.drain(..))
+            .zip(self.factors.drain(..))
+            .map(|((s, w), f)| (s, w, std::sync::Mutex::new(f)))
+            .collect();
+        let solutions = crate::parallel::map_on_all_cores(&jobs, |(step, warm, factors)| {
+            let mut factors = factors.lock().expect("one job per position");
+            self.solve_at(st, *step, offset_m, warm.as_deref(), &mut factors)
         });
+        self.factors = jobs
+            .into_iter()
+            .map(|(_, _, f)| f.into_inner().expect("one job per position"))
+            .collect();
         let mut total = 0.0;
         for sol in solutions {
             self.unconverged += usize::from(!sol.converged);
@@ -111,7 +130,14 @@ impl QuasiStatic {
     /// The static contact at the road position of `step`, the road's mean
     /// plane at `offset_m`, from the indentations `warm` of an earlier
     /// solve there if any.
-    fn solve_at(&self, st: &Stepper, step: i64, offset_m: f64, warm: Option<&[f64]>) -> StepSolution {
+    fn solve_at(
+        &self,
+        st: &Stepper,
+        step: i64,
+        offset_m: f64,
+        warm: Option<&[f64]>,
+        factors: &mut NewtonFactors,
+    ) -> StepSolution {
         let tyre = st.tyre();
         let k = st.tread().stiffness_n_per_m;
         let (solid, e, laws) = st.solid_nodes_at(step, offset_m, |u, i, p| {
@@ -129,7 +155,7 @@ impl QuasiStatic {
             tread_compliance_m_per_n: &compliance,
             laws: &laws,
         };
-        self.solver.solve(&problem, &guess)
+        self.solver.solve_reusing(&problem, &guess, factors)
     }
 
     /// A first guess at a position's indentations: those the smooth-road
