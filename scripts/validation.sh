@@ -156,7 +156,7 @@ print(f'| {c} | {cover} | {sq:.3f} | {rms:.3f} | {r2:.3e} | {r3:.3e} | {r3 / r2:
 }
 
 threedtrend() {
-  echo "## threedtrend: RRC_texture against RMS over the six categories x three seeds, 2D (centre line laid across) and 3D (the area), 2.8 m x 200 mm at 0.5 x 1 mm (about 2 min)"
+  echo "## threedtrend: RRC_texture against RMS over the six categories x three seeds, 2D (centre line laid across) and 3D (the area), 2.8 m x 200 mm at 0.5 x 1 mm (about 100 s)"
   : >"$WORK/trend.txt"
   for c in ISO TLA DAC SMA DPAC PAC; do
     for s in 1 2 3; do

@@ -710,18 +710,17 @@ pub fn surface_metrics_report(
     request: &AnalysisRequest,
 ) -> Result<SurfaceMetricsReport, Error> {
     // The lines are independent: on all cores, the first bad line (in
-    // order) reported as a sequential pass would.
+    // order) reported as a sequential pass would, the rest not started.
     let rows: Vec<usize> = (0..surface.ny).collect();
-    let analysed = crate::parallel::map_on_all_cores(&rows, |&iy| {
+    let analysed = crate::parallel::try_map_on_all_cores(&rows, |&iy| {
         let p = Profile::from_heights(surface.spacing_x_m, surface.line(iy).to_vec(), "line");
         let at = |e: Error| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy)));
         crate::texture::plausible::check_texture(&p).map_err(at)?;
         analyse_texture(&p, &request.texture).map_err(at)
-    });
+    })?;
     let mut lines = Vec::with_capacity(surface.ny);
     let mut spectra = Vec::with_capacity(surface.ny);
     for (iy, m) in analysed.into_iter().enumerate() {
-        let m = m?;
         lines.push(LineMetrics {
             y_mm: (surface.y0_m + iy as f64 * surface.spacing_y_m) * 1e3,
             mpd_mm: m.mpd.mpd_mm,
@@ -802,14 +801,13 @@ pub fn run_surface(
     let mut prepared = surface.clone();
     let mut removed = Vec::with_capacity(surface.ny);
     let rows: Vec<usize> = (0..surface.ny).collect();
-    let roads = crate::parallel::map_on_all_cores(&rows, |&iy| {
+    let roads = crate::parallel::try_map_on_all_cores(&rows, |&iy| {
         let line = Profile::from_heights(dx, surface.line(iy).to_vec(), "line");
         request
             .road_texture(&line)
             .map_err(|e| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy))))
-    });
-    for (iy, road) in roads.into_iter().enumerate() {
-        let (road_line, r) = road?;
+    })?;
+    for (iy, (road_line, r)) in roads.into_iter().enumerate() {
         prepared.heights_m[iy * surface.nx..(iy + 1) * surface.nx].copy_from_slice(&road_line.heights_m);
         removed.push(r);
     }

@@ -801,3 +801,51 @@ fn rrc_takes_the_pattern_across_a_centre_rib_and_staggered_blocks() {
     ]);
     assert!(!split.status.success() && String::from_utf8_lossy(&split.stderr).contains("--columns-per-column"));
 }
+
+/// The run's threads (texroll::parallel, TEXROLL_THREADS) change nothing
+/// but its time: the quasi-static start's positions and an area scan's
+/// lines give the same result, to the bit, on one thread and on all.
+#[test]
+fn results_do_not_depend_on_the_threads() {
+    let dir = scratch_dir("threads");
+    let scan = dir.join("scan.txt");
+    let out = texroll(&[
+        "synth",
+        "--category",
+        "DAC",
+        "--seed",
+        "2",
+        "--length-m",
+        "1",
+        "--width-mm",
+        "180",
+        "--spacing-mm",
+        "0.5",
+        "--line-spacing-mm",
+        "1",
+        "--out",
+        scan.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let sample = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/www/samples/generated_random_macrotexture.txt"
+    );
+    for file in [sample, scan.to_str().unwrap()] {
+        let run = |threads: Option<&str>| {
+            let mut cmd = Command::new(env!("CARGO_BIN_EXE_texroll"));
+            cmd.args(["rrc", file, "--json"]);
+            if let Some(n) = threads {
+                cmd.env("TEXROLL_THREADS", n);
+            }
+            let out = cmd.output().unwrap();
+            assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+            let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            v.as_object_mut().unwrap().remove("wall_time_s");
+            v
+        };
+        let one = run(Some("1"));
+        assert_eq!(one, run(Some("4")), "{file}: 1 thread against 4");
+        assert_eq!(one, run(None), "{file}: 1 thread against the machine's cores");
+    }
+}

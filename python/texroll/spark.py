@@ -136,6 +136,9 @@ def _partition_runner(request_json, tyres, tasks):
     def run(batches: Iterator[Any]) -> Iterator[Any]:
         import pandas as pd
 
+        # Spark's tasks are the parallelism: a run inside one keeps to its
+        # task's core (texroll's own threads, docs/python.md).
+        os.environ.setdefault("TEXROLL_THREADS", "1")
         model = texroll.Model(json.loads(request_json.value))
         for pdf in batches:
             rows: List[Dict[str, Any]] = []

@@ -168,14 +168,16 @@ impl Factored {
         let new_nodes: Vec<usize> = active.iter().map(|&r| p.nodes[r]).collect();
         let union = Union::new(&self.nodes, &new_nodes);
         // Each node that left replaces a row of B_old, each added one adds a
-        // row and a column: B − P has that rank beyond its diagonal, and
-        // GMRES needs about as many products. Past the limit it cannot
-        // converge in time, so factor at once.
+        // row and a column: beyond its diagonal B − P has rank k at most
+        // that, and GMRES on the identity plus a rank-k part ends after at
+        // most k + 1 products (the degree of its minimal polynomial; Saad
+        // 2003, §6.5.4). At k + 1 > MAX_PRODUCTS it cannot end in time, so
+        // factor at once.
         let left = union.nodes[..union.old]
             .iter()
             .filter(|n| matches!(n.1, Member::Left))
             .count();
-        if left + 2 * (union.nodes.len() - union.old) > MAX_PRODUCTS {
+        if left + 2 * (union.nodes.len() - union.old) >= MAX_PRODUCTS {
             return None;
         }
         // B's diagonal of each node of U that is in the new set.
@@ -584,8 +586,9 @@ mod tests {
         });
     }
 
-    /// Solving with the factors a nearby problem's solve left gives the new
-    /// problem's own solution, to the solver's tolerance.
+    /// Solving with the factors a nearby problem's solve left uses them (no
+    /// new factors) and gives the new problem's own solution, to the
+    /// solver's tolerance.
     #[test]
     fn kept_factors_give_the_fresh_solution() {
         let s = solver();
@@ -603,8 +606,16 @@ mod tests {
         let moved: Vec<f64> = near.iter().map(|e| e + 2e-6).collect();
         let mut kept = NewtonFactors::default();
         assert!(s.solve_reusing(&problem(&near), &near, &mut kept).converged);
-        assert!(kept.0.is_some(), "the solve left its factors");
+        let first = kept
+            .0
+            .as_ref()
+            .map(|f| f.diagonal.clone())
+            .expect("the solve left its factors");
         let reused = s.solve_reusing(&problem(&moved), &moved, &mut kept);
+        // The moved problem's Newton systems were solved with the kept
+        // factors: new ones would be of its own slopes.
+        let after = kept.0.as_ref().map(|f| f.diagonal.clone()).expect("factors kept");
+        assert_eq!(after, first, "no new factors");
         let fresh = s.solve(&problem(&moved), &moved);
         assert!(reused.converged && fresh.converged);
         for (a, f) in reused.force_n.iter().zip(&fresh.force_n) {

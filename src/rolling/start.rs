@@ -111,12 +111,14 @@ impl QuasiStatic {
             .map(|((s, w), f)| (s, w, std::sync::Mutex::new(f)))
             .collect();
         let solutions = crate::parallel::map_on_all_cores(&jobs, |(step, warm, factors)| {
-            let mut factors = factors.lock().expect("one job per position");
+            // Each job is one position's and taken once: the lock is never
+            // contended, and poisoned only by a panic that ends the map.
+            let mut factors = factors.lock().unwrap_or_else(|p| p.into_inner());
             self.solve_at(st, *step, offset_m, warm.as_deref(), &mut factors)
         });
         self.factors = jobs
             .into_iter()
-            .map(|(_, _, f)| f.into_inner().expect("one job per position"))
+            .map(|(_, _, f)| f.into_inner().unwrap_or_else(|p| p.into_inner()))
             .collect();
         let mut total = 0.0;
         for sol in solutions {
@@ -163,8 +165,9 @@ impl QuasiStatic {
     /// nodes (the step equation of the module docs with F = F_init). The
     /// free gaps δ = e lack the belt's deflection under the whole load;
     /// from here Newton has only the texture's local contact to find (on
-    /// the generated macrotexture 3 iterations a position, against 9 from
-    /// the free gaps). The solution is the same to the solver's tolerance.
+    /// the generated macrotexture 7 iterations a position in the first
+    /// secant step, against 9 from the free gaps). The solution is the same
+    /// to the solver's tolerance.
     fn smooth_road_guess(&self, st: &Stepper, solid: &[usize], e: &[f64], compliance: &[f64]) -> Vec<f64> {
         let f_init = &st.tyre().f_init_n;
         let force: Vec<f64> = solid.iter().map(|&v| f_init[st.solved_nodes()[v]]).collect();

@@ -6,8 +6,12 @@
 //!
 //! The cache is bounded, since a page's worker or a Python process lives
 //! on across many profiles: sizes above [`MAX_CACHED_LEN`] are planned
-//! afresh (their transform outweighs their plan), and after
-//! [`MAX_CACHED_SIZES`] sizes the planner starts empty again.
+//! afresh, since their tables are large (a road of 20 m at 1 mm, mirrored,
+//! is 40 000 points and is kept; 100 m is not, and its run takes half a
+//! minute anyway), and after [`MAX_CACHED_SIZES`] sizes the planner starts
+//! empty again. A Bluestein plan near the limit holds its own tables and an
+//! inner power-of-two plan of twice its size, a few MB: tens of MB per
+//! thread at worst.
 
 use std::cell::RefCell;
 use std::sync::Arc;
@@ -87,11 +91,12 @@ mod tests {
                 transformed(&*fresh, len),
                 "second use"
             );
+            let kept = PLANS.with(|p| p.borrow().sizes.contains(&(len, FftDirection::Forward)));
+            assert_eq!(kept, len <= MAX_CACHED_LEN, "{len} points kept: {kept}");
         }
         for len in 100..100 + 3 * MAX_CACHED_SIZES {
             inverse(len);
             PLANS.with(|p| assert!(p.borrow().sizes.len() <= MAX_CACHED_SIZES));
         }
-        PLANS.with(|p| assert!(!p.borrow().sizes.iter().any(|&(l, _)| l > MAX_CACHED_LEN)));
     }
 }
