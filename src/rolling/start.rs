@@ -175,8 +175,7 @@ impl QuasiStatic {
             .iter()
             .enumerate()
             .map(|(r, &u)| {
-                let row = self.solver.matrix_row(u);
-                let belt: f64 = solid.iter().zip(&force).map(|(&v, f)| row[v] * f).sum();
+                let belt = crate::contact::dense::gather_dot(self.solver.matrix_row(u), solid, &force);
                 e[r] - belt - compliance[r] * force[r]
             })
             .collect()
