@@ -849,3 +849,19 @@ fn results_do_not_depend_on_the_threads() {
         assert_eq!(one, run(None), "{file}: 1 thread against the machine's cores");
     }
 }
+
+#[test]
+fn the_belt_damping_ratio_is_a_checked_option_of_its_own() {
+    // Out of range: refused, naming the parameter.
+    let out = texroll(&["tyre", "--belt-damping-ratio", "0.9"]);
+    assert!(!out.status.success());
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(msg.contains("tyre.damping_ratio"), "{msg}");
+    // It replaces α, so the two are not given together.
+    let both = texroll(&["tyre", "--belt-damping-ratio", "0.03", "--belt-alpha-per-s", "300"]);
+    assert!(!both.status.success());
+    // The tyre reports the law it runs with.
+    let ok = texroll(&["tyre", "--belt-damping-ratio", "0.03"]);
+    assert!(ok.status.success(), "{}", String::from_utf8_lossy(&ok.stderr));
+    assert!(String::from_utf8_lossy(&ok.stdout).contains("ζ = 0.03 every mode"));
+}

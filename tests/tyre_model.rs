@@ -181,7 +181,20 @@ fn held_forces_equal_the_convolution_with_step_integrals() {
 
 #[test]
 fn reciprocity_static_and_gyroscopic_symmetry_rolling() {
-    let tyre = TyreParams::default();
+    for tyre in [TyreParams::default(), modal_damping_tyre(0.03)] {
+        reciprocity_holds(&tyre);
+    }
+}
+
+fn modal_damping_tyre(zeta: f64) -> TyreParams {
+    TyreParams {
+        damping_ratio: Some(zeta),
+        ..TyreParams::default()
+    }
+}
+
+fn reciprocity_holds(tyre: &TyreParams) {
+    let tyre = tyre.clone();
     let dx = 0.015 / 7.0;
     let g = grid(&[dx, 0.0, -dx], &[0.05, 0.09]);
     let still = BeltModes::new(&tyre, &g, 60, 8, 0.0, 1e-4);
@@ -205,6 +218,93 @@ fn reciprocity_static_and_gyroscopic_symmetry_rolling() {
         asym > 0.05,
         "rolling tyre should not be reciprocal, max asymmetry {asym}"
     );
+}
+
+#[test]
+fn a_modal_damping_ratio_damps_every_mode_at_that_ratio() {
+    // Each mode (n, q) gets a = 2ζω₀: at rest, one node's Green's function
+    // is Σ_q φ_q² e^{−ζω₀t} sin(ω_d t)/(ω_d M), ω_d = ω₀√(1 − ζ²), the
+    // damped oscillator of each mode at its own ratio (Ewins 2000, §2.3).
+    let zeta = 0.03;
+    let tyre = modal_damping_tyre(zeta);
+    for m in plate_modes(&tyre, 12, 6, 22.2) {
+        assert!(rel(m.damping_per_s, 2.0 * zeta * m.omega_static_rad_s) < 1e-15, "{m:?}");
+    }
+    let y = 0.06;
+    let sinc = |u: f64| if u == 0.0 { 1.0 } else { u.sin() / u };
+    let belt = BeltModes::new(&tyre, &grid(&[0.0], &[y]), 0, 2, 0.0, 1e-4);
+    let mass = modal_mass_kg(&tyre);
+    let shapes = [(0.0, std::f64::consts::FRAC_1_SQRT_2), (1.0, (PI * y / 0.18).cos())];
+    for k in 1..400 {
+        let t = k as f64 * 1e-4;
+        let expected: f64 = shapes
+            .iter()
+            .map(|&(q, shape)| {
+                let kappa = q * PI / tyre.belt_width_m;
+                let w0 = (areal_stiffness_n_per_m3(&tyre, 0.0, kappa) / tyre.areal_mass_kg_per_m2).sqrt();
+                let phi = shape * sinc(kappa * 0.02 / 2.0);
+                let wd = w0 * (1.0 - zeta * zeta).sqrt();
+                phi * phi * (-zeta * w0 * t).exp() * (wd * t).sin() / (wd * mass)
+            })
+            .sum();
+        let got = belt.green(0, 0, t);
+        assert!(
+            (got - expected).abs() < 1e-12 * expected.abs().max(1e-3),
+            "t = {t}: {got} vs {expected}"
+        );
+    }
+    // The seed's law is the same for every mode, so one mode of ω₀ with
+    // ζ = α/(2ω₀) is that mode under α.
+    let seed = TyreParams::default();
+    let m0 = plate_modes(&seed, 0, 1, 22.2)[0];
+    let matched = modal_damping_tyre(seed.damping_alpha_per_s / (2.0 * m0.omega_static_rad_s));
+    let m1 = plate_modes(&matched, 0, 1, 22.2)[0];
+    for k in 0..50 {
+        let t = k as f64 * 2e-4;
+        let (a, b) = (
+            mode_impulse_response(&m0, -22.2, t),
+            mode_impulse_response(&m1, -22.2, t),
+        );
+        assert!((a - b).norm() <= 1e-12 * a.norm().max(1e-6), "t = {t}");
+    }
+}
+
+#[test]
+fn a_modal_damping_ratio_keeps_the_energy_balance_and_survives_export() {
+    use texroll::rolling::{simulate, RunParams};
+    use texroll::tyre::fe::{export_modal, model_from_file, read_modal_file};
+    let zeta = 0.03;
+    let mut spec = TyreSpec::default();
+    spec.tyre = modal_damping_tyre(zeta);
+    spec.grid.max_circ_order = 24;
+    spec.grid.max_lat_order = 4;
+    let plate = build_tyre(&spec).unwrap();
+    // The run lets its transients die at the least damped mode's rate.
+    let lowest = plate
+        .belt
+        .plate()
+        .unwrap()
+        .modes
+        .iter()
+        .map(|m| m.omega_static_rad_s)
+        .fold(f64::INFINITY, f64::min);
+    assert!(rel(plate.belt_decay_per_s(), 2.0 * zeta * lowest) < 1e-15);
+    // The belt's damping summed mode by mode in closed form equals the power
+    // fed in less the change of stored energy: each mode is damped by its
+    // own coefficient in both.
+    let profile = texroll::profile::read_profile(common::RANDOM_MACRO, &Default::default()).unwrap();
+    let run = simulate(&profile, &plate, &RunParams::default(), &mut |_| true).unwrap();
+    assert!(!run.energy.belt_damping_from_balance);
+    assert!(run.energy.belt_relative_error.abs() < 1e-9, "{:?}", run.energy);
+    // Exported, the modes keep their own damping; the file states the
+    // slowest decay as its α.
+    let file = read_modal_file(&serde_json::to_vec(&export_modal(&plate).unwrap()).unwrap()).unwrap();
+    assert!(rel(file.rayleigh_alpha_per_s, plate.belt_decay_per_s()) < 1e-15);
+    let imported = model_from_file(&file, 1, 1.5e5).unwrap();
+    for (i, j, t) in [(0, 0, 1e-4), (17, 40, 3e-4), (100, 3, 2e-3)] {
+        let (a, b) = (plate.belt.green(i, j, t), imported.belt.green(i, j, t));
+        assert!((a - b).abs() < 1e-9 * a.abs().max(1e-3), "g({i},{j},{t}): {a} vs {b}");
+    }
 }
 
 #[test]
@@ -306,7 +406,7 @@ fn rotation_splits_forward_and_backward_waves_by_2_n_omega() {
         let mode = plate_modes(&tyre, 3, 1, speed)[3];
         assert_eq!(mode.n, 3);
         let resp: Vec<_> = (0..20_000)
-            .map(|k| mode_impulse_response(&mode, tyre.damping_alpha_per_s, -speed, k as f64 * dt))
+            .map(|k| mode_impulse_response(&mode, -speed, k as f64 * dt))
             .collect();
         let (fwd, bwd) = mode.fixed_frame_hz(speed);
         // e^{−i k u_b t} with u_b = −V is e^{+i nΩ t}: the complex signal's

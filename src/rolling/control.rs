@@ -217,7 +217,7 @@ impl Layout {
 /// Transients: an element crosses the grid in rows/n_t steps; the belt
 /// forgets in 2 ln(100)/α (1 % of its impulse response envelope e^{−αt/2}).
 pub(super) fn settle_steps(tyre: &TyreModel) -> usize {
-    let alpha = tyre.spec.tyre.damping_alpha_per_s.max(1.0);
+    let alpha = tyre.belt_decay_per_s().max(1.0);
     tyre.grid.rows() / tyre.spec.grid.nt + (2.0 * 100f64.ln() / alpha / tyre.dt_s).ceil() as usize
 }
 
@@ -379,7 +379,7 @@ pub fn stepped_flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParam
     let mut st = Stepper::new(tyre, &road, &slick);
     let load = tyre.spec.operating_point.load_n;
     let settle = tyre.grid.rows() / tyre.spec.grid.nt
-        + (2.0 * 100f64.ln() / tyre.spec.tyre.damping_alpha_per_s.max(1.0) / tyre.dt_s) as usize;
+        + (2.0 * 100f64.ln() / tyre.belt_decay_per_s().max(1.0) / tyre.dt_s) as usize;
     // The steady state at an offset: (mean force, tread dissipation).
     let steady = |st: &mut Stepper, offset: f64| {
         st.offset_m = offset;

@@ -311,7 +311,10 @@ pub fn export_modal(model: &super::TyreModel) -> Result<ModalFile, Error> {
         speed_kmh: model.spec.operating_point.speed_kmh,
         load_n: model.spec.operating_point.load_n,
         radius_m: model.spec.tyre.radius_m,
-        rayleigh_alpha_per_s: model.spec.tyre.damping_alpha_per_s,
+        // With a modal damping ratio the modes carry their own damping in
+        // their eigenvalues; α then states the slowest mode's, which sets
+        // how long an imported run lets its transients settle.
+        rayleigh_alpha_per_s: model.belt_decay_per_s(),
         rayleigh_beta_s: 0.0,
         element_length_m: model.grid.element_length_m,
         row_x_m: model.grid.row_x_m.clone(),

@@ -212,6 +212,17 @@ impl TyreModel {
     pub fn revolution_time_s(&self) -> f64 {
         std::f64::consts::TAU * self.spec.tyre.radius_m / self.speed_m_per_s()
     }
+
+    /// The slowest decay of the belt's impulse responses, 1/s: each mode's
+    /// envelope falls as e^{−at/2}, and the run's transients last as long as
+    /// its least damped mode. The seed's α for every plate mode; 2ζω₀ of
+    /// the lowest mode with a modal damping ratio; a modal file's stated α.
+    pub fn belt_decay_per_s(&self) -> f64 {
+        match (&self.belt, self.spec.tyre.damping_ratio) {
+            (Belt::Plate(b), Some(_)) => b.modes.iter().map(|m| m.damping_per_s).fold(f64::INFINITY, f64::min),
+            _ => self.spec.tyre.damping_alpha_per_s,
+        }
+    }
 }
 
 /// The model for `spec`: the bundled asset when `spec` is the one it was

@@ -39,7 +39,8 @@ use super::plate::{lateral_order, lateral_shape, modal_mass_kg, mode_impulse_res
 
 /// Γ = ∫₀^τ e^{Aσ} e₂ dσ = A⁻¹ (e^{Aτ} − I) e₂ for A = [[0, 1], [−b, −a]]:
 /// [(1 − E₁₁ − a E₀₁)/b, E₀₁] (b = ω₀² + iαku_b ≠ 0 for a belt on a foundation).
-fn held_response(mode: &PlateMode, alpha: f64, belt_velocity: f64, e: &[[Complex64; 2]; 2]) -> [Complex64; 2] {
+fn held_response(mode: &PlateMode, belt_velocity: f64, e: &[[Complex64; 2]; 2]) -> [Complex64; 2] {
+    let alpha = mode.damping_per_s;
     let ku = mode.k_circ_per_m * belt_velocity;
     let a = Complex64::new(alpha, 2.0 * ku);
     let b = Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku);
@@ -58,7 +59,8 @@ struct StepIntegrals {
 }
 
 impl StepIntegrals {
-    fn new(mode: &PlateMode, alpha: f64, belt_velocity: f64, dt: f64) -> Option<Self> {
+    fn new(mode: &PlateMode, belt_velocity: f64, dt: f64) -> Option<Self> {
+        let alpha = mode.damping_per_s;
         let ku = mode.k_circ_per_m * belt_velocity;
         let a = Complex64::new(alpha, 2.0 * ku);
         let b = Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku);
@@ -85,7 +87,8 @@ impl StepIntegrals {
 }
 
 /// (a, b, ku) of a mode's equation Ẅ + aẆ + bW = P.
-fn w_fallback(mode: &PlateMode, alpha: f64, belt_velocity: f64) -> (Complex64, Complex64, f64) {
+fn w_fallback(mode: &PlateMode, belt_velocity: f64) -> (Complex64, Complex64, f64) {
+    let alpha = mode.damping_per_s;
     let ku = mode.k_circ_per_m * belt_velocity;
     (
         Complex64::new(alpha, 2.0 * ku),
@@ -190,7 +193,6 @@ pub struct BeltModes {
     modal_mass_kg: f64,
     /// Row pitch δx, m (rows are uniformly spaced).
     row_pitch_m: f64,
-    alpha_per_s: f64,
     belt_velocity_m_per_s: f64,
     dt_s: f64,
 }
@@ -250,20 +252,16 @@ impl BeltModes {
                     .collect()
             })
             .collect();
-        let alpha = tyre.damping_alpha_per_s;
-        let propagator: Vec<_> = modes
-            .iter()
-            .map(|m| mode_propagator(m, alpha, belt_velocity, dt_s))
-            .collect();
+        let propagator: Vec<_> = modes.iter().map(|m| mode_propagator(m, belt_velocity, dt_s)).collect();
 
         let hold = modes
             .iter()
             .zip(&propagator)
-            .map(|(m, e)| held_response(m, alpha, belt_velocity, e))
+            .map(|(m, e)| held_response(m, belt_velocity, e))
             .collect();
         let step_integrals = modes
             .iter()
-            .map(|m| StepIntegrals::new(m, alpha, belt_velocity, dt_s))
+            .map(|m| StepIntegrals::new(m, belt_velocity, dt_s))
             .collect();
 
         BeltModes {
@@ -281,7 +279,6 @@ impl BeltModes {
             columns: grid.columns(),
             modal_mass_kg: modal_mass_kg(tyre),
             row_pitch_m: grid.element_length_m,
-            alpha_per_s: tyre.damping_alpha_per_s,
             belt_velocity_m_per_s: belt_velocity,
             dt_s,
         }
@@ -384,27 +381,27 @@ impl BeltModes {
 
     /// [`Self::static_compliance`] for all node pairs, m/N (row-major).
     pub fn static_compliance_matrix(&self) -> Vec<f64> {
-        let (alpha, u) = (self.alpha_per_s, self.belt_velocity_m_per_s);
+        let u = self.belt_velocity_m_per_s;
         self.dense_by_offset(|k| {
             let m = &self.modes[k];
-            Complex64::new(m.omega_static_rad_s.powi(2), alpha * m.k_circ_per_m * u).inv()
+            Complex64::new(m.omega_static_rad_s.powi(2), m.damping_per_s * m.k_circ_per_m * u).inv()
         })
     }
 
     /// g_ij(t), m/(N·s): displacement at node i per unit impulse at node j.
     pub fn green(&self, i: usize, j: usize, t_s: f64) -> f64 {
-        let (alpha, u) = (self.alpha_per_s, self.belt_velocity_m_per_s);
-        self.pair_sum(i, j, |k| mode_impulse_response(&self.modes[k], alpha, u, t_s))
+        let u = self.belt_velocity_m_per_s;
+        self.pair_sum(i, j, |k| mode_impulse_response(&self.modes[k], u, t_s))
     }
 
     /// Static compliance of the rolling belt, C_ij = ∫₀^∞ g_ij dt, m/N: the
     /// steady response to a constant force, 1/(ω₀² + iαku_b) per unit modal
     /// mass (the modal equation of [`super::plate`] at d/dt = 0).
     pub fn static_compliance(&self, i: usize, j: usize) -> f64 {
-        let (alpha, u) = (self.alpha_per_s, self.belt_velocity_m_per_s);
+        let u = self.belt_velocity_m_per_s;
         self.pair_sum(i, j, |k| {
             let m = &self.modes[k];
-            let b = Complex64::new(m.omega_static_rad_s.powi(2), alpha * m.k_circ_per_m * u);
+            let b = Complex64::new(m.omega_static_rad_s.powi(2), m.damping_per_s * m.k_circ_per_m * u);
             b.inv()
         })
     }
@@ -430,7 +427,7 @@ impl BeltModes {
                 }
                 let ku = sign * m.k_circ_per_m * self.belt_velocity_m_per_s;
                 let w = omega_rad_s + ku;
-                let denom = Complex64::new(m.omega_static_rad_s.powi(2) - w * w, self.alpha_per_s * w);
+                let denom = Complex64::new(m.omega_static_rad_s.powi(2) - w * w, m.damping_per_s * w);
                 let ph = if sign > 0.0 { phase } else { phase.conj() };
                 sum += ph * shape / denom;
             }
@@ -586,13 +583,9 @@ impl BeltModes {
             ]);
             let n = k / self.q_max;
             let Some(w) = w else {
-                energy += Self::weight(n) * self.alpha_per_s / self.modal_mass_kg
-                    * simpson_mode_power(
-                        s,
-                        p,
-                        w_fallback(&self.modes[k], self.alpha_per_s, self.belt_velocity_m_per_s),
-                        self.dt_s,
-                    );
+                let mode = &self.modes[k];
+                energy += Self::weight(n) * mode.damping_per_s / self.modal_mass_kg
+                    * simpson_mode_power(s, p, w_fallback(mode, self.belt_velocity_m_per_s), self.dt_s);
                 continue;
             };
             let zp = *p / w.b;
@@ -610,7 +603,7 @@ impl BeltModes {
             for (b_j, integral) in big_b.iter().zip(&w.single) {
                 acc += w.iku * zp * b_j.conj() * integral;
             }
-            energy += Self::weight(n) * self.alpha_per_s * acc.re / self.modal_mass_kg;
+            energy += Self::weight(n) * self.modes[k].damping_per_s * acc.re / self.modal_mass_kg;
         }
         (energy, BeltState { modal: end })
     }
@@ -633,9 +626,9 @@ impl BeltModes {
             let n = k / self.q_max;
             let ku = m.k_circ_per_m * self.belt_velocity_m_per_s;
             let material = s[1] + Complex64::i() * ku * s[0];
-            p += Self::weight(n) * (material * s[1].conj()).re;
+            p += Self::weight(n) * m.damping_per_s * (material * s[1].conj()).re;
         }
-        self.alpha_per_s * p / self.modal_mass_kg
+        p / self.modal_mass_kg
     }
 
     /// The fixed-frame energy of the belt's dynamic part, J:
@@ -691,8 +684,8 @@ impl BeltModes {
         for (k, m) in self.modes.iter().enumerate() {
             let (n, q) = (k / self.q_max, k % self.q_max);
             let ku = m.k_circ_per_m * self.belt_velocity_m_per_s;
-            let a = Complex64::new(self.alpha_per_s, 2.0 * ku);
-            let b = Complex64::new(m.omega_static_rad_s.powi(2), self.alpha_per_s * ku);
+            let a = Complex64::new(m.damping_per_s, 2.0 * ku);
+            let b = Complex64::new(m.omega_static_rad_s.powi(2), m.damping_per_s * ku);
             let beta = (a * a / 4.0 - b).sqrt();
             if beta.norm() < 1e-9 * b.norm().sqrt() {
                 return Err(format!("mode n = {}, q = {} is critically damped", m.n, m.q));

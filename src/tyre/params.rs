@@ -80,6 +80,12 @@ pub struct TyreParams {
     /// Rayleigh mass-proportional damping α, 1/s (D = αM, β = 0): seed eq.
     /// (3.5), α = 500 (table B.2 lists 300).
     pub damping_alpha_per_s: f64,
+    /// A modal damping ratio ζ for every belt mode, in place of α: mode
+    /// (n, q) is damped by 2ζω₀ (docs/model.md, "The belt's damping law").
+    /// None (the default): the seed's α. No measured ζ of a passenger tyre
+    /// could be cited here, so this is a sensitivity option, not a default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping_ratio: Option<f64>,
     /// How the belt's edges are held (default: carried by the sidewalls).
     pub belt_edges: BeltEdges,
     /// Section width of the tyre, m: 225 mm for a 225/60 R16 (its size
@@ -108,6 +114,7 @@ impl Default for TyreParams {
             bending_circ_nm: 13.0,
             bending_lat_nm: 2.6,
             damping_alpha_per_s: 500.0,
+            damping_ratio: None,
             belt_edges: BeltEdges::Sidewalls,
             section_width_m: 0.225,
             rim_radius_m: 0.2032,
@@ -118,6 +125,16 @@ impl Default for TyreParams {
 }
 
 impl TyreParams {
+    /// The material damping of a belt mode of natural frequency ω₀ (rad/s),
+    /// 1/s: the seed's α (eq. 3.5) for every mode, or 2ζω₀ with a modal
+    /// damping ratio ζ (`damping_ratio`).
+    pub fn mode_damping_per_s(&self, omega_static_rad_s: f64) -> f64 {
+        match self.damping_ratio {
+            Some(zeta) => 2.0 * zeta * omega_static_rad_s,
+            None => self.damping_alpha_per_s,
+        }
+    }
+
     /// Circumferential membrane tension of the pressurised belt, N/m: the
     /// hoop tension of a cylinder, T = p·R (Laplace; S.K. Clark, Mechanics of
     /// Pneumatic Tires, 1981, ch. 1, the belt carries the hoop load).
@@ -212,6 +229,9 @@ impl TyreParams {
         check_range("tyre.bending_circ_nm", self.bending_circ_nm, 0.01, 1000.0)?;
         check_range("tyre.bending_lat_nm", self.bending_lat_nm, 0.01, 1000.0)?;
         check_range("tyre.damping_alpha_per_s", self.damping_alpha_per_s, 0.0, 5000.0)?;
+        if let Some(zeta) = self.damping_ratio {
+            check_range("tyre.damping_ratio", zeta, 0.002, 0.5)?;
+        }
         if self.belt_edges == BeltEdges::Sidewalls {
             // The sidewall geometry, used only when the sidewalls carry the belt.
             check_range("tyre.section_width_m", self.section_width_m, 0.1, 0.5)?;

@@ -37,6 +37,14 @@
 //! Ẅ + (α + 2 i k u_b) Ẇ + (ω₀² + i α k u_b) W = P / M,     M = m'' L b / 2
 //! ```
 //!
+//! The seed's damping α m'' ẇ is the same for every mode (mass-proportional,
+//! so a mode of ω₀ is damped at ζ = α/(2ω₀)). The alternative law
+//! `TyreParams::damping_ratio` gives each mode its own α_nq = 2ζω₀,nq, the
+//! constant modal damping ratio a modal test of a non-rotating tyre reports
+//! (Ewins, Modal Testing, 2000, §2.3: modal damping is damping diagonal in
+//! the undamped modes). It is still a damping of the material velocity, so
+//! each mode's fixed-frame equation keeps the form above with α → α_nq.
+//!
 //! The term −m'' k² u_b² W of the convective acceleration cancels the
 //! centrifugal tension T_c k² W. Its solution is W = e^{−i k u_b t} u(t) with
 //! u a damped oscillator of natural frequency ω_L² = ω₀² + k² V² (the mode
@@ -64,6 +72,11 @@ pub struct PlateMode {
     pub k_circ_per_m: f64,
     /// Lateral wavenumber κ = qπ/b, 1/m.
     pub k_lat_per_m: f64,
+    /// The mode's material damping a, 1/s: the coefficient of Ẇ in its
+    /// rotating-frame equation Ẅ + a Ẇ + ω₀² W = P/M, a = α for the seed's
+    /// mass-proportional damping and 2ζω₀ for a modal damping ratio ζ
+    /// ([`TyreParams::mode_damping_per_s`]).
+    pub damping_per_s: f64,
     /// The lateral shape is symmetric about the belt's centre line (odd q
     /// pinned, even q on the sidewalls): the only modes symmetric loads excite.
     pub symmetric: bool,
@@ -123,6 +136,7 @@ pub fn plate_modes(tyre: &TyreParams, n_max: usize, q_max: usize, speed_m_per_s:
                 omega_rotating_rad_s: wl_sq.sqrt(),
                 k_circ_per_m: k,
                 k_lat_per_m: kappa,
+                damping_per_s: tyre.mode_damping_per_s(w0_sq.sqrt()),
                 symmetric: j % 2 == 1,
             });
         }
@@ -149,14 +163,11 @@ pub fn lateral_shape(tyre: &TyreParams, q: u32, y_from_edge_m: f64) -> f64 {
 
 /// The exact propagator over δt of a mode's state (W, Ẇ) in the fixed frame,
 /// without forcing: e^{A δt} for A = [[0, 1], [−b, −a]] with
-/// a = α + 2iku_b, b = ω₀² + iαku_b (module docs). By Cayley-Hamilton,
+/// a = α + 2iku_b, b = ω₀² + iαku_b (module docs; α is the mode's own
+/// [`PlateMode::damping_per_s`]). By Cayley-Hamilton,
 /// e^{Aτ} = e^{−aτ/2} [cosh(βτ) I + sinh(βτ)/β (A + a/2 I)], β² = a²/4 − b.
-pub fn mode_propagator(
-    mode: &PlateMode,
-    alpha_per_s: f64,
-    belt_velocity_m_per_s: f64,
-    dt_s: f64,
-) -> [[Complex64; 2]; 2] {
+pub fn mode_propagator(mode: &PlateMode, belt_velocity_m_per_s: f64, dt_s: f64) -> [[Complex64; 2]; 2] {
+    let alpha_per_s = mode.damping_per_s;
     let i = Complex64::i();
     let ku = mode.k_circ_per_m * belt_velocity_m_per_s;
     let w0_sq = mode.omega_static_rad_s * mode.omega_static_rad_s;
@@ -180,9 +191,10 @@ pub fn mode_propagator(
 }
 
 /// Impulse response of one mode's amplitude per unit modal impulse and unit
-/// modal mass, h(t) = e^{−iku_b t} e^{−αt/2} sin(ω_d t)/ω_d (module docs),
-/// for t ≥ 0; 0 before the impulse.
-pub fn mode_impulse_response(mode: &PlateMode, alpha_per_s: f64, belt_velocity_m_per_s: f64, t_s: f64) -> Complex64 {
+/// modal mass, h(t) = e^{−iku_b t} e^{−αt/2} sin(ω_d t)/ω_d (module docs; α
+/// the mode's [`PlateMode::damping_per_s`]), for t ≥ 0; 0 before the impulse.
+pub fn mode_impulse_response(mode: &PlateMode, belt_velocity_m_per_s: f64, t_s: f64) -> Complex64 {
+    let alpha_per_s = mode.damping_per_s;
     if t_s < 0.0 {
         return Complex64::new(0.0, 0.0);
     }

@@ -45,7 +45,7 @@ pub struct BatchArgs {
     /// gives; fields left out keep their defaults), in place of the
     /// operating, belt and window options. The reading and road options
     /// still apply.
-    #[arg(long, value_name = "REQUEST_JSON", conflicts_with_all = ["speed_kmh", "load_n", "belt_edges", "belt_alpha_per_s", "windows", "unevenness_cutoff_mm", "keep_unevenness"])]
+    #[arg(long, value_name = "REQUEST_JSON", conflicts_with_all = ["speed_kmh", "load_n", "belt_edges", "belt_alpha_per_s", "belt_damping_ratio", "windows", "unevenness_cutoff_mm", "keep_unevenness"])]
     request: Option<PathBuf>,
 }
 

@@ -33,7 +33,7 @@ pub enum EdgesArg {
     Pinned,
 }
 
-/// `--belt-edges` and `--belt-alpha-per-s`, shared by every command that
+/// `--belt-edges`, `--belt-alpha-per-s` and `--belt-damping-ratio`, shared by every command that
 /// builds a tyre.
 #[derive(Args, Clone, Copy, Debug)]
 pub struct BeltArgs {
@@ -47,6 +47,11 @@ pub struct BeltArgs {
     /// at ζ = α / (2ω).
     #[arg(long, default_value_t = TyreParams::default().damping_alpha_per_s)]
     pub belt_alpha_per_s: f64,
+    /// A modal damping ratio ζ for every belt mode, in place of α: mode
+    /// (n, q) is damped by 2ζω₀ (0.002-0.5). A sensitivity option: no
+    /// measured ζ of a passenger tyre is cited (docs/validation.md).
+    #[arg(long, value_name = "ZETA", conflicts_with = "belt_alpha_per_s")]
+    pub belt_damping_ratio: Option<f64>,
 }
 
 impl BeltArgs {
@@ -56,5 +61,6 @@ impl BeltArgs {
             EdgesArg::Pinned => BeltEdges::Pinned,
         };
         tyre.damping_alpha_per_s = self.belt_alpha_per_s;
+        tyre.damping_ratio = self.belt_damping_ratio;
     }
 }

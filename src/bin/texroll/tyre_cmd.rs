@@ -136,12 +136,15 @@ fn print_summary(s: &TyreSummary) {
         op.load_n,
         op.speed_kmh
     );
+    let damping = match s.spec.tyre.damping_ratio {
+        Some(zeta) => format!("ζ = {zeta} every mode"),
+        None => format!("α = {} 1/s", s.spec.tyre.damping_alpha_per_s),
+    };
     println!(
-        "  belt: T_x = {:.1} kN/m, T_y = {:.1} kN/m, s = {:.3e} N/m³, α = {} 1/s",
+        "  belt: T_x = {:.1} kN/m, T_y = {:.1} kN/m, s = {:.3e} N/m³, {damping}",
         s.tension_circ_n_per_m / 1e3,
         s.tension_lat_n_per_m / 1e3,
         s.foundation_n_per_m3,
-        s.spec.tyre.damping_alpha_per_s
     );
     println!("\n  lowest natural frequencies [Hz]:");
     println!("      n  q    static  rotating   fixed fwd  fixed bwd");
