@@ -274,8 +274,10 @@ fn a_modal_damping_ratio_keeps_the_energy_balance_and_survives_export() {
     use texroll::rolling::{simulate, RunParams};
     use texroll::tyre::fe::{export_modal, model_from_file, read_modal_file};
     let zeta = 0.03;
-    let mut spec = TyreSpec::default();
-    spec.tyre = modal_damping_tyre(zeta);
+    let mut spec = TyreSpec {
+        tyre: modal_damping_tyre(zeta),
+        ..TyreSpec::default()
+    };
     spec.grid.max_circ_order = 24;
     spec.grid.max_lat_order = 4;
     let plate = build_tyre(&spec).unwrap();
