@@ -2,6 +2,7 @@
 # Recomputes the numbers of docs/validation.md with the native CLI, one
 # section at a time: `scripts/validation.sh [SECTION...]` (default: all).
 # Sections: footprint, surfaces, grid, margin, categories, sweep, bands, alpha,
+# zeta (a modal damping ratio of the belt in place of α),
 # threed (2D against 3D of the categories in 3D), threedtrend (their slopes
 # against RMS over three seeds), lateral (finer lateral grids),
 # pavement (RRC on flexible roads: stiffness and loss factor).
@@ -10,7 +11,8 @@
 # TEXROLL_OPTS, e.g. TEXROLL_OPTS="--belt-edges pinned" for the earlier tyre.
 # Prints markdown table rows; slow sections say how long they take.
 # ALPHA_CATEGORIES lists the α of the alpha section's category slopes
-# (default 100 1/s).
+# (default 100 1/s); ZETA_CATEGORIES the ζ of the zeta section's (default
+# 0.02 0.05).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${TEXROLL_BIN:-target/ci/texroll}
@@ -124,6 +126,34 @@ alpha() {
     printf '| α = %s, categories | ' "$a"
     # shellcheck disable=SC2086
     "$BIN" regress "$WORK/alpha.csv" --y model --belt-alpha-per-s "$a" $OPTS --json | python3 -c "
+import json,sys; f=json.load(sys.stdin)['regression']['fit']
+print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+  done
+}
+
+zeta() {
+  echo "## zeta: texroll rrc FILE --belt-damping-ratio Z --windows 3 (rrc_texture ± SE | belt W); the categories' slope at the seed's α and at ZETA_CATEGORIES (about 2 min)"
+  for z in 0.01 0.02 0.03 0.05; do
+    printf '| ζ = %s | ' "$z"
+    for f in "$CHIP" "$MACRO"; do rrc "$f" --belt-damping-ratio "$z" --windows 3 --max-revolutions 40 | field "['rrc_texture']" "['rrc_texture_standard_error']" "['energy']['belt_damping_w']"; done | tr '\n' '|'
+    echo
+  done
+  printf '| α = 500, seed | '
+  for f in "$CHIP" "$MACRO"; do rrc "$f" --windows 3 | field "['rrc_texture']" "['rrc_texture_standard_error']" "['energy']['belt_damping_w']"; done | tr '\n' '|'
+  echo
+  echo "name,profile,category" >"$WORK/zeta.csv"
+  for c in ISO TLA DAC SMA DPAC PAC; do
+    for s in 1 2 3; do
+      "$BIN" synth --category "$c" --seed "$s" --out "$WORK/$c-$s.txt" >/dev/null
+      echo "$c-$s,$c-$s.txt,$c" >>"$WORK/zeta.csv"
+    done
+  done
+  for z in seed ${ZETA_CATEGORIES:-0.02 0.05}; do
+    printf '| ζ = %s, categories | ' "$z"
+    law=(--belt-damping-ratio "$z")
+    [ "$z" = seed ] && law=()
+    # shellcheck disable=SC2086
+    "$BIN" regress "$WORK/zeta.csv" --y model "${law[@]}" --max-revolutions 40 $OPTS --json | python3 -c "
 import json,sys; f=json.load(sys.stdin)['regression']['fit']
 print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
   done
@@ -273,5 +303,5 @@ json.dump({'model': {'kind': 'one-mass', 'm1_kg': 0.0145, 'm2_kg': 0.0, 'stiffne
 }
 
 sections=("$@")
-[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha threed threedtrend lateral pavement)
+[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha zeta threed threedtrend lateral pavement)
 for s in "${sections[@]}"; do "$s"; done

@@ -33,6 +33,11 @@ pub struct RegressArgs {
     belt: BeltArgs,
     #[command(flatten)]
     road: crate::read_args::RoadArgs,
+    /// Upper limit of each model run's simulated distance, revolutions
+    /// (default 10; a lightly damped belt, `--belt-damping-ratio`, needs
+    /// more to settle).
+    #[arg(long)]
+    max_revolutions: Option<f64>,
 }
 
 pub fn run(args: RegressArgs) -> Result<(), String> {
@@ -45,6 +50,9 @@ pub fn run(args: RegressArgs) -> Result<(), String> {
     let mut request = RrcRequest::default();
     args.road.apply(&mut request)?;
     args.belt.apply(&mut request.tyre.tyre);
+    if let Some(v) = args.max_revolutions {
+        request.run.max_revolutions = v;
+    }
     let reports: Vec<RrcReport> = map_on_all_cores(&rows, |row| {
         let path = base.join(&row.profile);
         std::fs::read(&path)
