@@ -865,3 +865,20 @@ fn the_belt_damping_ratio_is_a_checked_option_of_its_own() {
     assert!(ok.status.success(), "{}", String::from_utf8_lossy(&ok.stderr));
     assert!(String::from_utf8_lossy(&ok.stdout).contains("ζ = 0.03 every mode"));
 }
+
+#[test]
+fn the_tread_loss_factor_is_checked_and_replaces_the_damper() {
+    let out = texroll(&["rrc", RANDOM, "--tread-loss-factor", "0.9"]);
+    assert!(!out.status.success());
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(msg.contains("tread.loss_factor"), "{msg}");
+    let both = texroll(&[
+        "rrc",
+        RANDOM,
+        "--tread-loss-factor",
+        "0.2",
+        "--tread-damping-ns-per-m",
+        "5",
+    ]);
+    assert!(!both.status.success());
+}

@@ -9,6 +9,7 @@ pub mod krylov;
 pub mod solver;
 pub mod stiffness;
 pub mod tread;
+pub mod viscoelastic;
 
 pub use solver::{NewtonFactors, StepProblem, StepSolution, StepSolver};
 pub use stiffness::{ContactLaw, ElementLaw};

@@ -27,6 +27,13 @@ pub struct TreadParams {
     pub stiffness_n_per_m: f64,
     /// Element damping d, N·s/m: 5.
     pub damping_ns_per_m: f64,
+    /// A viscoelastic tread of this loss factor η in place of the damper d:
+    /// each element a Kelvin chain fitted to k(1 + iη) over 10 Hz-10 kHz,
+    /// with |k*| = k at 316 Hz ([`super::viscoelastic`]). None (the
+    /// default): the seed's spring-damper. No tan δ curve of a tread compound
+    /// could be cited, so this is a sensitivity option, not a default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub loss_factor: Option<f64>,
     /// Shear modulus of the tread rubber for the contact law, Pa: 0.6 MPa
     /// (table B.2).
     pub shear_modulus_pa: f64,
@@ -51,6 +58,7 @@ impl Default for TreadParams {
             void_elements: 2,
             stiffness_n_per_m: 1.5e5,
             damping_ns_per_m: 5.0,
+            loss_factor: None,
             shear_modulus_pa: 0.6e6,
             column_stagger_elements: 0,
             rib_columns: 0,
@@ -68,6 +76,9 @@ impl TreadParams {
         check_range("tread.stiffness_n_per_m", self.stiffness_n_per_m, 1e3, 1e8)?;
         check_range("tread.damping_ns_per_m", self.damping_ns_per_m, 0.0, 1e4)?;
         check_range("tread.shear_modulus_pa", self.shear_modulus_pa, 1e4, 1e9)?;
+        if let Some(eta) = self.loss_factor {
+            check_range("tread.loss_factor", eta, 0.02, 0.5)?;
+        }
         check_range(
             "tread.column_stagger_elements",
             self.column_stagger_elements as f64,
@@ -83,6 +94,15 @@ impl TreadParams {
             ));
         }
         Ok(())
+    }
+
+    /// The viscoelastic element of a tread with a loss factor
+    /// ([`Self::loss_factor`]); None for the seed's spring-damper. It is
+    /// fitted to the element's own k, so a refined grid's scaled k scales
+    /// every compliance of the chain and keeps its retardation times.
+    pub fn kelvin_chain(&self) -> Option<super::viscoelastic::KelvinChain> {
+        self.loss_factor
+            .map(|eta| super::viscoelastic::KelvinChain::constant_loss(self.stiffness_n_per_m, eta))
     }
 
     /// Element length δx = block length / elements per block, m.

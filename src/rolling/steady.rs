@@ -44,13 +44,24 @@ pub fn flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Re
     let (k, d, dt) = (slick.tread.stiffness_n_per_m, slick.tread.damping_ns_per_m, tyre.dt_s);
     let a = 1.0 / (k + d / dt);
     let carry = a * d / dt;
+    let chain = slick.tread.kelvin_chain().map(|c| c.step(dt));
+    // The compression an element's force of m steps before leaves: a carry^m
+    // for the spring-damper; a, then Σ Jᵢ(1 − eᵢ) eᵢ^m for a Kelvin chain
+    // (crate::contact::viscoelastic).
+    let kernel = |m: usize| -> f64 {
+        match &chain {
+            None => a * carry.powi(m as i32),
+            Some(c) if m == 0 => c.compliance_m_per_n,
+            Some(c) => c.gain.iter().zip(&c.decay).map(|(g, e)| g * e.powi(m as i32)).sum(),
+        }
+    };
     // T along each solved column: node u = row · half + column.
     let tread = |u: usize, v: usize| -> f64 {
         let (ru, rv) = (u / half, v / half);
         if u % half != v % half || rv > ru || (ru - rv) % nt != 0 {
             return 0.0;
         }
-        a * carry.powi(((ru - rv) / nt) as i32)
+        kernel((ru - rv) / nt)
     };
     let mut matrix = st.solved_static_compliance();
     let belt_base_m = st.steady_belt_base_m(&matrix);
@@ -103,15 +114,31 @@ pub fn flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Re
         }
         (offset, total, force) = (next, t, f);
     }
-    // c = T F, then the dampers' power Σ d ċ².
-    let compression: Vec<f64> = (0..n).map(|u| (0..n).map(|v| tread(u, v) * force[v]).sum()).collect();
-    let power: f64 = (0..n)
-        .map(|u| {
-            let previous = u.checked_sub(nt * half).map_or(0.0, |v| compression[v]);
-            let rate = (compression[u] - previous) / dt;
-            d * rate * rate
-        })
-        .sum();
+    let power = match &chain {
+        // c = T F, then the dampers' power Σ d ċ².
+        None => {
+            let compression: Vec<f64> = (0..n).map(|u| (0..n).map(|v| tread(u, v) * force[v]).sum()).collect();
+            (0..n)
+                .map(|u| {
+                    let previous = u.checked_sub(nt * half).map_or(0.0, |v| compression[v]);
+                    let rate = (compression[u] - previous) / dt;
+                    d * rate * rate
+                })
+                .sum::<f64>()
+        }
+        // Each element's units crept from zero at entry, step by step.
+        Some(c) => {
+            let mut energy = 0.0;
+            for start in 0..(nt * half).min(n) {
+                let mut creep = vec![0.0; c.units()];
+                for u in (start..n).step_by(nt * half) {
+                    energy += c.dissipation_j(&creep, force[u]);
+                    c.advance(&mut creep, force[u]);
+                }
+            }
+            energy / dt
+        }
+    };
     Ok(weight * power)
 }
 

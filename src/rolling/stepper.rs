@@ -10,6 +10,7 @@
 //! x1 = s + x2 + c with c the tread compression, and the road under the node
 //! at p = offset + top of its element. Contact when δ = p − x1 > 0.
 
+use crate::contact::viscoelastic::ChainStep;
 use crate::contact::{ElementLaw, StepProblem, StepSolver, TreadParams};
 use crate::pavement::element::{ElementRoad, ElementState};
 use crate::tyre::{Belt, BeltState, TyreModel};
@@ -91,6 +92,11 @@ pub struct Stepper<'a> {
     road_state: Vec<ElementState>,
     /// Its deflection (down, m): the road's top is p − w.
     pub road_deflection_m: Vec<f64>,
+    /// A viscoelastic tread's element over one step (none: the seed's
+    /// spring-damper), and the creep of each node's Kelvin units, m
+    /// (node-major; it moves with the element, n_t rows a step).
+    chain: Option<ChainStep>,
+    creep_m: Vec<f64>,
 }
 
 impl<'a> Stepper<'a> {
@@ -133,6 +139,8 @@ impl<'a> Stepper<'a> {
             let element_area_m2 = tyre.grid.column_pitch_m * tyre.grid.element_length_m;
             r.element_road(element_area_m2, tyre.dt_s)
         });
+        let chain = params.tread.kelvin_chain().map(|c| c.step(tyre.dt_s));
+        let units = chain.as_ref().map_or(0, ChainStep::units);
         Stepper {
             tyre,
             road,
@@ -158,6 +166,8 @@ impl<'a> Stepper<'a> {
             pavement,
             road_state: vec![[0.0; crate::pavement::element::STATES]; nodes],
             road_deflection_m: vec![0.0; nodes],
+            chain,
+            creep_m: vec![0.0; nodes * units],
         }
     }
 
@@ -305,9 +315,24 @@ impl<'a> Stepper<'a> {
         // 3. The step's equilibrium on the solid nodes.
         let dt = self.tyre.dt_s;
         let (k, d) = (self.tread.stiffness_n_per_m, self.tread.damping_ns_per_m);
-        let a = 1.0 / (k + d / dt);
+        // Each element's compression is affine in its force, c = a F + b:
+        // backward Euler on k c + d ċ = F (seed eq. 3.8), or the Kelvin
+        // chain's exact step ([`crate::contact::viscoelastic`]).
+        let units = self.chain.as_ref().map_or(0, ChainStep::units);
+        let mut prev_creep = vec![0.0; self.nodes * units];
+        prev_creep[shift * units..].copy_from_slice(&self.creep_m[..kept * units]);
+        let (a, carried): (f64, Vec<f64>) = match &self.chain {
+            None => {
+                let a = 1.0 / (k + d / dt);
+                (a, prev_c.iter().map(|c| a * d / dt * c).collect())
+            }
+            Some(chain) => (
+                chain.compliance_m_per_n,
+                prev_creep.chunks(units.max(1)).map(|x| chain.carried_m(x)).collect(),
+            ),
+        };
         let (solid, e, laws) = self.solid_nodes_at(step, self.offset_m, |_, i, p| {
-            let b = a * d / dt * prev_c[i];
+            let b = carried[i];
             let known_belt = self.tyre.belt_static_m[i] + history[i] - self.g1_f_init[i];
             let road = road_history.get(i).copied().unwrap_or(0.0);
             p - road - self.tyre.undeformed_height_m[i] - known_belt - b
@@ -337,7 +362,7 @@ impl<'a> Stepper<'a> {
             for j in targets.into_iter().flatten() {
                 force[j] = sol.force_n[r];
                 indentation[j] = sol.indentation_m[r];
-                compression[j] = a * sol.force_n[r] + a * d / dt * prev_c[j];
+                compression[j] = a * sol.force_n[r] + carried[j];
             }
         }
         let (mut road_work_j, mut road_damping_j) = (0.0, 0.0);
@@ -359,13 +384,29 @@ impl<'a> Stepper<'a> {
             0.0
         };
         belt.add_held_force(&mut propagated, &modal_force);
-        let tread_damping_j: f64 = (0..self.nodes)
-            .filter(|&i| self.is_solid(i, step))
-            .map(|i| {
-                let rate = (compression[i] - prev_c[i]) / dt;
-                d * rate * rate * dt
-            })
-            .sum();
+        let tread_damping_j: f64 = match &self.chain {
+            None => (0..self.nodes)
+                .filter(|&i| self.is_solid(i, step))
+                .map(|i| {
+                    let rate = (compression[i] - prev_c[i]) / dt;
+                    d * rate * rate * dt
+                })
+                .sum(),
+            Some(chain) => {
+                let mut energy = 0.0;
+                for i in 0..self.nodes {
+                    let x = &mut prev_creep[i * units..(i + 1) * units];
+                    if self.is_solid(i, step) {
+                        energy += chain.dissipation_j(x, force[i]);
+                        chain.advance(x, force[i]);
+                    } else {
+                        x.fill(0.0);
+                    }
+                }
+                energy
+            }
+        };
+        self.creep_m = prev_creep;
         // Δw = history + G1 (F − F_init): the same as evaluating the new
         // state, for a dense product instead of a modal synthesis; over the
         // solved half (then mirrored) when the problem is symmetric.

@@ -38,6 +38,10 @@ pub struct RegressArgs {
     /// more to settle).
     #[arg(long)]
     max_revolutions: Option<f64>,
+    /// A viscoelastic tread of loss factor η for the model runs (as `rrc
+    /// --tread-loss-factor`).
+    #[arg(long, value_name = "ETA")]
+    tread_loss_factor: Option<f64>,
 }
 
 pub fn run(args: RegressArgs) -> Result<(), String> {
@@ -53,6 +57,7 @@ pub fn run(args: RegressArgs) -> Result<(), String> {
     if let Some(v) = args.max_revolutions {
         request.run.max_revolutions = v;
     }
+    request.run.tread.loss_factor = args.tread_loss_factor;
     let reports: Vec<RrcReport> = map_on_all_cores(&rows, |row| {
         let path = base.join(&row.profile);
         std::fs::read(&path)

@@ -73,6 +73,12 @@ pub struct RrcArgs {
     /// Tread element damping d, N·s/m.
     #[arg(long)]
     tread_damping_ns_per_m: Option<f64>,
+    /// A viscoelastic tread of loss factor η (0.02-0.5) in place of the
+    /// damper: each element a Kelvin chain fitted to k(1 + iη) over
+    /// 10 Hz-10 kHz, |k*| = k at 316 Hz (docs/model.md, "The tread's loss
+    /// law"). A sensitivity option: no tan δ curve of a tread is cited.
+    #[arg(long, value_name = "ETA", conflicts_with = "tread_damping_ns_per_m")]
+    tread_loss_factor: Option<f64>,
     /// Tread rubber shear modulus for the contact law, Pa.
     #[arg(long)]
     shear_modulus_pa: Option<f64>,
@@ -181,6 +187,7 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     if let Some(v) = args.shear_modulus_pa {
         params.tread.shear_modulus_pa = v;
     }
+    params.tread.loss_factor = args.tread_loss_factor;
     if args.fifth_power {
         params.contact_law = ContactLaw::FifthPower;
     }
