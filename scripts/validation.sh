@@ -2,7 +2,8 @@
 # Recomputes the numbers of docs/validation.md with the native CLI, one
 # section at a time: `scripts/validation.sh [SECTION...]` (default: all).
 # Sections: footprint, surfaces, grid, margin, categories, sweep, bands, alpha,
-# zeta (a modal damping ratio of the belt in place of α),
+# zeta (a modal damping ratio of the belt in place of α), tread (a
+# viscoelastic tread of loss factor η in place of the damper),
 # threed (2D against 3D of the categories in 3D), threedtrend (their slopes
 # against RMS over three seeds), lateral (finer lateral grids),
 # pavement (RRC on flexible roads: stiffness and loss factor).
@@ -159,6 +160,31 @@ print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95
   done
 }
 
+tread() {
+  echo "## tread: texroll rrc FILE --tread-loss-factor η --windows 3 (rrc_texture ± SE | belt W | tread W | tread smooth W); the categories' slope at each η (about 3 min)"
+  for eta in seed 0.1 0.2 0.3; do
+    printf '| η = %s | ' "$eta"
+    law=(--tread-loss-factor "$eta")
+    [ "$eta" = seed ] && law=()
+    for f in "$CHIP" "$MACRO"; do rrc "$f" "${law[@]}" --windows 3 | field "['rrc_texture']" "['rrc_texture_standard_error']" "['energy']['belt_damping_w']" "['energy']['tread_damping_w']" "['energy']['tread_smooth_road_w']"; done | tr '\n' '|'
+    echo
+  done
+  echo "name,profile,category" >"$WORK/tread.csv"
+  for c in ISO TLA DAC SMA DPAC PAC; do
+    for s in 1 2 3; do
+      "$BIN" synth --category "$c" --seed "$s" --out "$WORK/$c-$s.txt" >/dev/null
+      echo "$c-$s,$c-$s.txt,$c" >>"$WORK/tread.csv"
+    done
+  done
+  for eta in 0.1 0.2 0.3; do
+    printf '| η = %s, categories | ' "$eta"
+    # shellcheck disable=SC2086
+    "$BIN" regress "$WORK/tread.csv" --y model --tread-loss-factor "$eta" $OPTS --json | python3 -c "
+import json,sys; f=json.load(sys.stdin)['regression']['fit']
+print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+  done
+}
+
 threed() {
   echo "## threed: each category in 3D (2.8 m x 200 mm at 0.5 x 1 mm, seed 1): the area against its centre line laid across (about 10 s a 3D run)"
   echo "| category | chip cover | Sq [mm] | RMS line [mm] | RRC_texture 2D (one line) | RRC_texture 3D (area) | 3D / 2D |"
@@ -303,5 +329,5 @@ json.dump({'model': {'kind': 'one-mass', 'm1_kg': 0.0145, 'm2_kg': 0.0, 'stiffne
 }
 
 sections=("$@")
-[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha zeta threed threedtrend lateral pavement)
+[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha zeta tread threed threedtrend lateral pavement)
 for s in "${sections[@]}"; do "$s"; done
