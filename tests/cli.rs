@@ -860,6 +860,7 @@ fn the_belt_damping_ratio_is_a_checked_option_of_its_own() {
     // It replaces α, so the two are not given together.
     let both = texroll(&["tyre", "--belt-damping-ratio", "0.03", "--belt-alpha-per-s", "300"]);
     assert!(!both.status.success());
+    assert!(String::from_utf8_lossy(&both.stderr).contains("cannot be used with"));
     // The tyre reports the law it runs with.
     let ok = texroll(&["tyre", "--belt-damping-ratio", "0.03"]);
     assert!(ok.status.success(), "{}", String::from_utf8_lossy(&ok.stderr));
@@ -881,4 +882,9 @@ fn the_tread_loss_factor_is_checked_and_replaces_the_damper() {
         "5",
     ]);
     assert!(!both.status.success());
+    assert!(String::from_utf8_lossy(&both.stderr).contains("cannot be used with"));
+    // A modal file's modes carry their own damping: ζ beside it is refused.
+    let modal = texroll(&["rrc", RANDOM, "--modal", "x.json", "--belt-damping-ratio", "0.03"]);
+    assert!(!modal.status.success());
+    assert!(String::from_utf8_lossy(&modal.stderr).contains("their own damping"));
 }

@@ -455,14 +455,15 @@ fn the_direct_steady_flat_road_reference_is_what_time_stepping_reaches() {
     // flat road in one nonlinear solve (belt C F, tread c = T F along each
     // column); stepping the same road until its transients die (1 % of the
     // belt's impulse envelope) and interpolating to the load must agree.
-    use texroll::rolling::control::{smooth_tread_dissipation_w, stepped_flat_road_tread_dissipation_w};
+    use texroll::rolling::control::stepped_flat_road_tread_dissipation_w;
+    use texroll::rolling::steady::flat_road_tread_dissipation_w;
     // Both tread laws: the seed's spring-damper and a viscoelastic tread
     // (a Kelvin chain of η = 0.2, whose units creep along each column).
-    for (nt, loss_factor) in [(1, None), (2, None), (1, Some(0.2))] {
+    for (nt, loss_factor) in [(1, None), (2, None), (1, Some(0.2)), (2, Some(0.2))] {
         let t = tyre(&Profile::flat(2e-4, 1.0), nt);
         let mut params = RunParams::default();
         params.tread.loss_factor = loss_factor;
-        let direct = smooth_tread_dissipation_w(&t, &params).unwrap();
+        let direct = flat_road_tread_dissipation_w(&t, &params).unwrap();
         let stepped = stepped_flat_road_tread_dissipation_w(&t, &params).unwrap();
         assert!(
             ((direct - stepped) / stepped).abs() < 2e-3,

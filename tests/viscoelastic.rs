@@ -141,10 +141,35 @@ fn a_viscoelastic_slick_tread_on_a_flat_road_has_no_texture_loss_but_a_smooth_ro
         let mut params = RunParams::default();
         params.tread.void_elements = 0;
         params.tread.loss_factor = Some(eta);
+        // The reference is at the load exactly; the run meets it to its
+        // tolerance, and the tread's loss, tens of W, moves with the load.
+        params.load_tolerance = 1e-4;
         let r = simulate(&flat, &tyre, &params, &mut |_| true).unwrap();
         assert!(r.converged && r.failure.is_none(), "{:?}", r.failure);
-        assert!(r.rrc_texture.abs() < 1e-6, "η = {eta}: {}", r.rrc_texture);
+        assert!(r.rrc_texture.abs() < 1e-7, "η = {eta}: {}", r.rrc_texture);
         smooth.push(r.energy.tread_smooth_road_w);
     }
     assert!(smooth[1] > 2.0 * smooth[0], "{smooth:?}");
+}
+
+#[test]
+fn a_viscoelastic_treads_smooth_road_loss_does_not_depend_on_the_grid_margin() {
+    // Units of 16 ms still hold energy when an element leaves the grid;
+    // counted as dissipated behind the tyre, the loss is the same whether the
+    // element relaxes inside a long margin or beyond a short one.
+    use texroll::rolling::steady::flat_road_tread_dissipation_w;
+    use texroll::rolling::RunParams;
+    use texroll::tyre::{build_tyre, TyreSpec};
+    let mut params = RunParams::default();
+    params.tread.loss_factor = Some(0.2);
+    let loss: Vec<f64> = [0.015, 0.06]
+        .iter()
+        .map(|&margin| {
+            let mut spec = TyreSpec::default();
+            spec.grid.contact_margin_m = margin;
+            let tyre = build_tyre(&spec).unwrap();
+            flat_road_tread_dissipation_w(&tyre, &params).unwrap()
+        })
+        .collect();
+    assert!((loss[0] / loss[1] - 1.0).abs() < 1e-3, "{loss:?}");
 }

@@ -57,11 +57,12 @@ pub struct KelvinChain {
 }
 
 impl KelvinChain {
-    /// The chain closest to k*(ω) = k (1 + iη) over [`FIT_BAND_HZ`]: the
-    /// compliances J₀, Jᵢ ≥ 0 (a passive element) minimising the relative
-    /// error Σ_ω |J*(ω) − 1/(k(1 + iη))|² at log-spaced ω, with retardation
-    /// times 1/(2πf) log-spaced over the band (nonnegative least squares,
-    /// Lawson and Hanson 1974).
+    /// The chain of loss factor η over [`FIT_BAND_HZ`] with |k*| = k at the
+    /// band's geometric centre: the compliances J₀, Jᵢ ≥ 0 (a passive
+    /// element) minimising the relative error of tan δ at log-spaced ω, with
+    /// one heavily weighted row for the scale, and retardation times 1/(2πf)
+    /// log-spaced over the band (nonnegative least squares, Lawson and
+    /// Hanson 1974).
     pub fn constant_loss(stiffness_n_per_m: f64, loss_factor: f64) -> KelvinChain {
         let (lo, hi) = FIT_BAND_HZ;
         let decades = (hi / lo).log10();
@@ -197,6 +198,17 @@ impl ChainStep {
         for ((x, e), g) in creep_m.iter_mut().zip(&self.decay).zip(&self.gain) {
             *x = e * *x + g * force_n;
         }
+    }
+
+    /// Energy stored in the units' springs, Σ xᵢ²/(2Jᵢ), J: what an element
+    /// leaving the grid still holds. Unloaded behind the tyre, it creeps
+    /// back to rest and its dashpots dissipate all of it there.
+    pub fn stored_j(&self, creep_m: &[f64]) -> f64 {
+        creep_m
+            .iter()
+            .zip(&self.unit_compliance_m_per_n)
+            .map(|(x, j)| x * x / (2.0 * j))
+            .sum()
     }
 
     /// Energy the units' dashpots dissipate over the step from creep

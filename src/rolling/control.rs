@@ -215,7 +215,8 @@ impl Layout {
 }
 
 /// Transients: an element crosses the grid in rows/n_t steps; the belt
-/// forgets in 2 ln(100)/α (1 % of its impulse response envelope e^{−αt/2}).
+/// forgets in 2 ln(100)/α (1 % of its impulse response envelope e^{−αt/2}),
+/// α of its least damped mode ([`TyreModel::belt_decay_per_s`]).
 pub(super) fn settle_steps(tyre: &TyreModel) -> usize {
     let alpha = tyre.belt_decay_per_s().max(1.0);
     tyre.grid.rows() / tyre.spec.grid.nt + (2.0 * 100f64.ln() / alpha / tyre.dt_s).ceil() as usize

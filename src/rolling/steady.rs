@@ -20,6 +20,11 @@
 //! the step equation with G1 + diag(a) replaced by C + T, by the same
 //! Newton solver. The dampers dissipate Σ d ((c_r − c_{r−n_t})/δt)², what
 //! time-stepping the same road reaches once its transients have died.
+//!
+//! A viscoelastic tread ([`crate::contact::viscoelastic`]) has the kernel
+//! T[r][r − m n_t] = Σᵢ Jᵢ(1 − eᵢ) eᵢ^m (m ≥ 1, a on the diagonal); its
+//! dissipation is summed along each element's path, its units' creep
+//! stepped row by row, plus what they still hold when the element leaves.
 
 use crate::contact::{StepProblem, StepSolver};
 use crate::error::Error;
@@ -135,6 +140,8 @@ pub fn flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Re
                     energy += c.dissipation_j(&creep, force[u]);
                     c.advance(&mut creep, force[u]);
                 }
+                // Held when the element leaves the grid, dissipated behind it.
+                energy += c.stored_j(&creep);
             }
             energy / dt
         }

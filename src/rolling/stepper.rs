@@ -27,7 +27,8 @@ pub struct StepReport {
     /// Energy the belt's damping took out during the step, J (when asked).
     pub belt_damping_j: f64,
     /// Energy the tread dampers took out during the step, J: Σ d ċ² δt with
-    /// ċ each element's own compression rate.
+    /// ċ each element's own compression rate; for a viscoelastic tread its
+    /// units' dashpots, plus what the elements leaving the grid still hold.
     pub tread_damping_j: f64,
     /// Contact force on the grid's edge rows, N: the n_t rows that entered
     /// this step and the n_t rows that leave with the next. Nonzero means
@@ -328,7 +329,9 @@ impl<'a> Stepper<'a> {
             }
             Some(chain) => (
                 chain.compliance_m_per_n,
-                prev_creep.chunks(units.max(1)).map(|x| chain.carried_m(x)).collect(),
+                (0..self.nodes)
+                    .map(|i| chain.carried_m(&prev_creep[i * units..(i + 1) * units]))
+                    .collect(),
             ),
         };
         let (solid, e, laws) = self.solid_nodes_at(step, self.offset_m, |_, i, p| {
@@ -393,7 +396,13 @@ impl<'a> Stepper<'a> {
                 })
                 .sum(),
             Some(chain) => {
-                let mut energy = 0.0;
+                // What the elements leaving the grid with this step still
+                // hold is dissipated behind the tyre (their units creep back
+                // unloaded), as a flexible road's leaving elements' is.
+                let mut energy: f64 = self.creep_m[kept * units..]
+                    .chunks(units)
+                    .map(|x| chain.stored_j(x))
+                    .sum();
                 for i in 0..self.nodes {
                     let x = &mut prev_creep[i * units..(i + 1) * units];
                     if self.is_solid(i, step) {

@@ -158,6 +158,12 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
                 .into(),
         );
     }
+    if args.modal.is_some() && args.belt.belt_damping_ratio.is_some() {
+        return Err(
+            "--belt-damping-ratio damps the built-in belt's modes; a --modal file's modes carry their own damping"
+                .into(),
+        );
+    }
     request
         .split_columns(args.columns_per_column)
         .map_err(|e| e.to_string())?;
