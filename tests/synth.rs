@@ -101,3 +101,45 @@ fn surrogates_keep_the_spectrum_and_change_the_phases() {
     };
     assert!(corr.abs() < 0.2, "the surrogate is a different profile: r = {corr}");
 }
+
+#[test]
+fn a_measured_roads_mega_texture_laid_on_a_category_keeps_its_macro_texture() {
+    // The mega bands take the reference's levels shifted by the macro
+    // levels' difference (texroll::texture::mega); the macro bands stay.
+    use texroll::texture::category::{synthesize, Category};
+    use texroll::texture::mega::lay_mega_texture;
+    use texroll::texture::texture_spectrum;
+    let reference = texroll::profile::read_profile(common::CAPTIF_STATION1, &Default::default()).unwrap();
+    let recipe = Category::parse("SMA").unwrap().recipe();
+    let sma = synthesize(&recipe, 1, 2.8, 2e-4).unwrap();
+    let laid = lay_mega_texture(&sma, &reference).unwrap();
+    let spectrum = |p: &texroll::profile::Profile| texture_spectrum(&p.heights_m, p.spacing_m);
+    let (before, after, other) = (spectrum(&sma), spectrum(&laid.profile), spectrum(&reference));
+    assert!(laid.bands.len() >= 8, "{:?}", laid.bands);
+    for &(nominal, _, target, level) in &laid.bands {
+        assert!((level - target).abs() < 0.3, "{nominal} mm: {level} dB vs {target} dB");
+    }
+    let gap = |s: &texroll::texture::Spectrum| s.lma_db.unwrap() - s.lme_db.unwrap();
+    assert!(
+        gap(&before) > 10.0,
+        "the synthesized SMA lacks mega texture: {}",
+        gap(&before)
+    );
+    // Lme carries the bands both spectra have (the reference is 1.8 m, so
+    // not its 500 mm band): within 0.5 dB of the reference's gap.
+    assert!(
+        (gap(&after) - gap(&other)).abs() < 0.5,
+        "{} vs {}",
+        gap(&after),
+        gap(&other)
+    );
+    for (a, b) in before.bands.iter().zip(&after.bands) {
+        if a.centre_wavelength_mm <= 40.0 {
+            assert!(
+                (a.level_db - b.level_db).abs() < 0.2,
+                "{} mm moved",
+                a.centre_wavelength_mm
+            );
+        }
+    }
+}

@@ -10,6 +10,7 @@ mod detrend;
 mod envelope;
 pub(crate) mod fft;
 mod filter;
+pub mod mega;
 mod mpd;
 pub mod plausible;
 mod spectrum;

@@ -40,6 +40,11 @@ pub struct SynthArgs {
     /// profile: metre-scale waves such as a real long profile carries.
     #[arg(long)]
     unevenness_class: Option<char>,
+    /// Lay the mega texture (63-500 mm) of this measured profile on the
+    /// synthesized one, shifted by the difference of their macro levels
+    /// (docs/validation.md, "The missing mega texture").
+    #[arg(long, value_name = "FILE")]
+    mega_like: Option<PathBuf>,
     /// Write the bundled example road FRF instead (generated: the report's
     /// two-mass model with 5 % noise; www/samples/generated_rubberised_frf.csv).
     #[arg(long, conflicts_with_all = ["category", "sine", "surrogate_of"])]
@@ -106,6 +111,20 @@ pub fn run(args: SynthArgs) -> Result<(), String> {
         }
         (None, sine, surrogate_of) => sine_or_surrogate(&args, sine, surrogate_of)?,
     };
+    if let Some(path) = &args.mega_like {
+        let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let reference = texroll::profile::read_profile(&bytes, &Default::default())
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let laid = texroll::texture::mega::lay_mega_texture(&profile, &reference)
+            .map_err(|e| format!("--mega-like {}: {e}", path.display()))?;
+        origin += &format!(
+            ", mega texture (63-500 mm) laid like {}'s, Lme {:.1} -> {:.1} dB",
+            path.display(),
+            laid.lme_before_db,
+            laid.lme_after_db
+        );
+        profile = laid.profile;
+    }
     if let Some(class) = args.unevenness_class {
         let gd = iso8608_gd_n0_m3(class).map_err(|e| e.to_string())?;
         let wave = iso8608_unevenness(gd, profile.len(), profile.spacing_m, args.seed);

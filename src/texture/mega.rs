@@ -1,0 +1,120 @@
+//! A measured road's mega texture laid on a synthesized one (issue 11, the
+//! hypothesis of the synthesized categories' missing mega texture).
+//!
+//! The synthesized categories are built of chips and carry only the mega
+//! texture their chips' random placing leaves: their mega level Lme lies
+//! 7-16 dB below their macro level Lma, where the measured CAPTIF chip seal's
+//! lies 5.5 dB below. The seed found the roads' macro and mega levels moving
+//! together across its 30 surfaces (R = 0.96, M+P report table IV; MODEL.md
+//! 3.4). So the mega bands (63-500 mm, ISO 13473-2 ranges as in
+//! [`super::spectrum`]) of a synthesized profile are set to those of a
+//! measured reference, shifted by the difference of the two macro levels:
+//!
+//! ```text
+//! L(b) ← L_ref(b) + (Lma − Lma_ref)    for every mega band b both have
+//! ```
+//!
+//! Each band is scaled in the Fourier domain over the profile's own length
+//! (a zero-phase gain, as the band study's edits: [`crate::stats::bands`]),
+//! which keeps the synthesized phases; the levels are then measured again
+//! and the gains corrected, since the spectrum's Hann window leaks a little
+//! between neighbouring bands.
+
+use super::spectrum::{texture_spectrum, Spectrum};
+use crate::error::Error;
+use crate::profile::Profile;
+
+/// Mega bands are those of nominal centre 63-500 mm.
+const MEGA_MIN_MM: f64 = 63.0;
+/// Rounds of measuring and correcting the gains.
+const ROUNDS: usize = 4;
+
+/// What was laid: per mega band (nominal mm), the level before, the target
+/// and the level after, dB.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MegaLaid {
+    pub profile: Profile,
+    pub bands: Vec<(f64, f64, f64, f64)>,
+    pub lme_before_db: f64,
+    pub lme_after_db: f64,
+}
+
+fn mega_levels(s: &Spectrum) -> Vec<(f64, f64, f64)> {
+    s.bands
+        .iter()
+        .filter(|b| b.centre_wavelength_mm >= MEGA_MIN_MM)
+        .map(|b| (b.centre_wavelength_mm, b.exact_centre_mm, b.level_db))
+        .collect()
+}
+
+/// `profile` with its mega bands set to `reference`'s, shifted by the
+/// difference of their macro levels (module docs).
+pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLaid, Error> {
+    let spectrum_of = |p: &Profile| texture_spectrum(&p.heights_m, p.spacing_m);
+    let (own, other) = (spectrum_of(profile), spectrum_of(reference));
+    let (Some(lma), Some(lma_ref)) = (own.lma_db, other.lma_db) else {
+        return Err(Error::Analysis(
+            "both profiles need a macro texture level to scale the mega texture by".into(),
+        ));
+    };
+    let reference_levels = mega_levels(&other);
+    let targets: Vec<(f64, f64, f64)> = mega_levels(&own)
+        .into_iter()
+        .filter_map(|(nominal, exact, _)| {
+            reference_levels
+                .iter()
+                .find(|r| r.0 == nominal)
+                .map(|r| (nominal, exact, r.2 + lma - lma_ref))
+        })
+        .collect();
+    if targets.is_empty() {
+        return Err(Error::Analysis(
+            "the profiles share no mega-texture band (63-500 mm): each must be at least four times the band's wavelength long"
+                .into(),
+        ));
+    }
+    let n = profile.heights_m.len();
+    let length_mm = n as f64 * profile.spacing_m * 1e3;
+    let half_band = 10f64.powf(0.05);
+    let mut gains_db = vec![0.0; targets.len()];
+    let mut laid = profile.clone();
+    for _ in 0..ROUNDS {
+        let now = mega_levels(&spectrum_of(&laid));
+        for (g, (nominal, _, target)) in gains_db.iter_mut().zip(&targets) {
+            if let Some(level) = now.iter().find(|b| b.0 == *nominal).map(|b| b.2) {
+                *g += target - level;
+            }
+        }
+        let (heights, mean) = crate::rolling::road::edit_periodic_spectrum(&profile.heights_m, |coefficients| {
+            for (k, c) in coefficients.iter_mut().enumerate() {
+                let cycles = k.min(n - k) as f64;
+                if cycles == 0.0 {
+                    continue;
+                }
+                let wavelength_mm = length_mm / cycles;
+                if let Some(j) = targets
+                    .iter()
+                    .position(|t| wavelength_mm >= t.1 / half_band && wavelength_mm < t.1 * half_band)
+                {
+                    *c *= 10f64.powf(gains_db[j] / 20.0);
+                }
+            }
+        });
+        laid.heights_m = heights.iter().map(|z| z + mean).collect();
+    }
+    let after = spectrum_of(&laid);
+    let after_levels = mega_levels(&after);
+    let before_levels = mega_levels(&own);
+    let level_in =
+        |levels: &[(f64, f64, f64)], nominal: f64| levels.iter().find(|b| b.0 == nominal).map_or(f64::NAN, |b| b.2);
+    let bands = targets
+        .iter()
+        .map(|t| (t.0, level_in(&before_levels, t.0), t.2, level_in(&after_levels, t.0)))
+        .collect();
+    Ok(MegaLaid {
+        profile: laid,
+        bands,
+        lme_before_db: own.lme_db.unwrap_or(f64::NAN),
+        lme_after_db: after.lme_db.unwrap_or(f64::NAN),
+    })
+}
