@@ -3,7 +3,8 @@
 # section at a time: `scripts/validation.sh [SECTION...]` (default: all).
 # Sections: footprint, surfaces, grid, margin, categories, sweep, bands, alpha,
 # zeta (a modal damping ratio of the belt in place of α), tread (a
-# viscoelastic tread of loss factor η in place of the damper),
+# viscoelastic tread of loss factor η in place of the damper), mega (the
+# categories with a measured road's mega texture laid on),
 # threed (2D against 3D of the categories in 3D), threedtrend (their slopes
 # against RMS over three seeds), lateral (finer lateral grids),
 # pavement (RRC on flexible roads: stiffness and loss factor).
@@ -185,6 +186,30 @@ print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95
   done
 }
 
+mega() {
+  echo "## mega: texroll synth --category C --seed S --mega-like CHIP (the chip seal's mega texture, scaled by the macro levels); rrc; regress (about 2 min)"
+  echo "name,profile,category" >"$WORK/mega.csv"
+  for c in ISO TLA DAC SMA DPAC PAC; do
+    for s in 1 2 3; do
+      "$BIN" synth --category "$c" --seed "$s" --mega-like "$CHIP" --out "$WORK/$c-$s-mega.txt" >/dev/null
+      echo "$c-$s,$c-$s-mega.txt,$c" >>"$WORK/mega.csv"
+    done
+    printf '| %s | ' "$c"
+    for s in 1 2 3; do rrc "$WORK/$c-$s-mega.txt" | field "['rrc_texture']" "['rms_mm']" "['lma_db'] - d['lme_db']"; done | python3 -c "
+import sys; rows=[[float(x) for x in l.split('|')] for l in sys.stdin]
+print(f'{sum(r[1] for r in rows)/3:.2f} mm | {sum(r[2] for r in rows)/3:.1f} dB | {sum(r[0] for r in rows)/3*1e3:.3f}e-3 |')"
+  done
+  for eta in seed 0.2; do
+    law=(--tread-loss-factor "$eta")
+    [ "$eta" = seed ] && law=()
+    printf '| slope, tread %s | ' "$eta"
+    # shellcheck disable=SC2086
+    "$BIN" regress "$WORK/mega.csv" --y model "${law[@]}" $OPTS --json | python3 -c "
+import json,sys; f=json.load(sys.stdin)['regression']['fit']
+print(f\"{f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+  done
+}
+
 threed() {
   echo "## threed: each category in 3D (2.8 m x 200 mm at 0.5 x 1 mm, seed 1): the area against its centre line laid across (about 10 s a 3D run)"
   echo "| category | chip cover | Sq [mm] | RMS line [mm] | RRC_texture 2D (one line) | RRC_texture 3D (area) | 3D / 2D |"
@@ -329,5 +354,5 @@ json.dump({'model': {'kind': 'one-mass', 'm1_kg': 0.0145, 'm2_kg': 0.0, 'stiffne
 }
 
 sections=("$@")
-[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha zeta tread threed threedtrend lateral pavement)
+[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha zeta tread mega threed threedtrend lateral pavement)
 for s in "${sections[@]}"; do "$s"; done
