@@ -28,6 +28,26 @@ trap 'rm -rf "$WORK"' EXIT
 rrc() { "$BIN" rrc "$@" $OPTS --json; }
 field() { python3 -c "import json,sys; d=json.load(sys.stdin); print(*[format(eval('d'+k), '.4g') if isinstance(eval('d'+k), float) else eval('d'+k) for k in sys.argv[1:]], sep=' | ')" "$@"; }
 
+# The 18 conventional category profiles (six categories, seeds 1-3) in
+# $WORK and their table for `texroll regress` at $WORK/NAME.csv.
+category_table() {
+  echo "name,profile,category" >"$WORK/$1.csv"
+  for c in ISO TLA DAC SMA DPAC PAC; do
+    for s in 1 2 3; do
+      "$BIN" synth --category "$c" --seed "$s" --out "$WORK/$c-$s.txt" >/dev/null
+      echo "$c-$s,$c-$s.txt,$c" >>"$WORK/$1.csv"
+    done
+  done
+}
+
+# `texroll regress TABLE --y model OPTIONS...`'s fit as a table cell.
+slope_of() {
+  # shellcheck disable=SC2086
+  "$BIN" regress "$@" --y model $OPTS --json | python3 -c "
+import json,sys; f=json.load(sys.stdin)['regression']['fit']
+print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+}
+
 footprint() {
   echo "## footprint: texroll tyre --json [--belt-edges pinned]"
   for edges in sidewalls pinned; do
@@ -117,19 +137,10 @@ alpha() {
     for f in "$CHIP" "$MACRO"; do rrc "$f" --belt-alpha-per-s "$a" | field "['rrc_texture']" "['energy']['belt_damping_w']"; done | tr '\n' '|'
     echo
   done
-  echo "name,profile,category" >"$WORK/alpha.csv"
-  for c in ISO TLA DAC SMA DPAC PAC; do
-    for s in 1 2 3; do
-      "$BIN" synth --category "$c" --seed "$s" --out "$WORK/$c-$s.txt" >/dev/null
-      echo "$c-$s,$c-$s.txt,$c" >>"$WORK/alpha.csv"
-    done
-  done
+  category_table alpha
   for a in ${ALPHA_CATEGORIES:-100}; do
     printf '| α = %s, categories | ' "$a"
-    # shellcheck disable=SC2086
-    "$BIN" regress "$WORK/alpha.csv" --y model --belt-alpha-per-s "$a" $OPTS --json | python3 -c "
-import json,sys; f=json.load(sys.stdin)['regression']['fit']
-print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+    slope_of "$WORK/alpha.csv" --belt-alpha-per-s "$a"
   done
 }
 
@@ -143,21 +154,12 @@ zeta() {
   printf '| α = 500, seed | '
   for f in "$CHIP" "$MACRO"; do rrc "$f" --windows 3 | field "['rrc_texture']" "['rrc_texture_standard_error']" "['energy']['belt_damping_w']"; done | tr '\n' '|'
   echo
-  echo "name,profile,category" >"$WORK/zeta.csv"
-  for c in ISO TLA DAC SMA DPAC PAC; do
-    for s in 1 2 3; do
-      "$BIN" synth --category "$c" --seed "$s" --out "$WORK/$c-$s.txt" >/dev/null
-      echo "$c-$s,$c-$s.txt,$c" >>"$WORK/zeta.csv"
-    done
-  done
+  category_table zeta
   for z in seed ${ZETA_CATEGORIES:-0.02 0.05}; do
     printf '| ζ = %s, categories | ' "$z"
     law=(--belt-damping-ratio "$z")
     [ "$z" = seed ] && law=()
-    # shellcheck disable=SC2086
-    "$BIN" regress "$WORK/zeta.csv" --y model "${law[@]}" --max-revolutions 40 $OPTS --json | python3 -c "
-import json,sys; f=json.load(sys.stdin)['regression']['fit']
-print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+    slope_of "$WORK/zeta.csv" "${law[@]}" --max-revolutions 40
   done
 }
 
@@ -170,19 +172,10 @@ tread() {
     for f in "$CHIP" "$MACRO"; do rrc "$f" "${law[@]}" --windows 3 | field "['rrc_texture']" "['rrc_texture_standard_error']" "['energy']['belt_damping_w']" "['energy']['tread_damping_w']" "['energy']['tread_smooth_road_w']"; done | tr '\n' '|'
     echo
   done
-  echo "name,profile,category" >"$WORK/tread.csv"
-  for c in ISO TLA DAC SMA DPAC PAC; do
-    for s in 1 2 3; do
-      "$BIN" synth --category "$c" --seed "$s" --out "$WORK/$c-$s.txt" >/dev/null
-      echo "$c-$s,$c-$s.txt,$c" >>"$WORK/tread.csv"
-    done
-  done
+  category_table tread
   for eta in 0.1 0.2 0.3; do
     printf '| η = %s, categories | ' "$eta"
-    # shellcheck disable=SC2086
-    "$BIN" regress "$WORK/tread.csv" --y model --tread-loss-factor "$eta" $OPTS --json | python3 -c "
-import json,sys; f=json.load(sys.stdin)['regression']['fit']
-print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+    slope_of "$WORK/tread.csv" --tread-loss-factor "$eta"
   done
 }
 
@@ -202,11 +195,8 @@ print(f'{sum(r[1] for r in rows)/3:.2f} mm | {sum(r[2] for r in rows)/3:.1f} dB 
   for eta in seed 0.2; do
     law=(--tread-loss-factor "$eta")
     [ "$eta" = seed ] && law=()
-    printf '| slope, tread %s | ' "$eta"
-    # shellcheck disable=SC2086
-    "$BIN" regress "$WORK/mega.csv" --y model "${law[@]}" $OPTS --json | python3 -c "
-import json,sys; f=json.load(sys.stdin)['regression']['fit']
-print(f\"{f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+    printf '| tread %s | ' "$eta"
+    slope_of "$WORK/mega.csv" "${law[@]}"
   done
 }
 
