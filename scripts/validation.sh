@@ -45,7 +45,7 @@ slope_of() {
   # shellcheck disable=SC2086
   "$BIN" regress "$@" --y model $OPTS --json | python3 -c "
 import json,sys; f=json.load(sys.stdin)['regression']['fit']
-print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f} |\")"
+print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f}, n {f['n']} |\")"
 }
 
 footprint() {
@@ -101,7 +101,7 @@ import sys; rows=[[float(x) for x in l.split('|')] for l in sys.stdin]
 print(f'{sum(r[1] for r in rows)/3:.2f} mm | {sum(r[0] for r in rows)/3*1e3:.3f}e-3 |')"
   done
   # shellcheck disable=SC2086
-  "$BIN" regress "$WORK/table.csv" --y model --exclude DRESSING --json | python3 -c "
+  "$BIN" regress "$WORK/table.csv" --y model --exclude DRESSING $OPTS --json | python3 -c "
 import json,sys; f=json.load(sys.stdin)['regression']['fit']
 print(f\"slope {f['slope']:.4g} per mm [{f['slope_ci95'][0]:.4g}, {f['slope_ci95'][1]:.4g}], R2 {f['r_squared']:.3f}, t {f['t_slope']:.2f}, p {f['p_slope']:.2g}, n {f['n']}\")"
 }
@@ -159,7 +159,7 @@ zeta() {
     printf '| ζ = %s, categories | ' "$z"
     law=(--belt-damping-ratio "$z")
     [ "$z" = seed ] && law=()
-    slope_of "$WORK/zeta.csv" "${law[@]}" --max-revolutions 40
+    slope_of "$WORK/zeta.csv" ${law[@]+"${law[@]}"} --max-revolutions 40
   done
 }
 
@@ -169,13 +169,15 @@ tread() {
     printf '| η = %s | ' "$eta"
     law=(--tread-loss-factor "$eta")
     [ "$eta" = seed ] && law=()
-    for f in "$CHIP" "$MACRO"; do rrc "$f" "${law[@]}" --windows 3 | field "['rrc_texture']" "['rrc_texture_standard_error']" "['energy']['belt_damping_w']" "['energy']['tread_damping_w']" "['energy']['tread_smooth_road_w']"; done | tr '\n' '|'
+    for f in "$CHIP" "$MACRO"; do rrc "$f" ${law[@]+"${law[@]}"} --windows 3 | field "['rrc_texture']" "['rrc_texture_standard_error']" "['energy']['belt_damping_w']" "['energy']['tread_damping_w']" "['energy']['tread_smooth_road_w']"; done | tr '\n' '|'
     echo
   done
   category_table tread
-  for eta in 0.1 0.2 0.3; do
+  for eta in seed 0.1 0.2 0.3; do
     printf '| η = %s, categories | ' "$eta"
-    slope_of "$WORK/tread.csv" --tread-loss-factor "$eta"
+    law=(--tread-loss-factor "$eta")
+    [ "$eta" = seed ] && law=()
+    slope_of "$WORK/tread.csv" ${law[@]+"${law[@]}"}
   done
 }
 
@@ -196,7 +198,7 @@ print(f'{sum(r[1] for r in rows)/3:.2f} mm | {sum(r[2] for r in rows)/3:.1f} dB 
     law=(--tread-loss-factor "$eta")
     [ "$eta" = seed ] && law=()
     printf '| tread %s | ' "$eta"
-    slope_of "$WORK/mega.csv" "${law[@]}"
+    slope_of "$WORK/mega.csv" ${law[@]+"${law[@]}"}
   done
 }
 

@@ -133,6 +133,12 @@ fn a_measured_roads_mega_texture_laid_on_a_category_keeps_its_macro_texture() {
         gap(&after),
         gap(&other)
     );
+    // The 1.8 m reference has no 500 mm band: that one is left, and named.
+    assert_eq!(laid.unscaled_mm, vec![500.0]);
+    // A sine's mega bands hold only its leakage: refused, not laid.
+    let sine = texroll::texture::synth::sine_profile(0.01, 1e-3, 2.8, 2e-4).unwrap();
+    let refused = lay_mega_texture(&sine, &reference).unwrap_err().to_string();
+    assert!(refused.contains("leakage"), "{refused}");
     for (a, b) in before.bands.iter().zip(&after.bands) {
         if a.centre_wavelength_mm <= 40.0 {
             assert!(

@@ -3,12 +3,13 @@
 //!
 //! The synthesized categories are built of chips and carry only the mega
 //! texture their chips' random placing leaves: their mega level Lme lies
-//! 7-16 dB below their macro level Lma, where the measured CAPTIF chip seal's
-//! lies 5.5 dB below. The seed found the roads' macro and mega levels moving
+//! 8-16 dB below their macro level Lma (means of seeds 1-3,
+//! docs/validation.md), where the measured CAPTIF chip seal's lies 5.5 dB
+//! below. The seed found the roads' macro and mega levels moving
 //! together across its 30 surfaces (R = 0.96, M+P report table IV; MODEL.md
-//! 3.4). So the mega bands (63-500 mm, ISO 13473-2 ranges as in
-//! [`super::spectrum`]) of a synthesized profile are set to those of a
-//! measured reference, shifted by the difference of the two macro levels:
+//! 3.4). So the mega bands (63-500 mm, the ISO 13473-2 ranges of
+//! [`super::texture_spectrum`]) of a synthesized profile are set to those of
+//! a measured reference, shifted by the difference of the two macro levels:
 //!
 //! ```text
 //! L(b) ← L_ref(b) + (Lma − Lma_ref)    for every mega band b both have
@@ -18,7 +19,10 @@
 //! (a zero-phase gain, as the band study's edits: [`crate::stats::bands`]),
 //! which keeps the synthesized phases; the levels are then measured again
 //! and the gains corrected, since the spectrum's Hann window leaks a little
-//! between neighbouring bands.
+//! between neighbouring bands. A band that is still 0.5 dB off after that is
+//! an error. The profile's seam trend is dropped, as the simulated road drops
+//! it. A band the reference is too short for (a 1.8 m profile has no 500 mm
+//! band) stays as synthesized and is named in [`MegaLaid::unscaled_mm`].
 
 use super::spectrum::{texture_spectrum, Spectrum};
 use crate::error::Error;
@@ -28,6 +32,8 @@ use crate::profile::Profile;
 const MEGA_MIN_MM: f64 = 63.0;
 /// Rounds of measuring and correcting the gains.
 const ROUNDS: usize = 4;
+/// The largest miss of a band's target accepted after the rounds, dB.
+const TOLERANCE_DB: f64 = 0.5;
 
 /// What was laid: per mega band (nominal mm), the level before, the target
 /// and the level after, dB.
@@ -37,6 +43,9 @@ pub struct MegaLaid {
     pub bands: Vec<(f64, f64, f64, f64)>,
     pub lme_before_db: f64,
     pub lme_after_db: f64,
+    /// Mega bands of the profile the reference has no level for (nominal
+    /// mm): left as they were.
+    pub unscaled_mm: Vec<f64>,
 }
 
 fn mega_levels(s: &Spectrum) -> Vec<(f64, f64, f64)> {
@@ -50,6 +59,14 @@ fn mega_levels(s: &Spectrum) -> Vec<(f64, f64, f64)> {
 /// `profile` with its mega bands set to `reference`'s, shifted by the
 /// difference of their macro levels (module docs).
 pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLaid, Error> {
+    if !profile
+        .heights_m
+        .iter()
+        .chain(&reference.heights_m)
+        .all(|z| z.is_finite())
+    {
+        return Err(Error::Analysis("a height is not a finite number".into()));
+    }
     let spectrum_of = |p: &Profile| texture_spectrum(&p.heights_m, p.spacing_m);
     let (own, other) = (spectrum_of(profile), spectrum_of(reference));
     let (Some(lma), Some(lma_ref)) = (own.lma_db, other.lma_db) else {
@@ -107,14 +124,25 @@ pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLa
     let before_levels = mega_levels(&own);
     let level_in =
         |levels: &[(f64, f64, f64)], nominal: f64| levels.iter().find(|b| b.0 == nominal).map_or(f64::NAN, |b| b.2);
-    let bands = targets
+    let bands: Vec<(f64, f64, f64, f64)> = targets
         .iter()
         .map(|t| (t.0, level_in(&before_levels, t.0), t.2, level_in(&after_levels, t.0)))
+        .collect();
+    if let Some(&(nominal, _, target, level)) = bands.iter().find(|b| !((b.3 - b.2).abs() <= TOLERANCE_DB)) {
+        return Err(Error::Analysis(format!(
+            "the {nominal} mm band reached {level:.1} dB, not its {target:.1} dB: its level is its neighbours' leakage, not a texture of its own"
+        )));
+    }
+    let unscaled_mm = before_levels
+        .iter()
+        .map(|b| b.0)
+        .filter(|&nominal| !targets.iter().any(|t| t.0 == nominal))
         .collect();
     Ok(MegaLaid {
         profile: laid,
         bands,
         lme_before_db: own.lme_db.unwrap_or(f64::NAN),
         lme_after_db: after.lme_db.unwrap_or(f64::NAN),
+        unscaled_mm,
     })
 }

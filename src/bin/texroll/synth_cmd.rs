@@ -42,8 +42,9 @@ pub struct SynthArgs {
     unevenness_class: Option<char>,
     /// Lay the mega texture (63-500 mm) of this measured profile on the
     /// synthesized one, shifted by the difference of their macro levels
-    /// (docs/validation.md, "The missing mega texture").
-    #[arg(long, value_name = "FILE")]
+    /// (docs/validation.md, "The missing mega texture"). Unevenness
+    /// (--unevenness-class) is added after it.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["width_mm", "road_frf"])]
     mega_like: Option<PathBuf>,
     /// Write the bundled example road FRF instead (generated: the report's
     /// two-mass model with 5 % noise; www/samples/generated_rubberised_frf.csv).
@@ -123,6 +124,13 @@ pub fn run(args: SynthArgs) -> Result<(), String> {
             laid.lme_before_db,
             laid.lme_after_db
         );
+        if !laid.unscaled_mm.is_empty() {
+            let bands: Vec<String> = laid.unscaled_mm.iter().map(|b| format!("{b}")).collect();
+            origin += &format!(
+                " ({} mm left as synthesized: the file is too short for it)",
+                bands.join(", ")
+            );
+        }
         profile = laid.profile;
     }
     if let Some(class) = args.unevenness_class {
