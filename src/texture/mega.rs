@@ -128,7 +128,10 @@ pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLa
         .iter()
         .map(|t| (t.0, level_in(&before_levels, t.0), t.2, level_in(&after_levels, t.0)))
         .collect();
-    if let Some(&(nominal, _, target, level)) = bands.iter().find(|b| !((b.3 - b.2).abs() <= TOLERANCE_DB)) {
+    if let Some(&(nominal, _, target, level)) = bands
+        .iter()
+        .find(|b| (b.3 - b.2).abs().partial_cmp(&TOLERANCE_DB) != Some(std::cmp::Ordering::Less))
+    {
         return Err(Error::Analysis(format!(
             "the {nominal} mm band reached {level:.1} dB, not its {target:.1} dB: its level is its neighbours' leakage, not a texture of its own"
         )));
