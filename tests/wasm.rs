@@ -58,6 +58,28 @@ fn rolling_resistance_in_wasm_equals_native_to_1e_9() {
 }
 
 #[wasm_bindgen_test]
+fn the_lossy_tread_and_the_modal_belt_damping_in_wasm_equal_native_to_1e_9() {
+    // Issue 11's two loss laws, through the request as the page sends it.
+    let golden: serde_json::Value = serde_json::from_str(common::RANDOM_MACRO_LOSSY_RRC_GOLDEN).unwrap();
+    let request = serde_wasm_bindgen::to_value(&common::lossy_request()).unwrap();
+    let value = texroll::wasm::rrc(common::RANDOM_MACRO, request, JsValue::UNDEFINED).unwrap();
+    let js: serde_json::Value = serde_wasm_bindgen::from_value(value).unwrap();
+    for key in [
+        "rrc_texture",
+        "belt_damping_w",
+        "tread_damping_w",
+        "tread_smooth_road_w",
+    ] {
+        let got = if key == "rrc_texture" {
+            &js["result"][key]
+        } else {
+            &js["result"]["energy"][key]
+        };
+        json_close(got, &golden[key], 1e-9, key).unwrap();
+    }
+}
+
+#[wasm_bindgen_test]
 fn an_area_scan_of_one_line_repeated_is_the_2d_golden_in_wasm() {
     // The generated macrotexture as a point list of 45 copies 5 mm apart:
     // the 3D run on it is the 2D run (tests/surface.rs natively).

@@ -61,6 +61,20 @@ pub const SINE_10MM: &[u8] = include_bytes!("../../www/samples/generated_sine_10
 /// Native rolling resistance of it, committed; see tests/rolling.rs.
 pub const RANDOM_MACRO_RRC_GOLDEN: &str = include_str!("../golden/random_macro_rrc.json");
 
+/// The request of the lossy golden: a viscoelastic tread (η = 0.2) on a belt
+/// damped at ζ = 0.05 per mode, the two laws of issue 11's hypotheses.
+#[allow(dead_code)]
+pub fn lossy_request() -> texroll::RrcRequest {
+    let mut request = texroll::RrcRequest::default();
+    request.run.tread.loss_factor = Some(0.2);
+    request.tyre.tyre.damping_ratio = Some(0.05);
+    request
+}
+
+/// Native rolling resistance of the macrotexture under [`lossy_request`].
+#[allow(dead_code)]
+pub const RANDOM_MACRO_LOSSY_RRC_GOLDEN: &str = include_str!("../golden/random_macro_rrc_lossy.json");
+
 /// The numbers of a run that the native and wasm cores must agree on.
 #[allow(dead_code)]
 pub fn rrc_digest(r: &texroll::rolling::RunResult) -> serde_json::Value {
