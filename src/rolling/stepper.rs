@@ -400,7 +400,7 @@ impl<'a> Stepper<'a> {
                 // hold is dissipated behind the tyre (their units creep back
                 // unloaded), as a flexible road's leaving elements' is.
                 let mut energy: f64 = self.creep_m[kept * units..]
-                    .chunks(units)
+                    .chunks(units.max(1))
                     .map(|x| chain.stored_j(x))
                     .sum();
                 for i in 0..self.nodes {
