@@ -40,10 +40,7 @@ use super::plate::{lateral_order, lateral_shape, modal_mass_kg, mode_impulse_res
 /// Γ = ∫₀^τ e^{Aσ} e₂ dσ = A⁻¹ (e^{Aτ} − I) e₂ for A = [[0, 1], [−b, −a]]:
 /// [(1 − E₁₁ − a E₀₁)/b, E₀₁] (b = ω₀² + iαku_b ≠ 0 for a belt on a foundation).
 fn held_response(mode: &PlateMode, belt_velocity: f64, e: &[[Complex64; 2]; 2]) -> [Complex64; 2] {
-    let alpha = mode.damping_per_s;
-    let ku = mode.k_circ_per_m * belt_velocity;
-    let a = Complex64::new(alpha, 2.0 * ku);
-    let b = Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku);
+    let (a, b) = mode.fixed_frame_coefficients(belt_velocity);
     [(Complex64::new(1.0, 0.0) - e[1][1] - a * e[0][1]) / b, e[0][1]]
 }
 
@@ -60,10 +57,8 @@ struct StepIntegrals {
 
 impl StepIntegrals {
     fn new(mode: &PlateMode, belt_velocity: f64, dt: f64) -> Option<Self> {
-        let alpha = mode.damping_per_s;
         let ku = mode.k_circ_per_m * belt_velocity;
-        let a = Complex64::new(alpha, 2.0 * ku);
-        let b = Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku);
+        let (a, b) = mode.fixed_frame_coefficients(belt_velocity);
         let beta = (a * a / 4.0 - b).sqrt();
         if (beta * dt).norm() < 1e-6 {
             return None;
@@ -88,13 +83,8 @@ impl StepIntegrals {
 
 /// (a, b, ku) of a mode's equation Ẅ + aẆ + bW = P.
 fn w_fallback(mode: &PlateMode, belt_velocity: f64) -> (Complex64, Complex64, f64) {
-    let alpha = mode.damping_per_s;
-    let ku = mode.k_circ_per_m * belt_velocity;
-    (
-        Complex64::new(alpha, 2.0 * ku),
-        Complex64::new(mode.omega_static_rad_s.powi(2), alpha * ku),
-        ku,
-    )
+    let (a, b) = mode.fixed_frame_coefficients(belt_velocity);
+    (a, b, mode.k_circ_per_m * belt_velocity)
 }
 
 /// ∫ Re[(Ṡ + iku S) Ṡ*] over a step by Simpson's rule on 64 intervals, for
@@ -683,9 +673,7 @@ impl BeltModes {
         let (mut lambda, mut right, mut left) = (Vec::new(), Vec::new(), Vec::new());
         for (k, m) in self.modes.iter().enumerate() {
             let (n, q) = (k / self.q_max, k % self.q_max);
-            let ku = m.k_circ_per_m * self.belt_velocity_m_per_s;
-            let a = Complex64::new(m.damping_per_s, 2.0 * ku);
-            let b = Complex64::new(m.omega_static_rad_s.powi(2), m.damping_per_s * ku);
+            let (a, b) = m.fixed_frame_coefficients(self.belt_velocity_m_per_s);
             let beta = (a * a / 4.0 - b).sqrt();
             if beta.norm() < 1e-9 * b.norm().sqrt() {
                 return Err(format!("mode n = {}, q = {} is critically damped", m.n, m.q));

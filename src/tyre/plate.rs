@@ -83,6 +83,19 @@ pub struct PlateMode {
 }
 
 impl PlateMode {
+    /// The coefficients (a, b) of the mode's equation in the fixed frame,
+    /// Ẅ + aẆ + bW = P/M (module docs): a = α + 2iku_b, b = ω₀² + iαku_b,
+    /// with α the mode's own [`Self::damping_per_s`] and u_b the belt's
+    /// velocity past the patch, m/s.
+    pub fn fixed_frame_coefficients(&self, belt_velocity_m_per_s: f64) -> (Complex64, Complex64) {
+        let ku = self.k_circ_per_m * belt_velocity_m_per_s;
+        let alpha = self.damping_per_s;
+        (
+            Complex64::new(alpha, 2.0 * ku),
+            Complex64::new(self.omega_static_rad_s * self.omega_static_rad_s, alpha * ku),
+        )
+    }
+
     /// Frequencies at which this mode is seen in the fixed frame, Hz: the
     /// wave e^{i(kx − ωt)} travelling forward (ω_L − nΩ) and backward
     /// (ω_L + nΩ) relative to the contact patch.
@@ -167,12 +180,7 @@ pub fn lateral_shape(tyre: &TyreParams, q: u32, y_from_edge_m: f64) -> f64 {
 /// [`PlateMode::damping_per_s`]). By Cayley-Hamilton,
 /// e^{Aτ} = e^{−aτ/2} [cosh(βτ) I + sinh(βτ)/β (A + a/2 I)], β² = a²/4 − b.
 pub fn mode_propagator(mode: &PlateMode, belt_velocity_m_per_s: f64, dt_s: f64) -> [[Complex64; 2]; 2] {
-    let alpha_per_s = mode.damping_per_s;
-    let i = Complex64::i();
-    let ku = mode.k_circ_per_m * belt_velocity_m_per_s;
-    let w0_sq = mode.omega_static_rad_s * mode.omega_static_rad_s;
-    let a = alpha_per_s + 2.0 * i * ku;
-    let b = w0_sq + i * alpha_per_s * ku;
+    let (a, b) = mode.fixed_frame_coefficients(belt_velocity_m_per_s);
     let beta = (a * a / 4.0 - b).sqrt();
     let bt = beta * dt_s;
     let cosh = bt.cosh();
