@@ -218,8 +218,13 @@ impl Layout {
 /// forgets in 2 ln(100)/α (1 % of its impulse response envelope e^{−αt/2}),
 /// α of its least damped mode ([`TyreModel::belt_decay_per_s`]).
 pub(super) fn settle_steps(tyre: &TyreModel) -> usize {
-    let alpha = tyre.belt_decay_per_s().max(1.0);
-    tyre.grid.rows() / tyre.spec.grid.nt + (2.0 * 100f64.ln() / alpha / tyre.dt_s).ceil() as usize
+    tyre.grid.rows() / tyre.spec.grid.nt + belt_memory_steps(tyre).ceil() as usize
+}
+
+/// Steps in which the belt forgets a force: 2 ln(100)/α over δt, α of its
+/// least damped mode (at least 1/s).
+fn belt_memory_steps(tyre: &TyreModel) -> f64 {
+    2.0 * 100f64.ln() / tyre.belt_decay_per_s().max(1.0) / tyre.dt_s
 }
 
 pub(super) fn window(
@@ -379,8 +384,7 @@ pub fn stepped_flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParam
     let (slick, road) = super::steady::slick_flat_road(params)?;
     let mut st = Stepper::new(tyre, &road, &slick);
     let load = tyre.spec.operating_point.load_n;
-    let settle = tyre.grid.rows() / tyre.spec.grid.nt
-        + (2.0 * 100f64.ln() / tyre.belt_decay_per_s().max(1.0) / tyre.dt_s) as usize;
+    let settle = tyre.grid.rows() / tyre.spec.grid.nt + belt_memory_steps(tyre) as usize;
     // The steady state at an offset: (mean force, tread dissipation).
     let steady = |st: &mut Stepper, offset: f64| {
         st.offset_m = offset;
