@@ -56,6 +56,11 @@ fn mega_levels(s: &Spectrum) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
+/// The level of the band of nominal centre `nominal` mm, if the spectrum has it.
+fn level_of(levels: &[(f64, f64, f64)], nominal: f64) -> Option<f64> {
+    levels.iter().find(|b| b.0 == nominal).map(|b| b.2)
+}
+
 /// `profile` with its mega bands set to `reference`'s, shifted by the
 /// difference of their macro levels (module docs).
 pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLaid, Error> {
@@ -95,10 +100,14 @@ pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLa
     let half_band = 10f64.powf(0.05);
     let mut gains_db = vec![0.0; targets.len()];
     let mut laid = profile.clone();
+    // Each round corrects the gains by what the last measurement missed;
+    // the first measures the profile itself.
+    let before_levels = mega_levels(&own);
+    let mut after_levels = before_levels.clone();
+    let mut lme_after_db = own.lme_db;
     for _ in 0..ROUNDS {
-        let now = mega_levels(&spectrum_of(&laid));
         for (g, (nominal, _, target)) in gains_db.iter_mut().zip(&targets) {
-            if let Some(level) = now.iter().find(|b| b.0 == *nominal).map(|b| b.2) {
+            if let Some(level) = level_of(&after_levels, *nominal) {
                 *g += target - level;
             }
         }
@@ -118,12 +127,11 @@ pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLa
             }
         });
         laid.heights_m = heights.iter().map(|z| z + mean).collect();
+        let now = spectrum_of(&laid);
+        after_levels = mega_levels(&now);
+        lme_after_db = now.lme_db;
     }
-    let after = spectrum_of(&laid);
-    let after_levels = mega_levels(&after);
-    let before_levels = mega_levels(&own);
-    let level_in =
-        |levels: &[(f64, f64, f64)], nominal: f64| levels.iter().find(|b| b.0 == nominal).map_or(f64::NAN, |b| b.2);
+    let level_in = |levels: &[(f64, f64, f64)], nominal: f64| level_of(levels, nominal).unwrap_or(f64::NAN);
     let bands: Vec<(f64, f64, f64, f64)> = targets
         .iter()
         .map(|t| (t.0, level_in(&before_levels, t.0), t.2, level_in(&after_levels, t.0)))
@@ -145,7 +153,7 @@ pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLa
         profile: laid,
         bands,
         lme_before_db: own.lme_db.unwrap_or(f64::NAN),
-        lme_after_db: after.lme_db.unwrap_or(f64::NAN),
+        lme_after_db: lme_after_db.unwrap_or(f64::NAN),
         unscaled_mm,
     })
 }
