@@ -314,14 +314,7 @@ fn sudden_compression_at_entry_comes_from_a_grid_that_starts_in_contact() {
 fn golden_rrc_of_the_generated_macrotexture() {
     // The same digest is checked in wasm (tests/wasm.rs) to 1e-9.
     let report = texroll::rolling_resistance(common::RANDOM_MACRO, &Default::default(), &mut |_| true).unwrap();
-    let actual = common::rrc_digest(&report.result);
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/random_macro_rrc.json");
-    if std::env::var_os("TEXROLL_UPDATE_GOLDEN").is_some() {
-        std::fs::write(path, serde_json::to_string_pretty(&actual).unwrap() + "\n").unwrap();
-        return;
-    }
-    let golden: serde_json::Value = serde_json::from_str(common::RANDOM_MACRO_RRC_GOLDEN).unwrap();
-    common::json_close(&actual, &golden, 1e-9, "").unwrap();
+    common::check_rrc_golden(&report.result, "random_macro_rrc.json", common::RANDOM_MACRO_RRC_GOLDEN);
 }
 
 #[test]

@@ -181,12 +181,9 @@ fn golden_rrc_of_the_macrotexture_with_both_lossy_laws() {
     // The same digest is checked in wasm (tests/wasm.rs) to 1e-9.
     let report = texroll::rolling_resistance(common::RANDOM_MACRO, &common::lossy_request(), &mut |_| true).unwrap();
     assert!(report.result.failure.is_none(), "{:?}", report.result.failure);
-    let actual = common::rrc_digest(&report.result);
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/random_macro_rrc_lossy.json");
-    if std::env::var_os("TEXROLL_UPDATE_GOLDEN").is_some() {
-        std::fs::write(path, serde_json::to_string_pretty(&actual).unwrap() + "\n").unwrap();
-        return;
-    }
-    let golden: serde_json::Value = serde_json::from_str(common::RANDOM_MACRO_LOSSY_RRC_GOLDEN).unwrap();
-    common::json_close(&actual, &golden, 1e-9, "").unwrap();
+    common::check_rrc_golden(
+        &report.result,
+        "random_macro_rrc_lossy.json",
+        common::RANDOM_MACRO_LOSSY_RRC_GOLDEN,
+    );
 }

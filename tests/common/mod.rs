@@ -75,6 +75,20 @@ pub fn lossy_request() -> texroll::RrcRequest {
 #[allow(dead_code)]
 pub const RANDOM_MACRO_LOSSY_RRC_GOLDEN: &str = include_str!("../golden/random_macro_rrc_lossy.json");
 
+/// Checks a run's digest against its committed golden file to 1e-9, or,
+/// with TEXROLL_UPDATE_GOLDEN set, writes it there (native tests only).
+#[allow(dead_code)]
+pub fn check_rrc_golden(result: &texroll::rolling::RunResult, file: &str, committed: &str) {
+    let actual = rrc_digest(result);
+    if std::env::var_os("TEXROLL_UPDATE_GOLDEN").is_some() {
+        let path = format!("{}/tests/golden/{file}", env!("CARGO_MANIFEST_DIR"));
+        std::fs::write(path, serde_json::to_string_pretty(&actual).unwrap() + "\n").unwrap();
+        return;
+    }
+    let golden: serde_json::Value = serde_json::from_str(committed).unwrap();
+    json_close(&actual, &golden, 1e-9, "").unwrap();
+}
+
 /// The numbers of a run that the native and wasm cores must agree on.
 #[allow(dead_code)]
 pub fn rrc_digest(r: &texroll::rolling::RunResult) -> serde_json::Value {
