@@ -43,6 +43,16 @@ fn the_fitted_chain_has_the_loss_factor_and_the_modulus_slope_of_a_constant_loss
             (slope / expected - 1.0).abs() < 0.1,
             "η = {eta}: slope {slope} vs {expected}"
         );
+        if eta == 0.2 {
+            // The figures docs/model.md quotes for this chain.
+            let at = |f: f64| chain.dynamic_stiffness_n_per_m(TAU * f) / K;
+            assert!(
+                (at(lo) - 0.63).abs() < 0.005 && (at(hi) - 1.57).abs() < 0.005,
+                "{} {}",
+                at(lo),
+                at(hi)
+            );
+        }
     }
 }
 
