@@ -6,13 +6,25 @@
 # (see README, "Toolchain notes").
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
 
+# Each step says what it does and, when done, how long it took: the set-up
+# times in docs/performance.md are these lines of a fresh machine's run.
 log() { printf '[setup] %s\n' "$*"; }
+step_start=$SECONDS
+step() {
+  [ -n "${step_name:-}" ] && log "$step_name: $((SECONDS - step_start)) s"
+  step_name=$1
+  step_start=$SECONDS
+  [ -n "$step_name" ] && log "$step_name"
+  return 0
+}
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
 
-# wasm-bindgen CLI must equal the crate pinned in Cargo.toml.
+# wasm-bindgen CLI must equal the crate pinned in Cargo.toml; wasm-pack is
+# pinned to the version the tests were run with.
 WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\(.*\)"/\1/p' Cargo.toml)
+WASM_PACK_VERSION=0.15.1
 
 missing_apt=()
 command -v chromium >/dev/null || missing_apt+=(chromium)
@@ -21,7 +33,7 @@ command -v chromedriver >/dev/null || missing_apt+=(chromium-driver)
 command -v java >/dev/null || missing_apt+=(openjdk-17-jre-headless)
 python3 -c 'import venv, ensurepip' 2>/dev/null || missing_apt+=(python3-venv)
 if [ ${#missing_apt[@]} -gt 0 ]; then
-  log "installing ${missing_apt[*]} (Debian packages)"
+  step "installing ${missing_apt[*]} (Debian packages)"
   as_root apt-get update -qq
   # openjdk's post-install links into man1, which slim images lack.
   as_root mkdir -p /usr/share/man/man1
@@ -29,42 +41,52 @@ if [ ${#missing_apt[@]} -gt 0 ]; then
 fi
 
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
-  log "adding the wasm32-unknown-unknown target"
+  step "adding the wasm32-unknown-unknown target"
   rustup target add wasm32-unknown-unknown
 fi
 
+# Neither tool is on a registry prebuilt (npm's wasm-pack downloads its
+# binary at install time, which fails here; PyPI has neither), so both are
+# compiled from crates.io. One target directory for the two: the
+# dependencies they share (serde, clap, the HTTP and zip stack…) compile
+# once. The fallback without --locked: wasm-bindgen-cli's lock file names
+# webpki-roots 1.0.11, which the registry here lacks.
+tools_target="${TMPDIR:-/tmp}/texroll-cargo-tools"
+install_tool() { # crate version
+  cargo install "$1" --version "$2" --locked --force --target-dir "$tools_target" 2>/dev/null \
+    || cargo install "$1" --version "$2" --force --target-dir "$tools_target"
+}
 if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WASM_BINDGEN_VERSION" ]; then
-  log "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION"
-  # Its lock file names webpki-roots 1.0.11, which the registry here lacks:
-  # fall back to a fresh resolution of the same version.
-  cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --locked --force 2>/dev/null \
-    || cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION" --force
+  step "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (compiled from crates.io)"
+  install_tool wasm-bindgen-cli "$WASM_BINDGEN_VERSION"
 fi
-
-if ! command -v wasm-pack >/dev/null; then
-  log "installing wasm-pack"
-  cargo install wasm-pack --locked 2>/dev/null || cargo install wasm-pack
+if [ "$(wasm-pack --version 2>/dev/null | awk '{print $2}')" != "$WASM_PACK_VERSION" ]; then
+  step "installing wasm-pack $WASM_PACK_VERSION (compiled from crates.io)"
+  install_tool wasm-pack "$WASM_PACK_VERSION"
 fi
+rm -rf "$tools_target"
 
 # npm packages: Plotly and fflate (zip) for the page, playwright-core for its tests, binaryen
 # for wasm-opt (Debian 12's binaryen 108 breaks wasm-bindgen's externref table).
 if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
-  log "installing npm packages"
+  step "installing npm packages"
   npm ci --no-audit --no-fund --loglevel=error
 fi
 
 # Python: maturin (builds the package), pytest, and pyspark, pandas, pyarrow
 # for the Spark job, from PyPI into .venv (python/requirements-dev.txt).
 if [ ! -x .venv/bin/python ]; then
-  log "creating the Python environment .venv"
+  step "creating the Python environment .venv"
   python3 -m venv .venv
 fi
 if [ ! -f .venv/.installed ] || [ python/requirements-dev.txt -nt .venv/.installed ]; then
-  log "installing the Python packages (python/requirements-dev.txt)"
+  step "installing the Python packages (python/requirements-dev.txt)"
   .venv/bin/pip install -q --disable-pip-version-check -r python/requirements-dev.txt
   touch .venv/.installed
 fi
 
-log "building the wasm package (pkg/)"
+step "building the wasm package (pkg/)"
 wasm-pack --quiet build --target web --release --out-dir pkg --no-typescript -- --no-default-features
 log "wasm size: $(stat -c %s pkg/texroll_bg.wasm) bytes"
+step ""
+log "done in $SECONDS s"

@@ -23,6 +23,11 @@ echo "== the page in headless Chromium"
 node --test tests/page/
 
 echo "== the Python package and the Spark job (pytest)"
-# Built from this checkout with `pip install .` (maturin, profile ci).
-.venv/bin/pip install -q --disable-pip-version-check --no-build-isolation .
-.venv/bin/python -m pytest -q -p no:cacheprovider python/tests
+# Built from this checkout with `pip install .` (maturin, profile ci, into
+# this checkout's target/, so the dependencies cargo test compiled are not
+# compiled again). With --no-build-isolation pip's build backend calls
+# `maturin` by name: the environment's bin goes first on PATH, as
+# `source .venv/bin/activate` would put it.
+export PATH="$PWD/.venv/bin:$PATH"
+pip install -q --disable-pip-version-check --no-build-isolation .
+python -m pytest -q -p no:cacheprovider python/tests

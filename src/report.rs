@@ -774,7 +774,7 @@ pub fn analyse_surface_file(bytes: &[u8], request: &AnalysisRequest) -> Result<S
 /// Whether bytes hold an area scan (a point list x, y, z or a height
 /// matrix) rather than a profile.
 pub fn is_area_scan(bytes: &[u8]) -> bool {
-    crate::profile::surface::shape_of(bytes) != crate::profile::surface::Shape::Line
+    crate::profile::shape_of(bytes) != crate::profile::Shape::Line
 }
 
 /// The texture metrics and the rolling resistance of an area scan, and the

@@ -270,6 +270,38 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// Binary OpenCRG files with any data bytes, any stated u range and
+    /// either value size: a surface or an error, never a panic, and what is
+    /// read is finite.
+    #[test]
+    fn binary_opencrg_files_give_a_surface_or_an_error(
+        format in prop_oneof![Just("KRBI"), Just("KDBI"), Just("LRBI"), Just("LDBI")],
+        end_u in prop_oneof![Just(None), (0.0f64..0.05).prop_map(Some)],
+        data in proptest::collection::vec(any::<u8>(), 0..4000),
+        sections in 0usize..4,
+    ) {
+        let mut text = String::from("$ROAD_CRG\nREFERENCE_LINE_START_U = 0\nREFERENCE_LINE_INCREMENT = 0.001\n");
+        if let Some(end) = end_u {
+            text += &format!("REFERENCE_LINE_END_U = {end}\n");
+        }
+        text += &format!("LONG_SECTION_V_RIGHT = -0.01\nLONG_SECTION_V_INCREMENT = 0.005\n$KD_DEFINITION\n#:{format}\n\
+                          D:reference line phi,rad\n");
+        for k in 0..sections {
+            text += &format!("D:long section {},m\n", k + 1);
+        }
+        text += "$$$$$$$$\n";
+        let mut bytes = text.into_bytes();
+        bytes.extend(&data);
+        if let Ok(s) = texroll::profile::read_surface(&bytes, &ReadOptions::default()) {
+            prop_assert!(s.heights_m.iter().all(|z| z.is_finite()));
+            prop_assert!(s.spacing_x_m > 0.0 && s.spacing_y_m > 0.0);
+        }
+    }
+}
+
 // Road FRFs (issue 14): any bytes, and FRF-looking tables of any numbers,
 // give a fit or an error, and a fit reports finite numbers only.
 proptest! {

@@ -79,6 +79,43 @@ fn a_scan_whose_lines_differ_runs_each_column_on_its_own_strip() {
     );
 }
 
+/// A binary OpenCRG file (KDBI, big-endian doubles, as the standard writes
+/// them) of one line repeated across 11 long sections goes through the same
+/// area-scan pipeline: its contact run is the 2D run of the line, which it
+/// holds to the bit.
+#[test]
+fn a_binary_opencrg_surface_of_one_line_repeated_is_the_2d_run() {
+    let line = sample();
+    let n = line.heights_m.len();
+    let mut bytes = format!(
+        "$ROAD_CRG\nREFERENCE_LINE_START_U = 0\nREFERENCE_LINE_END_U = {}\nREFERENCE_LINE_INCREMENT = {}\n\
+         LONG_SECTION_V_RIGHT = -0.1\nLONG_SECTION_V_INCREMENT = 0.02\n$\n$KD_DEFINITION\n#:KDBI\n",
+        line.spacing_m * (n - 1) as f64,
+        line.spacing_m
+    );
+    for k in 0..11 {
+        bytes += &format!("D:long section {},m\n", k + 1);
+    }
+    bytes += "$\n$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$$\n";
+    let mut bytes = bytes.into_bytes();
+    let payload = bytes.len();
+    for z in &line.heights_m {
+        for _ in 0..11 {
+            bytes.extend(z.to_be_bytes());
+        }
+    }
+    while (bytes.len() - payload) % 80 != 0 {
+        bytes.extend(f64::NAN.to_be_bytes());
+    }
+    let scan = texroll::profile::read_surface(&bytes, &Default::default()).unwrap();
+    assert_eq!((scan.nx, scan.ny), (n, 11));
+    assert_eq!(&scan.heights_m[5 * n..6 * n], &line.heights_m[..]);
+    let request = RrcRequest::default();
+    let two_d = run_profile(&line, &request, &mut |_| true).unwrap();
+    let (three_d, _) = run_surface(&scan, &request, &mut |_| true).unwrap();
+    assert_same_rrc_texture(&three_d, &two_d);
+}
+
 /// An OpenCRG file (LRFI, our own writing) of one line repeated across 11
 /// long sections 20 mm apart reads as an area scan, and its contact run is
 /// the 2D run of the same (rounded) line.

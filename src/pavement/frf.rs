@@ -304,22 +304,22 @@ fn quantity_of(reading: &FrfReading, table: &Table, notes: &mut Vec<String>) -> 
         notes.push(format!("quantity {q:?} (option)"));
         return Ok(q);
     }
-    // Only the column names and a `quantity:` comment say what the file
-    // holds: free comment text ("measured with an impedance head") does not.
-    let declared: String = table
+    // The column names and the comments say what the file holds. An
+    // "impedance head" is the instrument (a force gauge and an
+    // accelerometer in one, Ewins 2000 §3.5), which measures any of the
+    // four FRFs: its name is no quantity.
+    let comments = table
         .comments
-        .lines()
-        .filter_map(|l| l.trim_start_matches(['#', '%', '/', ' ']).strip_prefix("quantity:"))
-        .collect::<Vec<_>>()
-        .join(" ");
-    let text = format!("{declared}\n{}", table.names.join(" "));
+        .to_ascii_lowercase()
+        .replace("impedance head", "instrument");
+    let text = format!("{comments}\n{}", table.names.join(" "));
     match Quantity::named_in(&text).as_slice() {
         [q] => {
             notes.push(format!("quantity {q:?} (named in the header)"));
             Ok(*q)
         }
         [] => Err(frf_error(
-            "the header does not say which FRF this is: name it in a column or a `# quantity: …` line, or give it (CLI: --quantity stiffness|impedance|receptance|mobility)",
+            "the header does not say which FRF this is: name it in a column or a comment (`# quantity: mobility`), or give it (CLI: --quantity stiffness|impedance|receptance|mobility)",
         )),
         several => Err(frf_error(format!(
             "the header names several quantities ({several:?}): give the one the file holds (CLI: --quantity)"
@@ -575,8 +575,9 @@ mod tests {
         };
         let frf = read_frf(text.as_bytes(), &plain).unwrap();
         assert!(frf.notes.iter().any(|n| n.contains("--conjugate")));
-        // Free comment text names no quantity; a `quantity:` line does, and
-        // two named quantities are refused.
+        // A comment naming only the instrument names no quantity; a
+        // `quantity:` line or a comment naming one does, and two named
+        // quantities are refused.
         let body: String = (0..8).map(|j| format!("{},100,10\n", 100 + j)).collect();
         let with = |head: &str| {
             read_frf(
@@ -585,6 +586,14 @@ mod tests {
             )
         };
         assert!(with("# measured with an impedance head\n").is_err());
+        // A comment that names the quantity is read as a header cell is.
+        assert_eq!(
+            with("# mobility v/F measured with an impedance head\n")
+                .unwrap()
+                .quantity,
+            Quantity::Mobility
+        );
+        assert_eq!(with("% receptance x/F\n").unwrap().quantity, Quantity::Receptance);
         assert_eq!(
             with("# quantity: dynamic stiffness\n").unwrap().quantity,
             Quantity::Stiffness

@@ -7,10 +7,11 @@
 
 pub mod crg;
 mod grid;
+mod magic;
 pub(crate) use grid::fill_dropouts;
 mod reader;
 pub mod surface;
-pub use surface::{read_surface, Surface};
+pub use surface::{Shape, Surface};
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -297,6 +298,10 @@ pub enum ReadError {
     Empty,
     #[error("this does not look like a text profile (binary byte at offset {offset})")]
     Binary { offset: usize },
+    #[error(
+        "this is {format}, not a profile or area scan texroll reads (text profiles and scans, OpenCRG text or binary)"
+    )]
+    BinaryFormat { format: &'static str },
     #[error("no numeric data found: expected columns (x, z) or (z), one sample per line")]
     NoData,
     #[error("line {line}: {message}")]
@@ -319,9 +324,36 @@ pub enum ReadError {
     AreaScan { shape: &'static str },
 }
 
+/// What a file holds: a profile ([`Shape::Line`]) or one of the area scans.
+/// An OpenCRG file is told by its header, text or binary; the rest by their
+/// text ([`surface`]).
+pub fn shape_of(bytes: &[u8]) -> Shape {
+    if crg::is_crg_file(bytes) {
+        Shape::Crg
+    } else {
+        surface::text_shape(bytes)
+    }
+}
+
+/// Reads an area scan into a [`Surface`]: an OpenCRG file ([`crg`]), a point
+/// list, a height matrix or parallel lines ([`surface`]).
+pub fn read_surface(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadError> {
+    if bytes.len() > MAX_FILE_BYTES {
+        return Err(ReadError::TooLarge {
+            size: bytes.len(),
+            limit: MAX_FILE_BYTES,
+        });
+    }
+    if crg::is_crg_file(bytes) {
+        crg::read_crg(bytes, options)
+    } else {
+        surface::read_text_surface(bytes, options)
+    }
+}
+
 /// Reads a profile from the bytes of a file.
 pub fn read_profile(bytes: &[u8], options: &ReadOptions) -> Result<Profile, ReadError> {
-    if let Some(shape) = surface::shape_of(bytes).area_scan_name() {
+    if let Some(shape) = shape_of(bytes).area_scan_name() {
         return Err(ReadError::AreaScan { shape });
     }
     let raw = reader::parse(bytes, options)?;

@@ -68,7 +68,10 @@ pub(super) fn decode(bytes: &[u8]) -> Result<String, ReadError> {
         .iter()
         .position(|&b| b == 0 || (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c)))
     {
-        return Err(ReadError::Binary { offset });
+        return Err(match super::magic::binary_format(bytes) {
+            Some(format) => ReadError::BinaryFormat { format },
+            None => ReadError::Binary { offset },
+        });
     }
     // Profilometer software still writes Latin-1 (µ as 0xB5): fall back to it.
     let text = match std::str::from_utf8(bytes) {

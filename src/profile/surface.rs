@@ -213,13 +213,10 @@ fn numbers(line: &str, delim: Delimiter, decimal_comma: bool) -> Vec<Option<f64>
 /// four or more columns are a matrix; three are a point list unless the
 /// first counts the points (1, 2, 3, …: a profile with point numbers, as
 /// CAPTIF writes); the CAPTIF format and fewer columns are profiles.
-pub fn shape_of(bytes: &[u8]) -> Shape {
+pub(super) fn text_shape(bytes: &[u8]) -> Shape {
     let Ok(text) = decode(&bytes[..bytes.len().min(MAX_FILE_BYTES)]) else {
         return Shape::Line;
     };
-    if super::crg::is_crg(&text) {
-        return Shape::Crg;
-    }
     if text.contains("*****DATA") {
         return Shape::Line;
     }
@@ -287,14 +284,12 @@ fn plausible(v: f64, line: usize, column: usize, field: &str) -> Result<f64, Rea
     Ok(v)
 }
 
-/// Reads an area scan (point list or height matrix) into a [`Surface`].
-pub fn read_surface(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadError> {
+/// Reads an area scan in text (point list, height matrix, parallel lines)
+/// into a [`Surface`].
+pub(super) fn read_text_surface(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadError> {
     let text = text_within_limits(bytes)?;
-    if super::crg::is_crg(&text) {
-        return super::crg::read_crg(&text, options);
-    }
     let t = text_of(&text)?;
-    match shape_of(bytes) {
+    match text_shape(bytes) {
         Shape::Matrix => read_matrix(&t, options),
         Shape::ParallelLines => read_parallel_lines(&t, options),
         Shape::PointList => read_points(&t, options),
@@ -821,6 +816,7 @@ pub(crate) fn finish(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::profile::{read_surface, shape_of};
 
     fn egg_box_xyz(shuffled: bool) -> String {
         let mut rows: Vec<String> = Vec::new();

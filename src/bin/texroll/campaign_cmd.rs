@@ -228,9 +228,25 @@ pub fn run(args: CampaignArgs) -> Result<(), String> {
         let p = base.join(spec);
         std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))
     };
-    let rows = map_on_all_cores(&table.profiles, |specs| {
+    // Progress on stderr, one line per surface with a profile: its place
+    // among those that have one, in the order they finish, and its name.
+    let with_profile = table.profiles.iter().filter(|p| !p.is_empty()).count();
+    let finished = std::sync::atomic::AtomicUsize::new(0);
+    let indexed: Vec<(usize, &Vec<String>)> = table.profiles.iter().enumerate().collect();
+    let rows = map_on_all_cores(&indexed, |&(row, specs)| {
         let r = compute_row(specs, &load, &request, &mut |_| true);
-        eprintln!("texroll campaign: {} done", specs.join("|"));
+        if !specs.is_empty() {
+            let n = finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            let outcome = r
+                .error
+                .as_deref()
+                .map_or("done".to_string(), |e| format!("failed: {e}"));
+            eprintln!(
+                "texroll campaign: {n}/{with_profile} {} ({}) {outcome}",
+                table.names[row],
+                specs.join("|")
+            );
+        }
         r
     });
     let report = assemble(table, rows, &request.options).map_err(|e| format!("{}: {e}", path.display()))?;
