@@ -9,8 +9,10 @@ pub mod krylov;
 pub mod solver;
 pub mod stiffness;
 pub mod tread;
+pub mod tread_law;
 pub mod viscoelastic;
 
 pub use solver::{NewtonFactors, StepProblem, StepSolution, StepSolver};
 pub use stiffness::{ContactLaw, ElementLaw};
 pub use tread::TreadParams;
+pub use tread_law::TreadLaw;

@@ -105,6 +105,20 @@ impl TreadParams {
             .map(|eta| super::viscoelastic::KelvinChain::constant_loss(self.stiffness_n_per_m, eta))
     }
 
+    /// The element's law over steps of `dt_s`: the Kelvin chain where a
+    /// loss factor is given, else the seed's spring-damper
+    /// ([`super::tread_law`]).
+    pub fn law(&self, dt_s: f64) -> Box<dyn super::tread_law::TreadLaw> {
+        match self.kelvin_chain() {
+            Some(chain) => Box::new(super::tread_law::KelvinChainLaw::new(&chain, dt_s)),
+            None => Box::new(super::tread_law::SpringDamper::new(
+                self.stiffness_n_per_m,
+                self.damping_ns_per_m,
+                dt_s,
+            )),
+        }
+    }
+
     /// Element length δx = block length / elements per block, m.
     pub fn element_length_m(&self) -> f64 {
         self.block_length_m / self.elements_per_block as f64

@@ -46,20 +46,10 @@ pub fn flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Re
     let n = solved.len();
     let half = n / tyre.grid.rows();
     let nt = tyre.spec.grid.nt;
-    let (k, d, dt) = (slick.tread.stiffness_n_per_m, slick.tread.damping_ns_per_m, tyre.dt_s);
-    let a = 1.0 / (k + d / dt);
-    let carry = a * d / dt;
-    let chain = slick.tread.kelvin_chain().map(|c| c.step(dt));
-    // The compression an element's force of m steps before leaves: a carry^m
-    // for the spring-damper; a, then Σ Jᵢ(1 − eᵢ) eᵢ^m for a Kelvin chain
-    // (crate::contact::viscoelastic).
-    let kernel = |m: usize| -> f64 {
-        match &chain {
-            None => a * carry.powi(m as i32),
-            Some(c) if m == 0 => c.compliance_m_per_n,
-            Some(c) => c.gain.iter().zip(&c.decay).map(|(g, e)| g * e.powi(m as i32)).sum(),
-        }
-    };
+    // The compression an element's force of m steps before leaves
+    // ([`crate::contact::TreadLaw::steady_kernel_m_per_n`]).
+    let tread_law = st.tread_law();
+    let kernel = |m: usize| tread_law.steady_kernel_m_per_n(m);
     // T along each solved column: node u = row · half + column.
     let tread = |u: usize, v: usize| -> f64 {
         let (ru, rv) = (u / half, v / half);
@@ -119,33 +109,9 @@ pub fn flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Re
         }
         (offset, total, force) = (next, t, f);
     }
-    let power = match &chain {
-        // c = T F, then the dampers' power Σ d ċ².
-        None => {
-            let compression: Vec<f64> = (0..n).map(|u| (0..n).map(|v| tread(u, v) * force[v]).sum()).collect();
-            (0..n)
-                .map(|u| {
-                    let previous = u.checked_sub(nt * half).map_or(0.0, |v| compression[v]);
-                    let rate = (compression[u] - previous) / dt;
-                    d * rate * rate
-                })
-                .sum::<f64>()
-        }
-        // Each element's units crept from zero at entry, step by step.
-        Some(c) => {
-            let mut energy = 0.0;
-            for start in 0..(nt * half).min(n) {
-                let mut creep = vec![0.0; c.units()];
-                for u in (start..n).step_by(nt * half) {
-                    energy += c.dissipation_j(&creep, force[u]);
-                    c.advance(&mut creep, force[u]);
-                }
-                // Held when the element leaves the grid, dissipated behind it.
-                energy += c.stored_j(&creep);
-            }
-            energy / dt
-        }
-    };
+    // c = T F, then the law's losses along each element's path.
+    let compression: Vec<f64> = (0..n).map(|u| (0..n).map(|v| tread(u, v) * force[v]).sum()).collect();
+    let power = tread_law.steady_power_w(&force, &compression, nt * half);
     Ok(weight * power)
 }
 

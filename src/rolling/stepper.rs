@@ -10,8 +10,7 @@
 //! x1 = s + x2 + c with c the tread compression, and the road under the node
 //! at p = offset + top of its element. Contact when δ = p − x1 > 0.
 
-use crate::contact::viscoelastic::ChainStep;
-use crate::contact::{ElementLaw, StepProblem, StepSolver, TreadParams};
+use crate::contact::{ElementLaw, StepProblem, StepSolver, TreadLaw, TreadParams};
 use crate::pavement::element::{ElementRoad, ElementState};
 use crate::tyre::{Belt, BeltState, TyreModel};
 
@@ -93,11 +92,11 @@ pub struct Stepper<'a> {
     road_state: Vec<ElementState>,
     /// Its deflection (down, m): the road's top is p − w.
     pub road_deflection_m: Vec<f64>,
-    /// A viscoelastic tread's element over one step (none: the seed's
-    /// spring-damper), and the creep of each node's Kelvin units, m
-    /// (node-major; it moves with the element, n_t rows a step).
-    chain: Option<ChainStep>,
-    creep_m: Vec<f64>,
+    /// The tread element's law over one step, built once, and each node's
+    /// element state ([`TreadLaw::state_len`] values a node, node-major; it
+    /// moves with the element, n_t rows a step).
+    law: Box<dyn TreadLaw>,
+    law_state: Vec<f64>,
 }
 
 impl<'a> Stepper<'a> {
@@ -140,8 +139,8 @@ impl<'a> Stepper<'a> {
             let element_area_m2 = tyre.grid.column_pitch_m * tyre.grid.element_length_m;
             r.element_road(element_area_m2, tyre.dt_s)
         });
-        let chain = params.tread.kelvin_chain().map(|c| c.step(tyre.dt_s));
-        let units = chain.as_ref().map_or(0, ChainStep::units);
+        let law = params.tread.law(tyre.dt_s);
+        let units = law.state_len();
         Stepper {
             tyre,
             road,
@@ -167,8 +166,8 @@ impl<'a> Stepper<'a> {
             pavement,
             road_state: vec![[0.0; crate::pavement::element::STATES]; nodes],
             road_deflection_m: vec![0.0; nodes],
-            chain,
-            creep_m: vec![0.0; nodes * units],
+            law,
+            law_state: vec![0.0; nodes * units],
         }
     }
 
@@ -193,6 +192,10 @@ impl<'a> Stepper<'a> {
     }
     pub fn tread(&self) -> &TreadParams {
         &self.tread
+    }
+    /// The tread element's law the steps advance.
+    pub fn tread_law(&self) -> &dyn TreadLaw {
+        self.law.as_ref()
     }
     /// The nodes the equilibrium is solved on (row-major node indices).
     pub fn solved_nodes(&self) -> &[usize] {
@@ -314,26 +317,16 @@ impl<'a> Stepper<'a> {
         let mut history = vec![0.0; self.nodes];
         belt.evaluate(&propagated, &mut history);
         // 3. The step's equilibrium on the solid nodes.
-        let dt = self.tyre.dt_s;
-        let (k, d) = (self.tread.stiffness_n_per_m, self.tread.damping_ns_per_m);
-        // Each element's compression is affine in its force, c = a F + b:
-        // backward Euler on k c + d ċ = F (seed eq. 3.8), or the Kelvin
-        // chain's exact step ([`crate::contact::viscoelastic`]).
-        let units = self.chain.as_ref().map_or(0, ChainStep::units);
-        let mut prev_creep = vec![0.0; self.nodes * units];
-        prev_creep[shift * units..].copy_from_slice(&self.creep_m[..kept * units]);
-        let (a, carried): (f64, Vec<f64>) = match &self.chain {
-            None => {
-                let a = 1.0 / (k + d / dt);
-                (a, prev_c.iter().map(|c| a * d / dt * c).collect())
-            }
-            Some(chain) => (
-                chain.compliance_m_per_n,
-                (0..self.nodes)
-                    .map(|i| chain.carried_m(&prev_creep[i * units..(i + 1) * units]))
-                    .collect(),
-            ),
-        };
+        // Each element's compression is affine in its force, c = a F + b
+        // ([`crate::contact::tread_law`]).
+        let law = self.law.as_ref();
+        let units = law.state_len();
+        let mut prev_state = vec![0.0; self.nodes * units];
+        prev_state[shift * units..].copy_from_slice(&self.law_state[..kept * units]);
+        let a = law.step_compliance_m_per_n();
+        let carried: Vec<f64> = (0..self.nodes)
+            .map(|i| law.carried_m(prev_c[i], &prev_state[i * units..(i + 1) * units]))
+            .collect();
         let (solid, e, laws) = self.solid_nodes_at(step, self.offset_m, |_, i, p| {
             let b = carried[i];
             let known_belt = self.tyre.belt_static_m[i] + history[i] - self.g1_f_init[i];
@@ -387,35 +380,22 @@ impl<'a> Stepper<'a> {
             0.0
         };
         belt.add_held_force(&mut propagated, &modal_force);
-        let tread_damping_j: f64 = match &self.chain {
-            None => (0..self.nodes)
-                .filter(|&i| self.is_solid(i, step))
-                .map(|i| {
-                    let rate = (compression[i] - prev_c[i]) / dt;
-                    d * rate * rate * dt
-                })
-                .sum(),
-            Some(chain) => {
-                // What the elements leaving the grid with this step still
-                // hold is dissipated behind the tyre (their units creep back
-                // unloaded), as a flexible road's leaving elements' is.
-                let mut energy: f64 = self.creep_m[kept * units..]
-                    .chunks(units.max(1))
-                    .map(|x| chain.stored_j(x))
-                    .sum();
-                for i in 0..self.nodes {
-                    let x = &mut prev_creep[i * units..(i + 1) * units];
-                    if self.is_solid(i, step) {
-                        energy += chain.dissipation_j(x, force[i]);
-                        chain.advance(x, force[i]);
-                    } else {
-                        x.fill(0.0);
-                    }
-                }
-                energy
+        // What the elements leaving the grid with this step still hold is
+        // dissipated behind the tyre (a chain's units creep back unloaded),
+        // as a flexible road's leaving elements' is.
+        let mut tread_damping_j: f64 = self.law_state[kept * units..]
+            .chunks(units.max(1))
+            .map(|x| law.stored_j(x))
+            .sum();
+        for i in 0..self.nodes {
+            let x = &mut prev_state[i * units..(i + 1) * units];
+            if self.is_solid(i, step) {
+                tread_damping_j += law.step_j(x, prev_c[i], compression[i], force[i]);
+            } else {
+                x.fill(0.0);
             }
-        };
-        self.creep_m = prev_creep;
+        }
+        self.law_state = prev_state;
         // Δw = history + G1 (F − F_init): the same as evaluating the new
         // state, for a dense product instead of a modal synthesis; over the
         // solved half (then mirrored) when the problem is symmetric.
