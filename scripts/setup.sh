@@ -8,18 +8,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
 
-# Each step says what it does and, when done, how long it took: the set-up
-# times in docs/performance.md are these lines of a fresh machine's run.
 log() { printf '[setup] %s\n' "$*"; }
-step_start=$SECONDS
-step() {
-  [ -n "${step_name:-}" ] && log "$step_name: $((SECONDS - step_start)) s"
-  step_name=$1
-  step_start=$SECONDS
-  [ -n "$step_name" ] && log "$step_name"
-  return 0
-}
-as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+STEP_PREFIX='[setup]'
+# shellcheck source=scripts/steps.sh
+source scripts/steps.sh
 
 # wasm-bindgen CLI must equal the crate pinned in Cargo.toml; wasm-pack is
 # pinned to the version the tests were run with.

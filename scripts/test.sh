@@ -8,31 +8,26 @@ bash scripts/setup.sh
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
 
 # Each suite's wall time, printed when the next starts and at the end.
-suite_start=$SECONDS
-suite() {
-  [ -n "${suite_name:-}" ] && echo "== $suite_name: $((SECONDS - suite_start)) s"
-  suite_name=$1
-  suite_start=$SECONDS
-  [ -n "$suite_name" ] && echo "== $suite_name"
-  return 0
-}
+STEP_PREFIX='=='
+# shellcheck source=scripts/steps.sh
+source scripts/steps.sh
 
-suite "native tests (cargo test)"
+step "native tests (cargo test)"
 # Profile "ci" (Cargo.toml): release optimisation without LTO. It also builds
 # target/ci/texroll, the native CLI the page tests compare against.
 cargo test --profile ci
 export TEXROLL_BIN="$PWD/target/ci/texroll"
 
-suite "the core as WebAssembly in headless Chromium"
+step "the core as WebAssembly in headless Chromium"
 # Profile "ci" here too: the rolling-resistance run is too slow unoptimised
 # for the runner's default 20 s per test.
 WASM_BINDGEN_TEST_TIMEOUT=300 CHROMEDRIVER=$(command -v chromedriver) \
   wasm-pack test --headless --chrome -- --test wasm --profile ci
 
-suite "the page in headless Chromium"
+step "the page in headless Chromium"
 node --test tests/page/
 
-suite "the Python package and the Spark job (pytest)"
+step "the Python package and the Spark job (pytest)"
 # Built from this checkout with `pip install .` (maturin, profile ci, into
 # this checkout's target/, so the dependencies cargo test compiled are not
 # compiled again). With --no-build-isolation pip's build backend calls
@@ -41,4 +36,4 @@ suite "the Python package and the Spark job (pytest)"
 export PATH="$PWD/.venv/bin:$PATH"
 pip install -q --disable-pip-version-check --no-build-isolation .
 python -m pytest -q -p no:cacheprovider python/tests
-suite ""
+step ""
