@@ -34,12 +34,18 @@ use super::surface::{finish, onto_regular_lines, Surface, SurfaceReport};
 use super::{LengthUnit, ReadError, ReadOptions};
 use header::{parse_header, Encoding, Header};
 
+/// How far into a file its OpenCRG header is looked for: headers are a few
+/// hundred short lines, and a large text profile is then not decoded a
+/// second time only to be told it is none.
+const HEADER_SEARCH_BYTES: usize = 1 << 20;
+
 /// Whether bytes hold an OpenCRG file, text or binary: its header (up to the
-/// separator line, else the whole file) is text with a `$ROAD_CRG` or
+/// separator line, else the file's first MiB) is text with a `$ROAD_CRG` or
 /// `$KD_Definition` block.
 pub fn is_crg_file(bytes: &[u8]) -> bool {
-    let end = header::payload_offset(bytes).unwrap_or(bytes.len());
-    decode(&bytes[..end.min(super::MAX_FILE_BYTES)]).is_ok_and(|text| is_crg(&text))
+    let head = &bytes[..bytes.len().min(HEADER_SEARCH_BYTES)];
+    let end = header::payload_offset(head).unwrap_or(head.len());
+    decode(&head[..end]).is_ok_and(|text| is_crg(&text))
 }
 
 /// The lateral position v of a long section its name states
