@@ -89,25 +89,6 @@ fn table_output_is_readable() {
 #[test]
 fn errors_go_to_stderr_with_a_failure_code() {
     let dir = scratch_dir("metrics");
-    // A row without a profile prints nothing; the others count without it.
-    let partial = dir.join("partial.csv");
-    std::fs::write(
-        &partial,
-        "name;profile;RRC [-]\nA;synth:SMA:1;0,010\nB;;0,012\nC;synth:SMA:2;0,011\nD;synth:SMA:3;0,012\n",
-    )
-    .unwrap();
-    let out = texroll(&["campaign", partial.to_str().unwrap(), "--no-model"]);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    let progress: Vec<&str> = stderr
-        .lines()
-        .filter_map(|l| l.strip_prefix("texroll campaign: "))
-        .collect();
-    assert_eq!(progress.len(), 3, "{stderr}");
-    assert!(
-        progress.iter().all(|l| l.contains("/3 ") && !l.contains(" B ")),
-        "{stderr}"
-    );
-    assert!(progress.iter().any(|l| l.contains(" A (synth:SMA:1) done")), "{stderr}");
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "x,z\n0,1\n0.5,abc\n").unwrap();
     let out = texroll(&["metrics", bad.to_str().unwrap(), "--json"]);
@@ -630,25 +611,6 @@ fn road_fit_recovers_the_generated_example_and_rrc_takes_its_road() {
 #[test]
 fn road_fit_names_what_is_wrong() {
     let dir = scratch_dir("road-fit-bad");
-    // A row without a profile prints nothing; the others count without it.
-    let partial = dir.join("partial.csv");
-    std::fs::write(
-        &partial,
-        "name;profile;RRC [-]\nA;synth:SMA:1;0,010\nB;;0,012\nC;synth:SMA:2;0,011\nD;synth:SMA:3;0,012\n",
-    )
-    .unwrap();
-    let out = texroll(&["campaign", partial.to_str().unwrap(), "--no-model"]);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    let progress: Vec<&str> = stderr
-        .lines()
-        .filter_map(|l| l.strip_prefix("texroll campaign: "))
-        .collect();
-    assert_eq!(progress.len(), 3, "{stderr}");
-    assert!(
-        progress.iter().all(|l| l.contains("/3 ") && !l.contains(" B ")),
-        "{stderr}"
-    );
-    assert!(progress.iter().any(|l| l.contains(" A (synth:SMA:1) done")), "{stderr}");
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "f,mag,phase\n100,1,0\n200,oops,0\n").unwrap();
     let out = texroll(&["road-fit", bad.to_str().unwrap(), "--plate-diameter-mm", "40"]);
@@ -666,6 +628,14 @@ fn road_fit_names_what_is_wrong() {
 }
 
 const EXAMPLE_CAMPAIGN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples/generated_campaign.csv");
+
+/// The campaign's progress lines on stderr, without their prefix.
+fn campaign_progress(stderr: &str) -> Vec<&str> {
+    stderr
+        .lines()
+        .filter_map(|l| l.strip_prefix("texroll campaign: "))
+        .collect()
+}
 
 #[test]
 fn campaign_analyses_the_generated_example_and_names_bad_cells() {
@@ -687,10 +657,7 @@ fn campaign_analyses_the_generated_example_and_names_bad_cells() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     // Progress (issue 26): a line per surface, counted and named.
     let stderr = String::from_utf8_lossy(&out.stderr);
-    let progress: Vec<&str> = stderr
-        .lines()
-        .filter_map(|l| l.strip_prefix("texroll campaign: "))
-        .collect();
+    let progress = campaign_progress(&stderr);
     assert_eq!(progress.len(), 30, "{stderr}");
     for k in 1..=30 {
         assert!(progress.iter().any(|l| l.starts_with(&format!("{k}/30 "))), "{stderr}");
@@ -735,10 +702,7 @@ fn campaign_analyses_the_generated_example_and_names_bad_cells() {
     .unwrap();
     let out = texroll(&["campaign", partial.to_str().unwrap(), "--no-model"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    let progress: Vec<&str> = stderr
-        .lines()
-        .filter_map(|l| l.strip_prefix("texroll campaign: "))
-        .collect();
+    let progress = campaign_progress(&stderr);
     assert_eq!(progress.len(), 3, "{stderr}");
     assert!(
         progress.iter().all(|l| l.contains("/3 ") && !l.contains(" B ")),
