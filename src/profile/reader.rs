@@ -63,11 +63,16 @@ pub(super) enum Field {
     Missing,
 }
 
-pub(super) fn decode(bytes: &[u8]) -> Result<String, ReadError> {
-    if let Some(offset) = bytes
+/// The offset of the first byte no text file holds: NUL, or a control
+/// character other than tab, line feed, carriage return and form feed.
+pub(super) fn first_binary_byte(bytes: &[u8]) -> Option<usize> {
+    bytes
         .iter()
         .position(|&b| b == 0 || (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c)))
-    {
+}
+
+pub(super) fn decode(bytes: &[u8]) -> Result<String, ReadError> {
+    if let Some(offset) = first_binary_byte(bytes) {
         return Err(match super::magic::binary_format(bytes) {
             Some(format) => ReadError::BinaryFormat { format },
             None => ReadError::Binary { offset },

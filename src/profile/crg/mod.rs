@@ -29,7 +29,7 @@ mod header;
 
 pub use header::is_crg;
 
-use super::reader::decode;
+use super::reader::{decode, first_binary_byte};
 use super::surface::{finish, onto_regular_lines, Surface, SurfaceReport};
 use super::{LengthUnit, ReadError, ReadOptions};
 use header::{parse_header, Encoding, Header};
@@ -72,9 +72,11 @@ fn option_error(name: &'static str, value: String, reason: &str) -> ReadError {
 }
 
 /// The channel values row by row (NaN where missing), from the text
-/// records or the binary data, and notes on how they were read.
+/// records or the binary data (which start at `payload_offset`, just past
+/// the separator line), and notes on how they were read.
 fn data_rows(
     bytes: &[u8],
+    payload_offset: Option<usize>,
     h_text: &Header,
     format: &header::DataFormat,
 ) -> Result<(Vec<Vec<f64>>, Vec<String>), ReadError> {
@@ -93,7 +95,7 @@ fn data_rows(
             bytes: value_bytes,
             long,
         } => {
-            let offset = header::payload_offset(bytes).unwrap_or(bytes.len());
+            let offset = payload_offset.unwrap_or(bytes.len());
             let layout = binary::Layout {
                 value_bytes,
                 long,
@@ -151,7 +153,7 @@ pub fn read_crg(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadErro
     let header_text = decode(&bytes[..header_end.unwrap_or(bytes.len())])?;
     let lines: Vec<&str> = header_text.split('\n').collect();
     let h = parse_header(&lines)?;
-    let format = h.data_format(header_end.is_some_and(|end| has_binary_bytes(&bytes[end..])))?;
+    let format = h.data_format(header_end.is_some_and(|end| first_binary_byte(&bytes[end..]).is_some()))?;
     let data_start = h.data_start.ok_or_else(|| {
         option_error(
             "crg",
@@ -160,7 +162,7 @@ pub fn read_crg(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadErro
         )
     })?;
     let sections = long_sections(&h)?;
-    let (rows, mut notes) = data_rows(bytes, &h, &format)?;
+    let (rows, mut notes) = data_rows(bytes, header_end, &h, &format)?;
     let nx = rows.len();
     if nx < 2 {
         return Err(option_error(
@@ -195,13 +197,6 @@ pub fn read_crg(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadErro
     let report = report_of(&h, &format, &sections, z_units, data_start, nx, notes);
     let ny = z.len() / nx;
     finish(nx, ny, dx, dy, y0, z, report)
-}
-
-/// Whether bytes hold a byte no text file does (as [`decode`] refuses).
-fn has_binary_bytes(bytes: &[u8]) -> bool {
-    bytes
-        .iter()
-        .any(|&b| b == 0 || (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c)))
 }
 
 /// The channels that are long sections: two at least.
