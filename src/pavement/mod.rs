@@ -16,11 +16,13 @@ pub mod example;
 pub mod fit;
 pub mod frf;
 pub mod model;
+pub mod support;
 
 pub use analysis::{analyse_frf, flexible_road_from_json, RoadFitReport, RoadFitRequest};
 pub use fit::{fit_frf, FitOptions, FitReport};
 pub use frf::{read_frf, FrfReading, MeasuredFrf, Quantity};
 pub use model::{ModelKind, PavementModel};
+pub use support::{FlexibleSupport, RigidRoad, RoadSupport};
 
 use serde::{Deserialize, Serialize};
 
@@ -76,6 +78,11 @@ impl FlexibleRoad {
             compliance,
             self.half_space_modulus_pa(),
         )
+    }
+
+    /// The road under `nodes` elements of `element_area_m2` each, stepped by `dt_s`.
+    pub fn support(&self, element_area_m2: f64, dt_s: f64, nodes: usize) -> FlexibleSupport {
+        FlexibleSupport::new(self.element_road(element_area_m2, dt_s), nodes)
     }
 
     /// The road under one element of `element_area_m2`, stepped by `dt_s`.

@@ -42,8 +42,9 @@ use crate::error::Error;
 use crate::profile::Profile;
 use crate::tyre::TyreModel;
 
+use super::assembly::{self, Measurement, WindowPower};
 use super::control::{self, settle_steps, standard_error, Layout, Phase, Run, Window};
-use super::result::{EnergyBalance, RoadBalance, RoadSegment, RunHistories, RunResult};
+use super::result::{RoadSegment, RunHistories, RunResult};
 use super::start::QuasiStatic;
 use super::stepper::Stepper;
 use super::{Progress, Road, RunParams};
@@ -67,25 +68,9 @@ const MAX_HISTORY_POINTS: usize = 20_000;
 struct Measured {
     segment: usize,
     steps: usize,
-    mean_force_n: f64,
-    belt_damping_w: f64,
-    tread_damping_w: f64,
-    belt_input_w: f64,
-    belt_storage_w: f64,
-    road_input_w: f64,
-    road_damping_w: f64,
-    road_exported_w: f64,
-    road_storage_w: f64,
-    seed_power_w: f64,
+    power: WindowPower,
     max_edge_force_n: f64,
     unconverged_steps: usize,
-}
-
-impl Measured {
-    /// Belt, tread and road dissipation, W (as [`Window::dissipation_w`]).
-    fn dissipation_w(&self) -> f64 {
-        self.belt_damping_w + self.tread_damping_w + self.road_damping_w + self.road_exported_w
-    }
 }
 
 /// Step boundaries of `parts` near-equal parts of `steps`.
@@ -143,7 +128,7 @@ pub fn run_along(
             run.step(Phase::Settling, progress)?;
         }
         let lead = control::window(&mut run, &road, window_steps, &layout, progress)?;
-        let mut bias = (load - lead.mean_force_n) / stiffness;
+        let mut bias = (load - lead.power.mean_force_n) / stiffness;
         let mut windows = Vec::new();
         let mut first: Option<Window> = None;
         let bounds = split(measured, segments);
@@ -168,28 +153,12 @@ pub fn run_along(
                 if first.is_none() {
                     run.params = &quiet;
                 }
-                bias += BIAS_GAIN * (target - win.mean_force_n) / stiffness;
-                deficit_n_steps += (load - win.mean_force_n) * len as f64;
-                // Modal data from a file has no damping law: its belt
-                // dissipation is its input less the stored change.
-                let belt_damping_w = if tyre.belt.plate().is_some() {
-                    win.belt_damping_w
-                } else {
-                    win.belt_input_w - win.belt_storage_w
-                };
+                bias += BIAS_GAIN * (target - win.power.mean_force_n) / stiffness;
+                deficit_n_steps += (load - win.power.mean_force_n) * len as f64;
                 windows.push(Measured {
                     segment,
                     steps: len,
-                    mean_force_n: win.mean_force_n,
-                    belt_damping_w,
-                    tread_damping_w: win.tread_damping_w,
-                    belt_input_w: win.belt_input_w,
-                    belt_storage_w: win.belt_storage_w,
-                    road_input_w: win.road_input_w,
-                    road_damping_w: win.road_damping_w,
-                    road_exported_w: win.road_exported_w,
-                    road_storage_w: win.road_storage_w,
-                    seed_power_w: win.seed_power_w,
+                    power: win.power.for_belt_of(tyre),
                     max_edge_force_n: run.max_edge_force_n,
                     unconverged_steps: run.unconverged - unconverged_before,
                 });
@@ -220,8 +189,14 @@ pub fn run_along(
     ))
 }
 
-/// Weighted mean of a quantity over windows, by their steps.
-fn weighted(windows: &[&Measured], f: impl Fn(&Measured) -> f64) -> f64 {
+/// The windows' flows, each weighted by its steps.
+fn weighted(windows: &[&Measured]) -> WindowPower {
+    let flows: Vec<(WindowPower, f64)> = windows.iter().map(|w| (w.power, w.steps as f64)).collect();
+    WindowPower::weighted_mean(&flows)
+}
+
+/// The weighted mean of a quantity over windows, by their steps.
+fn weighted_by_steps(windows: &[&Measured], f: impl Fn(&Measured) -> f64) -> f64 {
     let steps: usize = windows.iter().map(|w| w.steps).sum();
     windows.iter().map(|w| f(w) * w.steps as f64).sum::<f64>() / steps.max(1) as f64
 }
@@ -239,6 +214,7 @@ fn segment_texture(profile: &Profile, start_m: f64, end_m: f64) -> (Option<f64>,
     (mpd, rms)
 }
 
+/// The segments' results and the run's [`Measurement`] from its windows.
 #[allow(clippy::too_many_arguments)]
 fn assemble(
     profile: &Profile,
@@ -252,11 +228,9 @@ fn assemble(
     segments: usize,
 ) -> RunResult {
     let load = tyre.spec.operating_point.load_n;
-    let v = tyre.speed_m_per_s();
     let nt = tyre.spec.grid.nt as f64;
     let dx = road.element_length_m;
-    let steps_per_rev = run.steps_per_rev;
-    let rrc_of = |w: &Measured| (w.dissipation_w() - smooth_tread_w) / (load * v);
+    let rrc_of = |w: &Measured| assembly::rrc_of_power(tyre, w.power.dissipation_w() - smooth_tread_w);
     let all: Vec<&Measured> = windows.iter().collect();
     let mut step_at = 0usize;
     let mut out = Vec::with_capacity(segments);
@@ -265,7 +239,7 @@ fn assemble(
         let steps: usize = ws.iter().map(|w| w.steps).sum();
         let (start_m, end_m) = (step_at as f64 * nt * dx, (step_at + steps) as f64 * nt * dx);
         step_at += steps;
-        let mean_force = weighted(&ws, |w| w.mean_force_n);
+        let mean_force = weighted_by_steps(&ws, |w| w.power.mean_force_n);
         let load_error = (mean_force - load) / load;
         let grid_clear = ws.iter().all(|w| w.max_edge_force_n == 0.0);
         let solved = ws.iter().all(|w| w.unconverged_steps == 0);
@@ -275,7 +249,7 @@ fn assemble(
             end_m,
             mpd_mm,
             rms_mm,
-            rrc_texture: weighted(&ws, rrc_of),
+            rrc_texture: weighted_by_steps(&ws, rrc_of),
             rrc_texture_standard_error: standard_error(&ws.iter().map(|w| rrc_of(w)).collect::<Vec<_>>()),
             mean_contact_force_n: mean_force,
             load_error,
@@ -283,19 +257,6 @@ fn assemble(
             grid_clear,
         });
     }
-    let measured_steps: usize = windows.iter().map(|w| w.steps).sum();
-    let power = weighted(&all, Measured::dissipation_w) - smooth_tread_w;
-    let road_power = weighted(&all, |w| w.road_damping_w + w.road_exported_w);
-    let rrc_texture = power / (load * v);
-    let per_window: Vec<f64> = all.iter().map(|w| rrc_of(w)).collect();
-    let (belt_in, belt_d, belt_s) = (
-        weighted(&all, |w| w.belt_input_w),
-        weighted(&all, |w| w.belt_damping_w),
-        weighted(&all, |w| w.belt_storage_w),
-    );
-    let max_edge = windows.iter().map(|w| w.max_edge_force_n).fold(0.0, f64::max);
-    let load_ok = out.iter().all(|s| s.load_error.abs() <= params.load_tolerance);
-    let mean_force = weighted(&all, |w| w.mean_force_n);
     // The plots' histories: the first measured window's, and the whole
     // run's force and offset, every k-th step of a long one.
     let every = run.hist.time_s.len().div_ceil(MAX_HISTORY_POINTS).max(1);
@@ -306,67 +267,18 @@ fn assemble(
         offset_m: thin(&run.hist.offset_m),
         ..first.hist
     };
-    let total_steps = run.st.step as f64;
-    let mut result = RunResult {
-        rrc_total: params.rrc_smooth + rrc_texture,
-        rrc_texture,
-        rrc_smooth: params.rrc_smooth,
-        power_w: power,
-        road_power_w: road_power,
-        road_continuum: None,
-        seed_fixed_node_power_w: weighted(&all, |w| w.seed_power_w),
-        mean_contact_force_n: mean_force,
-        load_n: load,
-        speed_kmh: tyre.spec.operating_point.speed_kmh,
-        revolutions: total_steps / steps_per_rev,
-        measured_revolutions: measured_steps as f64 / steps_per_rev,
-        measured_steps,
-        rrc_texture_standard_error: standard_error(&per_window),
-        rrc_texture_windows: per_window,
-        time_step_s: tyre.dt_s,
-        nt: tyre.spec.grid.nt,
-        contact_nodes: run.st.nodes(),
-        contact_rows: tyre.grid.rows(),
-        contact_columns: tyre.grid.columns(),
+    run.hist = RunHistories::default();
+    let measurement = Measurement {
+        power: weighted(&all),
+        smooth_tread_w,
+        rrc_texture_windows: all.iter().map(|w| rrc_of(w)).collect(),
+        measured_steps: windows.iter().map(|w| w.steps).sum(),
+        load_converged: out.iter().all(|s| s.load_error.abs() <= params.load_tolerance),
         converged: out.iter().all(|s| s.converged),
-        grid_clear: max_edge == 0.0,
-        max_edge_force_n: max_edge,
-        texture_clearance_m: tyre.spec.grid.texture_clearance_m,
-        load_converged: load_ok,
-        unconverged_steps: run.unconverged,
-        max_residual_m: run.max_residual,
-        mean_iterations: run.iterations as f64 / total_steps.max(1.0),
-        road_elements: road.elements(),
-        road_period_m: road.period_m(),
-        final_offset_m: run.st.offset_m,
-        energy: EnergyBalance {
-            belt_input_w: belt_in,
-            belt_damping_w: belt_d,
-            belt_storage_change_w: belt_s,
-            belt_relative_error: (belt_in - belt_d - belt_s) / belt_in.abs().max(1e-12),
-            tread_damping_w: weighted(&all, |w| w.tread_damping_w),
-            tread_smooth_road_w: smooth_tread_w,
-            belt_damping_from_balance: tyre.belt.plate().is_none(),
-            road: RoadBalance::of(
-                weighted(&all, |w| w.road_input_w),
-                weighted(&all, |w| w.road_damping_w),
-                weighted(&all, |w| w.road_exported_w),
-                weighted(&all, |w| w.road_storage_w),
-            ),
-        },
-        footprint: crate::tyre::footprint::footprint(tyre),
-        failure: None,
-        segments: out,
-        unevenness: None,
-        wall_time_s: 0.0,
+        max_edge_force_n: windows.iter().map(|w| w.max_edge_force_n).fold(0.0, f64::max),
         histories,
         node_histories: first.dumps,
+        segments: out,
     };
-    run.hist = RunHistories::default();
-    result.road_continuum = params
-        .flexible_road
-        .as_ref()
-        .and_then(|r| r.continuum_on_run(&tyre.grid, &result.histories.force_maps_n));
-    result.failure = result.failure_reason(params.load_tolerance, params.max_revolutions);
-    result
+    assembly::assemble(&run, road, params, measurement)
 }

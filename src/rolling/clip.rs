@@ -126,7 +126,7 @@ impl ClipPlan {
                 .iter()
                 .map(|&i| {
                     let element = road.element(st.material_index(i / cols, st.step));
-                    st.offset_m + road.top(element, i % cols) - st.road_deflection_m[i]
+                    st.offset_m + road.top(element, i % cols) - st.road_deflection_m(i)
                 })
                 .collect(),
         );

@@ -21,8 +21,9 @@ use serde::{Deserialize, Serialize};
 use crate::error::Error;
 use crate::tyre::TyreModel;
 
+use super::assembly::{self, Measurement, WindowPower};
 use super::clip::ClipPlan;
-use super::result::{EnergyBalance, NodeHistories, RoadBalance, RunHistories, RunResult};
+use super::result::{NodeHistories, RunHistories, RunResult};
 use super::stepper::Stepper;
 use super::{Progress, Road, RunParams};
 
@@ -117,69 +118,28 @@ impl<'a, 'p> Run<'a, 'p> {
 
 /// Sums over one window.
 pub(super) struct Window {
-    pub(super) mean_force_n: f64,
-    /// Σ F ẋ1 at the nodes (seed eq. 3.13), W.
-    pub(super) seed_power_w: f64,
-    /// Σ F ẋ2 at the nodes (held forces: exact work on the belt), W.
-    pub(super) belt_input_w: f64,
-    pub(super) belt_damping_w: f64,
-    pub(super) tread_damping_w: f64,
-    /// Change of the belt's modal energy and of the work of F_init on it, W.
-    pub(super) belt_storage_w: f64,
-    /// A flexible road's: the forces' work on it, its dampers' dissipation
-    /// under the grid, the energy carried out of the grid by the elements
-    /// leaving it (dissipated behind the tyre), and the change of the
-    /// energy stored under the grid, W.
-    pub(super) road_input_w: f64,
-    pub(super) road_damping_w: f64,
-    pub(super) road_exported_w: f64,
-    pub(super) road_storage_w: f64,
+    pub(super) power: WindowPower,
     pub(super) hist: RunHistories,
     pub(super) dumps: Option<NodeHistories>,
 }
 
 impl Window {
-    /// What the road dissipates: under the grid, and behind it.
-    pub(super) fn road_dissipation_w(&self) -> f64 {
-        self.road_damping_w + self.road_exported_w
-    }
-
-    /// All the window's dissipation, belt, tread and road, W; the texture
-    /// power once the tread's smooth-road share is taken off.
-    pub(super) fn dissipation_w(&self) -> f64 {
-        self.belt_damping_w + self.tread_damping_w + self.road_dissipation_w()
-    }
-
-    /// The mean of consecutive windows (whole road periods each, at one
-    /// offset): their powers and forces averaged, the per-node power too;
-    /// the histories and dumps of the first.
+    /// The windows' mean flows, with the first window's histories (and the
+    /// node power averaged over all).
     fn mean(mut windows: Vec<Window>) -> Window {
         let n = windows.len() as f64;
-        let avg = |f: fn(&Window) -> f64, ws: &[Window]| ws.iter().map(f).sum::<f64>() / n;
         let nodes = windows[0].hist.node_power_w.len();
         let node_power_w = (0..nodes)
             .map(|i| windows.iter().map(|w| w.hist.node_power_w[i]).sum::<f64>() / n)
             .collect();
-        let mean = Window {
-            mean_force_n: avg(|w| w.mean_force_n, &windows),
-            seed_power_w: avg(|w| w.seed_power_w, &windows),
-            belt_input_w: avg(|w| w.belt_input_w, &windows),
-            belt_damping_w: avg(|w| w.belt_damping_w, &windows),
-            tread_damping_w: avg(|w| w.tread_damping_w, &windows),
-            belt_storage_w: avg(|w| w.belt_storage_w, &windows),
-            road_input_w: avg(|w| w.road_input_w, &windows),
-            road_damping_w: avg(|w| w.road_damping_w, &windows),
-            road_exported_w: avg(|w| w.road_exported_w, &windows),
-            road_storage_w: avg(|w| w.road_storage_w, &windows),
-            hist: std::mem::take(&mut windows[0].hist),
-            dumps: windows[0].dumps.take(),
-        };
+        let flows: Vec<(WindowPower, f64)> = windows.iter().map(|w| (w.power, 1.0)).collect();
         Window {
+            power: WindowPower::weighted_mean(&flows),
             hist: RunHistories {
                 node_power_w,
-                ..mean.hist
+                ..std::mem::take(&mut windows[0].hist)
             },
-            ..mean
+            dumps: windows[0].dumps.take(),
         }
     }
 }
@@ -340,7 +300,7 @@ pub(super) fn window_ramped(
                         let rigid =
                             st.offset_m + road.top(road.element(st.material_index(i / cols, st.step)), i % cols);
                         // A flexible road's top is where its deflection put it.
-                        rigid - st.road_deflection_m[i]
+                        rigid - st.road_deflection_m(i)
                     })
                     .collect(),
             );
@@ -352,16 +312,18 @@ pub(super) fn window_ramped(
     let span = steps as f64 * dt;
     hist.node_power_w.iter_mut().for_each(|p| *p /= span);
     Ok(Window {
-        mean_force_n: force_sum / steps as f64,
-        seed_power_w: seed / span,
-        belt_input_w: belt_in / span,
-        belt_damping_w: belt / span,
-        tread_damping_w: tread / span,
-        belt_storage_w: (belt_energy(&run.st) - e_start) / span,
-        road_input_w: road_in / span,
-        road_damping_w: road_damping / span,
-        road_exported_w: road_out / span,
-        road_storage_w: (run.st.road_stored_energy_j() - road_start_j) / span,
+        power: WindowPower {
+            mean_force_n: force_sum / steps as f64,
+            seed_power_w: seed / span,
+            belt_input_w: belt_in / span,
+            belt_damping_w: belt / span,
+            tread_damping_w: tread / span,
+            belt_storage_w: (belt_energy(&run.st) - e_start) / span,
+            road_input_w: road_in / span,
+            road_damping_w: road_damping / span,
+            road_exported_w: road_out / span,
+            road_storage_w: (run.st.road_stored_energy_j() - road_start_j) / span,
+        },
         hist,
         dumps,
     })
@@ -458,6 +420,11 @@ pub(super) fn beside<A, B>(side: impl FnOnce() -> A, main: impl FnOnce() -> B) -
     (a, main())
 }
 
+/// One run on a periodic road, as named stages: the measuring window's
+/// length, the quasi-static start, load control then the measured windows
+/// (beside the smooth-road tread reference), and the one assembly of the
+/// result ([`assembly::assemble`]).
+///
 /// `smooth_tread_w` is the smooth-road tread reference
 /// ([`smooth_tread_dissipation_w`]) when the caller has it already (it
 /// depends on the tyre and the tread only, so a study of many profiles on
@@ -470,19 +437,33 @@ pub fn run(
     smooth_tread_w: Option<f64>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
-    let dt = tyre.dt_s;
-    let nt = tyre.spec.grid.nt;
-    let load = tyre.spec.operating_point.load_n;
-    let rows = tyre.grid.rows();
-    let cols = tyre.grid.columns();
-    let steps_per_rev = tyre.revolution_time_s() / dt;
+    let steps_per_rev = tyre.revolution_time_s() / tyre.dt_s;
     let mut run = Run::new(st, tyre, params, (params.max_revolutions * steps_per_rev).ceil() as i64);
-    let settle = settle_steps(tyre);
-    // Windows: whole periods of road and tread pattern together (the state
-    // depends on both through the material index N n_t − r), in steps
-    // lcm(elements, pattern, n_t)/n_t, if that is at most 1.5 revolutions;
-    // else whole road periods (the texture power is a dissipation and does
-    // not need the tread state to match; the belt balance shows the rest).
+    let steps = window_steps(tyre, road, params);
+    let start = start_offset(&run, road);
+    run.st.offset_m = start.offset_m;
+    // The smooth-road reference of the tread runs beside the textured run:
+    // on the second core natively, before it in wasm (no threads there).
+    let mut textured = || control_and_measure(&mut run, road, steps, start.stiffness_n_per_m, progress);
+    let (smooth, measured) = match smooth_tread_w {
+        Some(w) => (Ok(w), textured()),
+        None => beside(|| smooth_tread_dissipation_w(tyre, params), textured),
+    };
+    let smooth_tread_w = smooth?;
+    let (windows, first_load_ok) = measured?;
+    let measurement = reduce_windows(&mut run, windows, steps, first_load_ok, smooth_tread_w);
+    Ok(assembly::assemble(&run, road, params, measurement))
+}
+
+/// Steps of a measuring window: whole periods of road and tread pattern
+/// together (the state depends on both through the material index
+/// N n_t − r), lcm(elements, pattern, n_t)/n_t, if that is at most 1.5
+/// revolutions; else whole road periods (the texture power is a dissipation
+/// and does not need the tread state to match; the belt balance shows the
+/// rest); at most 3 revolutions.
+fn window_steps(tyre: &TyreModel, road: &Road, params: &RunParams) -> usize {
+    let nt = tyre.spec.grid.nt;
+    let steps_per_rev = tyre.revolution_time_s() / tyre.dt_s;
     let elements = road.elements();
     let lcm = |a: usize, b: usize| a / gcd(a, b) * b;
     let whole = |period_elements: usize| {
@@ -496,157 +477,116 @@ pub fn run(
     if steps as f64 > 3.0 * steps_per_rev {
         steps = steps_per_rev.ceil() as usize;
     }
-    // Load control starts where the quasi-static contact on this texture
-    // carries the load, with its tangent stiffness (super::start).
+    steps
+}
+
+/// Where load control starts: the offset at which the quasi-static contact
+/// on this texture carries the load, with its tangent stiffness
+/// ([`super::start`]); the smooth-road estimate when that does not solve.
+fn start_offset(run: &Run, road: &Road) -> super::start::StartOffset {
+    let tyre = run.tyre;
     let smooth = super::start::StartOffset {
         offset_m: initial_offset(tyre, road),
-        stiffness_n_per_m: load / tyre.deflection_m.max(1e-4),
+        stiffness_n_per_m: tyre.spec.operating_point.load_n / tyre.deflection_m.max(1e-4),
         unconverged_solves: 0,
     };
-    let start = match super::start::quasi_static_start(&run.st, road, smooth.offset_m) {
+    match super::start::quasi_static_start(&run.st, road, smooth.offset_m) {
         Ok(s) if s.unconverged_solves == 0 => s,
         _ => smooth,
-    };
-    run.st.offset_m = start.offset_m;
+    }
+}
+
+/// Load control (settle, a window, a secant step of the offset, until the
+/// window's mean force is the load or the revolutions run out), then the
+/// further measured windows at that offset, straight on: each meets the
+/// tread pattern at another phase (docs/model.md, "Noise of one run").
+/// Returns the windows and whether the first met the load.
+fn control_and_measure(
+    run: &mut Run,
+    road: &Road,
+    steps: usize,
+    start_stiffness_n_per_m: f64,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<(Vec<Window>, bool), Error> {
+    let (tyre, params) = (run.tyre, run.params);
+    let load = tyre.spec.operating_point.load_n;
+    let settle = settle_steps(tyre);
     let layout = Layout::of(tyre);
-
-    // The smooth-road reference of the tread runs beside the textured run:
-    // on the second core natively, before it in wasm (no threads there).
-    let mut textured = || -> Result<(Vec<Window>, bool), Error> {
-        let mut stiffness = start.stiffness_n_per_m;
-        let mut last: Option<(f64, f64)> = None;
-        let found = loop {
-            for _ in 0..settle {
-                run.step(Phase::Settling, progress)?;
-            }
-            let remaining = run.max_steps - run.st.step;
-            let w = window(&mut run, road, steps, &layout, progress)?;
-            let error = (w.mean_force_n - load) / load;
-            if error.abs() <= params.load_tolerance {
-                break (w, true);
-            }
-            if remaining < 2 * (steps + settle) as i64 {
-                break (w, false);
-            }
-            let offset = run.st.offset_m;
-            if let Some((o0, f0)) = last {
-                let secant = (w.mean_force_n - f0) / (offset - o0);
-                if secant.is_finite() && secant > 0.0 {
-                    stiffness = secant.clamp(0.2 * stiffness, 5.0 * stiffness);
-                }
-            }
-            last = Some((offset, w.mean_force_n));
-            run.st.offset_m += (load - w.mean_force_n) / stiffness;
-        };
-        // Further windows at the same offset, straight on: each meets the
-        // tread pattern at another phase (docs/model.md, "Noise of one run").
-        let (first, load_ok) = found;
-        let mut windows = vec![first];
-        let mut edge = run.max_edge_force_n;
-        for _ in 1..params.measured_windows {
-            windows.push(window(&mut run, road, steps, &layout, progress)?);
-            edge = edge.max(run.max_edge_force_n);
+    let mut stiffness = start_stiffness_n_per_m;
+    let mut last: Option<(f64, f64)> = None;
+    let (first, load_ok) = loop {
+        for _ in 0..settle {
+            run.step(Phase::Settling, progress)?;
         }
-        run.max_edge_force_n = edge;
-        Ok((windows, load_ok))
+        let remaining = run.max_steps - run.st.step;
+        let w = window(run, road, steps, &layout, progress)?;
+        let error = (w.power.mean_force_n - load) / load;
+        if error.abs() <= params.load_tolerance {
+            break (w, true);
+        }
+        if remaining < 2 * (steps + settle) as i64 {
+            break (w, false);
+        }
+        let offset = run.st.offset_m;
+        if let Some((o0, f0)) = last {
+            let secant = (w.power.mean_force_n - f0) / (offset - o0);
+            if secant.is_finite() && secant > 0.0 {
+                stiffness = secant.clamp(0.2 * stiffness, 5.0 * stiffness);
+            }
+        }
+        last = Some((offset, w.power.mean_force_n));
+        run.st.offset_m += (load - w.power.mean_force_n) / stiffness;
     };
-    let (smooth, measured) = match smooth_tread_w {
-        Some(w) => (Ok(w), textured()),
-        None => beside(|| smooth_tread_dissipation_w(tyre, params), textured),
-    };
-    let smooth_tread_w = smooth?;
-    let (windows, first_load_ok) = measured?;
+    let mut windows = vec![first];
+    let mut edge = run.max_edge_force_n;
+    for _ in 1..params.measured_windows {
+        windows.push(window(run, road, steps, &layout, progress)?);
+        edge = edge.max(run.max_edge_force_n);
+    }
+    run.max_edge_force_n = edge;
+    Ok((windows, load_ok))
+}
 
-    // Texture power: what the belt's damping dissipates of the vibration the
-    // contact forces feed in at the fixed nodes, plus what the tread dampers
-    // take beyond their smooth-road share. Dissipations, so a window whose
-    // end state differs from its start does not count stored energy as loss.
-    // Modal data from a file carries no damping law of its own: its belt
-    // dissipation is its input over the window (whole periods: no storage).
-    let modelled = tyre.belt.plate().is_some();
+/// The measured windows as one [`Measurement`]: each as its belt law
+/// accounts for it, their mean, the first window's histories with the whole
+/// run's force and offset.
+fn reduce_windows(
+    run: &mut Run,
+    windows: Vec<Window>,
+    steps: usize,
+    first_load_ok: bool,
+    smooth_tread_w: f64,
+) -> Measurement {
+    let (tyre, params) = (run.tyre, run.params);
+    let load = tyre.spec.operating_point.load_n;
     let windows: Vec<Window> = windows
         .into_iter()
-        .map(|w| {
-            if modelled {
-                w
-            } else {
-                Window {
-                    belt_damping_w: w.belt_input_w - w.belt_storage_w,
-                    ..w
-                }
-            }
+        .map(|w| Window {
+            power: w.power.for_belt_of(tyre),
+            ..w
         })
         .collect();
-    let per_window_rrc: Vec<f64> = windows
+    let rrc_texture_windows: Vec<f64> = windows
         .iter()
-        .map(|w| (w.dissipation_w() - smooth_tread_w) / (load * tyre.speed_m_per_s()))
+        .map(|w| assembly::rrc_of_power(tyre, w.power.dissipation_w() - smooth_tread_w))
         .collect();
     let count = windows.len();
     let w = Window::mean(windows);
-    let load_ok = first_load_ok && ((w.mean_force_n - load) / load).abs() <= params.load_tolerance;
-    let power = w.dissipation_w() - smooth_tread_w;
-    let road_power_w = w.road_dissipation_w();
-    let rrc_texture = power / (load * tyre.speed_m_per_s());
-    let belt_balance = w.belt_input_w - w.belt_damping_w - w.belt_storage_w;
-    let mut hist = w.hist;
-    hist.time_s = std::mem::take(&mut run.hist.time_s);
-    hist.total_force_n = std::mem::take(&mut run.hist.total_force_n);
-    hist.offset_m = std::mem::take(&mut run.hist.offset_m);
-    let total_steps = run.st.step as f64;
-    let mut result = RunResult {
-        rrc_total: params.rrc_smooth + rrc_texture,
-        rrc_texture,
-        rrc_smooth: params.rrc_smooth,
-        power_w: power,
-        road_power_w,
-        road_continuum: None,
-        seed_fixed_node_power_w: w.seed_power_w,
-        mean_contact_force_n: w.mean_force_n,
-        load_n: load,
-        speed_kmh: tyre.spec.operating_point.speed_kmh,
-        revolutions: total_steps / steps_per_rev,
-        measured_revolutions: (count * steps) as f64 / steps_per_rev,
+    let load_ok = first_load_ok && ((w.power.mean_force_n - load) / load).abs() <= params.load_tolerance;
+    let mut histories = w.hist;
+    histories.time_s = std::mem::take(&mut run.hist.time_s);
+    histories.total_force_n = std::mem::take(&mut run.hist.total_force_n);
+    histories.offset_m = std::mem::take(&mut run.hist.offset_m);
+    Measurement {
+        power: w.power,
+        smooth_tread_w,
+        rrc_texture_windows,
         measured_steps: count * steps,
-        rrc_texture_standard_error: standard_error(&per_window_rrc),
-        rrc_texture_windows: per_window_rrc,
-        time_step_s: dt,
-        nt,
-        contact_nodes: run.st.nodes(),
-        contact_rows: rows,
-        contact_columns: cols,
-        converged: run.unconverged == 0 && load_ok && run.max_edge_force_n == 0.0,
-        grid_clear: run.max_edge_force_n == 0.0,
-        max_edge_force_n: run.max_edge_force_n,
-        texture_clearance_m: tyre.spec.grid.texture_clearance_m,
         load_converged: load_ok,
-        unconverged_steps: run.unconverged,
-        max_residual_m: run.max_residual,
-        mean_iterations: run.iterations as f64 / total_steps,
-        road_elements: elements,
-        road_period_m: road.period_m(),
-        final_offset_m: run.st.offset_m,
-        energy: EnergyBalance {
-            belt_input_w: w.belt_input_w,
-            belt_damping_w: w.belt_damping_w,
-            belt_storage_change_w: w.belt_storage_w,
-            belt_relative_error: belt_balance / w.belt_input_w.abs().max(1e-12),
-            tread_damping_w: w.tread_damping_w,
-            tread_smooth_road_w: smooth_tread_w,
-            belt_damping_from_balance: !modelled,
-            road: RoadBalance::of(w.road_input_w, w.road_damping_w, w.road_exported_w, w.road_storage_w),
-        },
-        footprint: crate::tyre::footprint::footprint(tyre),
-        failure: None,
-        segments: Vec::new(),
-        unevenness: None,
-        wall_time_s: 0.0,
-        histories: hist,
+        converged: run.unconverged == 0 && load_ok && run.max_edge_force_n == 0.0,
+        max_edge_force_n: run.max_edge_force_n,
+        histories,
         node_histories: w.dumps,
-    };
-    result.road_continuum = params
-        .flexible_road
-        .as_ref()
-        .and_then(|r| r.continuum_on_run(&tyre.grid, &result.histories.force_maps_n));
-    result.failure = result.failure_reason(params.load_tolerance, params.max_revolutions);
-    Ok(result)
+        segments: Vec::new(),
+    }
 }

@@ -10,6 +10,7 @@
 //! (power, RRC, histories).
 
 pub mod along;
+mod assembly;
 pub mod clip;
 pub mod control;
 pub mod result;

@@ -11,7 +11,9 @@
 //! at p = offset + top of its element. Contact when δ = p − x1 > 0.
 
 use crate::contact::{ElementLaw, StepProblem, StepSolver, TreadLaw, TreadParams};
-use crate::pavement::element::{ElementRoad, ElementState};
+use crate::pavement::{RigidRoad, RoadSupport};
+use std::sync::Arc;
+
 use crate::tyre::{Belt, BeltState, TyreModel};
 
 use super::{Road, RunParams};
@@ -81,17 +83,13 @@ pub struct Stepper<'a> {
     solved: Vec<usize>,
     /// The belt model the steps advance: the tyre's, or its symmetric half
     /// (symmetric lateral modes) when the problem is symmetric.
-    model: Belt,
+    model: Arc<dyn Belt>,
     /// Mirror partner of each node across the centre line, when the whole
     /// problem is symmetric (see [`Stepper::new`]).
     mirror: Option<Vec<usize>>,
-    /// A flexible road's dynamics under one element (issue 14); none: rigid.
-    pavement: Option<ElementRoad>,
-    /// The state of the road element at each node (it moves with the tread
-    /// element over it, n_t rows a step).
-    road_state: Vec<ElementState>,
-    /// Its deflection (down, m): the road's top is p − w.
-    pub road_deflection_m: Vec<f64>,
+    /// The road law under the elements, with its elements' state: rigid,
+    /// or a flexible road's dynamics under each element (issue 14).
+    support: Box<dyn RoadSupport>,
     /// The tread element's law over one step, built once, and each node's
     /// element state ([`TreadLaw::state_len`] values a node, node-major; it
     /// moves with the element, n_t rows a step).
@@ -109,17 +107,14 @@ impl<'a> Stepper<'a> {
         // pattern the solution is symmetric, so only half the columns are
         // solved, each coupled to the other half through its mirror:
         // M_ij = G1_ij + G1_i,mirror(j).
-        // Only the built-in plate is symmetric by construction; modal data
-        // from a file is solved in full.
-        let symmetric = params.tread.column_stagger_elements == 0
-            && cols % 2 == 0
-            && matches!(tyre.belt, Belt::Plate(_))
-            && road.is_mirror_symmetric(cols);
+        // Only a law symmetric by construction has a symmetric half (the
+        // built-in plate); modal data from a file is solved in full.
         // Symmetric loads excite only the belt's symmetric lateral modes.
-        let model = match (&tyre.belt, symmetric) {
-            (Belt::Plate(b), true) => Belt::Plate(b.symmetric_lateral_only()),
-            (belt, _) => belt.clone(),
-        };
+        let half_model = (params.tread.column_stagger_elements == 0 && cols % 2 == 0 && road.is_mirror_symmetric(cols))
+            .then(|| tyre.belt.symmetric_half())
+            .flatten();
+        let symmetric = half_model.is_some();
+        let model = half_model.unwrap_or_else(|| tyre.belt.clone());
         let g1 = model.instantaneous_compliance();
         let mirror: Option<Vec<usize>> =
             symmetric.then(|| (0..nodes).map(|i| (i / cols) * cols + (cols - 1 - i % cols)).collect());
@@ -135,10 +130,11 @@ impl<'a> Stepper<'a> {
         let compression: Vec<f64> = tyre.f_init_n.iter().map(|f| f / k).collect();
         // A flexible road: the plate's fitted model scaled to one element's
         // area (column pitch × element length), the rig's mass dropped.
-        let pavement = params.flexible_road.as_ref().map(|r| {
-            let element_area_m2 = tyre.grid.column_pitch_m * tyre.grid.element_length_m;
-            r.element_road(element_area_m2, tyre.dt_s)
-        });
+        let element_area_m2 = tyre.grid.column_pitch_m * tyre.grid.element_length_m;
+        let support: Box<dyn RoadSupport> = match &params.flexible_road {
+            Some(r) => Box::new(r.support(element_area_m2, tyre.dt_s, nodes)),
+            None => Box::new(RigidRoad),
+        };
         let law = params.tread.law(tyre.dt_s);
         let units = law.state_len();
         Stepper {
@@ -163,9 +159,7 @@ impl<'a> Stepper<'a> {
             solved,
             model,
             mirror,
-            pavement,
-            road_state: vec![[0.0; crate::pavement::element::STATES]; nodes],
-            road_deflection_m: vec![0.0; nodes],
+            support,
             law,
             law_state: vec![0.0; nodes * units],
         }
@@ -174,14 +168,17 @@ impl<'a> Stepper<'a> {
     /// The road elements' static compliance, m/N (0 on a rigid road): in
     /// series with the tread spring in the quasi-static start.
     pub fn road_static_compliance_m_per_n(&self) -> f64 {
-        self.pavement.as_ref().map_or(0.0, |p| p.static_compliance_m_per_n())
+        self.support.static_compliance_m_per_n()
     }
 
     /// Energy stored in the road elements under the grid, J.
     pub fn road_stored_energy_j(&self) -> f64 {
-        self.pavement
-            .as_ref()
-            .map_or(0.0, |p| self.road_state.iter().map(|s| p.stored_energy_j(s)).sum())
+        self.support.stored_energy_j()
+    }
+
+    /// The road's deflection (down) under `node`, m: its top is p − w.
+    pub fn road_deflection_m(&self, node: usize) -> f64 {
+        self.support.deflection_m(node)
     }
 
     pub fn nodes(&self) -> usize {
@@ -234,8 +231,8 @@ impl<'a> Stepper<'a> {
     pub fn belt_state(&self) -> &BeltState {
         &self.belt
     }
-    pub fn belt_modes(&self) -> &Belt {
-        &self.model
+    pub fn belt_modes(&self) -> &dyn Belt {
+        self.model.as_ref()
     }
 
     /// Material index of the tread element (and road element) at `row` after `step` steps.
@@ -273,73 +270,121 @@ impl<'a> Stepper<'a> {
     }
 
     /// Moves on by one step and solves it; with `energy`, also integrates
-    /// the belt's damping over the step (in closed form, per mode).
+    /// the belt's damping over the step (in closed form, per mode). The
+    /// stages in order (seed section 3.5, fig. 3.8): the elements shift,
+    /// the road and the belt predict what the past causes, the tread law
+    /// says what each element carries, the contact is solved, the forces
+    /// load the road, the belt and the tread, and the heights follow.
     pub fn advance(&mut self, energy: bool) -> StepReport {
         let step = self.step + 1;
-        let nt = self.nt;
-        let cols = self.columns;
-        // 1. Tread elements and their indentation move n_t rows; new,
-        //    undeformed elements enter at the leading edge (seed fig. 3.9).
-        let shift = nt * cols;
-        let mut prev_c = vec![0.0; self.nodes];
+        let shifted = self.shift_elements();
+        let road_exported_j = self.support.begin_step(shifted.shift);
+        let (mut propagated, history) = self.predict_belt();
+        let carried = self.carried_by_tread(&shifted);
+        let (solid, sol) = self.solve_contact(step, &shifted, &history, &carried);
+        let (force, indentation, compression) = self.scatter_solution(&solid, &sol, &carried);
+        let (road_work_j, road_damping_j) = self.support.end_step(&force, energy);
+        let (fb, belt_damping_j) = self.load_belt(&mut propagated, &force, energy);
+        let tread_damping_j = self.advance_tread_law(shifted, step, &compression, &force);
+        self.update_heights(&history, &fb, &compression);
+        self.belt = propagated;
+        self.compression_m = compression;
+        self.previous_indentation_m = std::mem::replace(&mut self.indentation_m, indentation);
+        self.force_n = force;
+        self.step = step;
+        StepReport {
+            iterations: sol.iterations,
+            residual_m: sol.residual_m,
+            converged: sol.converged,
+            total_force_n: self.force_n.iter().sum(),
+            belt_damping_j,
+            tread_damping_j,
+            edge_force_n: self.edge_force_n(),
+            road_work_j,
+            road_damping_j,
+            road_exported_j,
+        }
+    }
+
+    /// Stage 1: tread elements, their indentation and their law's state move
+    /// n_t rows; new, undeformed elements enter at the leading edge (seed
+    /// fig. 3.9), and the last n_t rows leave.
+    fn shift_elements(&mut self) -> Shifted {
+        let shift = self.nt * self.columns;
         let kept = self.nodes.saturating_sub(shift);
-        prev_c[shift..].copy_from_slice(&self.compression_m[..kept]);
+        let mut previous_compression_m = vec![0.0; self.nodes];
+        previous_compression_m[shift..].copy_from_slice(&self.compression_m[..kept]);
         // Warm start: each element's indentation extrapolated along its own
         // path (linearly from its last two steps; it changes smoothly as
         // the element crosses the patch), so the first Newton iteration
         // already has the step's contact set. None for elements just entered.
-        let guess: Vec<Option<f64>> = (0..self.nodes)
+        let guess_m = (0..self.nodes)
             .map(|i| match (i.checked_sub(shift), i.checked_sub(2 * shift)) {
                 (Some(j), Some(k)) => Some(2.0 * self.indentation_m[j] - self.previous_indentation_m[k]),
                 (Some(j), None) => Some(self.indentation_m[j]),
                 _ => None,
             })
             .collect();
-        // The road elements move with them; new ones enter at rest, and the
-        // energy the leaving ones still hold is dissipated behind the tyre.
-        let road_nodes = if self.pavement.is_some() { self.nodes } else { 0 };
-        let mut prev_road = vec![[0.0; crate::pavement::element::STATES]; road_nodes];
-        let mut prev_w = vec![0.0; road_nodes];
-        let mut road_history = vec![0.0; road_nodes];
-        let mut road_exported_j = 0.0;
-        if let Some(p) = &self.pavement {
-            prev_road[shift..].copy_from_slice(&self.road_state[..kept]);
-            prev_w[shift..].copy_from_slice(&self.road_deflection_m[..kept]);
-            road_exported_j = self.road_state[kept..].iter().map(|s| p.stored_energy_j(s)).sum();
-            for (h, st) in road_history.iter_mut().zip(&prev_road) {
-                *h = p.deflection_m(&p.propagate(st));
-            }
+        let units = self.law.state_len();
+        let mut law_state = vec![0.0; self.nodes * units];
+        law_state[shift * units..].copy_from_slice(&self.law_state[..kept * units]);
+        // What the elements leaving the grid still hold is dissipated behind
+        // the tyre (a chain's units creep back unloaded), as a flexible
+        // road's leaving elements' is.
+        let leaving_j = self.law_state[kept * units..]
+            .chunks(units.max(1))
+            .map(|x| self.law.stored_j(x))
+            .sum();
+        self.previous_compression_m = previous_compression_m;
+        Shifted {
+            shift,
+            guess_m,
+            law_state,
+            leaving_j,
         }
-        let road_compliance = self.pavement.as_ref().map_or(0.0, |p| p.step_compliance_m_per_n);
-        // 2. The belt displacement the past forces cause now.
-        let belt = &self.model;
-        let mut propagated = belt.propagate(&self.belt);
+    }
+
+    /// Stage 2: the belt state the past forces leave, and the displacement
+    /// it causes now at each node, m.
+    fn predict_belt(&self) -> (BeltState, Vec<f64>) {
+        let propagated = self.model.propagate(&self.belt);
         let mut history = vec![0.0; self.nodes];
-        belt.evaluate(&propagated, &mut history);
-        // 3. The step's equilibrium on the solid nodes.
-        // Each element's compression is affine in its force, c = a F + b
-        // ([`crate::contact::tread_law`]).
-        let law = self.law.as_ref();
-        let units = law.state_len();
-        let mut prev_state = vec![0.0; self.nodes * units];
-        prev_state[shift * units..].copy_from_slice(&self.law_state[..kept * units]);
-        let a = law.step_compliance_m_per_n();
-        let carried: Vec<f64> = (0..self.nodes)
-            .map(|i| law.carried_m(prev_c[i], &prev_state[i * units..(i + 1) * units]))
-            .collect();
+        self.model.evaluate(&propagated, &mut history);
+        (propagated, history)
+    }
+
+    /// Stage 3: each element's compression is affine in its force,
+    /// c = a F + b ([`crate::contact::tread_law`]); b of each node, m.
+    fn carried_by_tread(&self, shifted: &Shifted) -> Vec<f64> {
+        let units = self.law.state_len();
+        (0..self.nodes)
+            .map(|i| {
+                let state = &shifted.law_state[i * units..(i + 1) * units];
+                self.law.carried_m(self.previous_compression_m[i], state)
+            })
+            .collect()
+    }
+
+    /// Stage 4: the step's equilibrium on the solid nodes (seed eq. 3.12),
+    /// with the road element's step compliance in series with the tread's.
+    fn solve_contact(
+        &self,
+        step: i64,
+        shifted: &Shifted,
+        history: &[f64],
+        carried: &[f64],
+    ) -> (Vec<usize>, crate::contact::StepSolution) {
         let (solid, e, laws) = self.solid_nodes_at(step, self.offset_m, |_, i, p| {
-            let b = carried[i];
             let known_belt = self.tyre.belt_static_m[i] + history[i] - self.g1_f_init[i];
-            let road = road_history.get(i).copied().unwrap_or(0.0);
-            p - road - self.tyre.undeformed_height_m[i] - known_belt - b
+            p - self.support.history_m(i) - self.tyre.undeformed_height_m[i] - known_belt - carried[i]
         });
-        // The road element's step compliance in series with the tread's.
-        let compliance = vec![a + road_compliance; solid.len()];
+        let a = self.law.step_compliance_m_per_n() + self.support.step_compliance_m_per_n();
+        let compliance = vec![a; solid.len()];
         // An element just entered starts from its free gap (no force).
-        let guess_solid: Vec<f64> = solid
+        let guess: Vec<f64> = solid
             .iter()
             .zip(&e)
-            .map(|(&u, &gap)| guess[self.solved[u]].unwrap_or(gap))
+            .map(|(&u, &gap)| shifted.guess_m[self.solved[u]].unwrap_or(gap))
             .collect();
         let problem = StepProblem {
             nodes: &solid,
@@ -347,8 +392,19 @@ impl<'a> Stepper<'a> {
             tread_compliance_m_per_n: &compliance,
             laws: &laws,
         };
-        let sol = self.solver.solve(&problem, &guess_solid);
-        // 4. Forces, compressions, belt and tip of every node.
+        let solution = self.solver.solve(&problem, &guess);
+        (solid, solution)
+    }
+
+    /// The solution on every node (each solved node's mirror takes its
+    /// values): force, N; indentation and tread compression, m.
+    fn scatter_solution(
+        &self,
+        solid: &[usize],
+        sol: &crate::contact::StepSolution,
+        carried: &[f64],
+    ) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let a = self.law.step_compliance_m_per_n();
         let mut force = vec![0.0; self.nodes];
         let mut indentation = vec![0.0; self.nodes];
         let mut compression = vec![0.0; self.nodes];
@@ -361,49 +417,57 @@ impl<'a> Stepper<'a> {
                 compression[j] = a * sol.force_n[r] + carried[j];
             }
         }
-        let (mut road_work_j, mut road_damping_j) = (0.0, 0.0);
-        if let Some(p) = &self.pavement {
-            for i in 0..self.nodes {
-                if energy {
-                    road_damping_j += p.damping_energy_j(&prev_road[i], force[i]);
-                }
-                self.road_state[i] = p.step(&prev_road[i], force[i]);
-                self.road_deflection_m[i] = p.deflection_m(&self.road_state[i]);
-                road_work_j += force[i] * (self.road_deflection_m[i] - prev_w[i]);
-            }
-        }
+        (force, indentation, compression)
+    }
+
+    /// Stage 5, the belt: the step's force change F − F_init, held over the
+    /// step, added to the propagated state. Returns it and, with `energy`,
+    /// the belt's damping over the step, J.
+    fn load_belt(&self, propagated: &mut BeltState, force: &[f64], energy: bool) -> (Vec<f64>, f64) {
         let fb: Vec<f64> = force.iter().zip(&self.tyre.f_init_n).map(|(f, f0)| f - f0).collect();
-        let modal_force = belt.project(&fb);
+        let modal_force = self.model.project(&fb);
         let belt_damping_j = if energy {
-            belt.damping_energy_over_step(&self.belt, &modal_force).unwrap_or(0.0)
+            self.model
+                .damping_energy_over_step(&self.belt, &modal_force)
+                .unwrap_or(0.0)
         } else {
             0.0
         };
-        belt.add_held_force(&mut propagated, &modal_force);
-        // What the elements leaving the grid with this step still hold is
-        // dissipated behind the tyre (a chain's units creep back unloaded),
-        // as a flexible road's leaving elements' is.
-        let mut tread_damping_j: f64 = self.law_state[kept * units..]
-            .chunks(units.max(1))
-            .map(|x| law.stored_j(x))
-            .sum();
+        self.model.add_held_force(propagated, &modal_force);
+        (fb, belt_damping_j)
+    }
+
+    /// Stage 5, the tread: each solid element's law state moves over the
+    /// step (a void's is reset). Returns the tread's dissipation, J: the
+    /// step's, plus what the leaving elements still held.
+    fn advance_tread_law(&mut self, shifted: Shifted, step: i64, compression: &[f64], force: &[f64]) -> f64 {
+        let units = self.law.state_len();
+        let mut law_state = shifted.law_state;
+        let mut tread_damping_j: f64 = shifted.leaving_j;
         for i in 0..self.nodes {
-            let x = &mut prev_state[i * units..(i + 1) * units];
+            let x = &mut law_state[i * units..(i + 1) * units];
             if self.is_solid(i, step) {
-                tread_damping_j += law.step_j(x, prev_c[i], compression[i], force[i]);
+                tread_damping_j += self
+                    .law
+                    .step_j(x, self.previous_compression_m[i], compression[i], force[i]);
             } else {
                 x.fill(0.0);
             }
         }
-        self.law_state = prev_state;
-        // Δw = history + G1 (F − F_init): the same as evaluating the new
-        // state, for a dense product instead of a modal synthesis; over the
-        // solved half (then mirrored) when the problem is symmetric.
+        self.law_state = law_state;
+        tread_damping_j
+    }
+
+    /// Stage 6: belt and tip heights, m. Δw = history + G1 (F − F_init):
+    /// the same as evaluating the new state, for a dense product instead of
+    /// a modal synthesis; over the solved half (then mirrored) when the
+    /// problem is symmetric.
+    fn update_heights(&mut self, history: &[f64], fb: &[f64], compression: &[f64]) {
         let mut dynamic = vec![0.0; self.nodes];
         // Rows without a force change add nothing (the unloaded margin);
         // the solved nodes of the loaded rows are one contiguous range.
         let half = self.solved.len() / self.tyre.grid.rows();
-        let loaded = crate::tyre::loaded_rows(&fb, cols);
+        let loaded = crate::tyre::loaded_rows(fb, self.columns);
         let span = loaded.start * half..loaded.end * half;
         let fb_solved: Vec<f64> = self.solved[span.clone()].iter().map(|&j| fb[j]).collect();
         for (u, &i) in self.solved.iter().enumerate() {
@@ -418,28 +482,25 @@ impl<'a> Stepper<'a> {
             self.belt_m[i] = self.tyre.belt_static_m[i] + dynamic[i];
             self.tip_m[i] = self.tyre.undeformed_height_m[i] + self.belt_m[i] + compression[i];
         }
-        self.belt = propagated;
-        self.previous_compression_m = prev_c;
-        self.compression_m = compression;
-        self.previous_indentation_m = std::mem::replace(&mut self.indentation_m, indentation);
-        self.force_n = force;
-        self.step = step;
-        let edge = (nt * cols).min(self.nodes);
-        let edge_force_n =
-            self.force_n[..edge].iter().sum::<f64>() + self.force_n[self.nodes - edge..].iter().sum::<f64>();
-        StepReport {
-            iterations: sol.iterations,
-            residual_m: sol.residual_m,
-            converged: sol.converged,
-            total_force_n: self.force_n.iter().sum(),
-            belt_damping_j,
-            tread_damping_j,
-            edge_force_n,
-            road_work_j,
-            road_damping_j,
-            road_exported_j,
-        }
     }
+
+    /// Contact force on the grid's edge rows, N ([`StepReport::edge_force_n`]).
+    fn edge_force_n(&self) -> f64 {
+        let edge = (self.nt * self.columns).min(self.nodes);
+        self.force_n[..edge].iter().sum::<f64>() + self.force_n[self.nodes - edge..].iter().sum::<f64>()
+    }
+}
+
+/// What stage 1 hands on: the shifted elements before the step's solve.
+struct Shifted {
+    /// Nodes the elements moved (n_t rows).
+    shift: usize,
+    /// Warm start of each node's indentation, m (None: just entered).
+    guess_m: Vec<Option<f64>>,
+    /// The tread law's state of each node's element, shifted.
+    law_state: Vec<f64>,
+    /// Energy the elements that left still held, J.
+    leaving_j: f64,
 }
 
 /// A nodes × nodes matrix (row-major) restricted to the solved nodes, with

@@ -142,6 +142,6 @@ pub fn decode(bytes: &[u8]) -> Result<TyreModel, Error> {
         belt_static_m,
         undeformed_height_m,
         deflection_m: header.deflection_m,
-        belt: super::Belt::Plate(belt),
+        belt: std::sync::Arc::new(belt),
     })
 }

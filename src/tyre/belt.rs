@@ -1,129 +1,80 @@
-//! The belt as the contact solver uses it, whichever model it comes from:
-//! the built-in plate ([`super::modal::BeltModes`]) or modal data from a
-//! file ([`super::fe::FirstOrderBelt`]). Both advance by the same exact
-//! recursion with forces held over each step.
+//! The belt as the contact solver uses it, whichever law it follows: a law
+//! of the belt is a type behind [`Belt`], in a file of its own (as rustfft
+//! keeps one algorithm behind `Fft`):
+//!
+//! - [`super::BeltModes`] (modal.rs): the built-in plate, on its sidewalls
+//!   or pinned ([`super::BeltEdges`]: the same operator with another set of
+//!   lateral shapes, so one type);
+//! - [`super::fe::FirstOrderBelt`] (fe.rs): modal data from a file.
+//!
+//! Every law advances by the same exact recursion with forces held over
+//! each step (seed eq. 3.11 in modal form), so the stepper sees only this
+//! trait: a new law is a new type, not a branch in the stages.
+
+use std::sync::Arc;
 
 use rustfft::num_complex::Complex64;
 
-use super::fe::FirstOrderBelt;
 use super::modal::{BeltModes, BeltState};
+use super::summary::GreenDecay;
 
-#[derive(Debug, Clone)]
-pub enum Belt {
-    Plate(BeltModes),
-    Modal(FirstOrderBelt),
-}
-
-impl Belt {
-    pub fn nodes(&self) -> usize {
-        match self {
-            Belt::Plate(b) => b.nodes(),
-            Belt::Modal(b) => b.nodes(),
-        }
-    }
-    pub fn dt_s(&self) -> f64 {
-        match self {
-            Belt::Plate(b) => b.dt_s(),
-            Belt::Modal(b) => b.dt_s(),
-        }
-    }
-    pub fn plate(&self) -> Option<&BeltModes> {
-        match self {
-            Belt::Plate(b) => Some(b),
-            Belt::Modal(_) => None,
-        }
-    }
+/// A belt law at the contact nodes, in the fixed frame, stepped by δt.
+pub trait Belt: std::fmt::Debug + Send + Sync {
+    fn nodes(&self) -> usize;
+    fn dt_s(&self) -> f64;
+    /// Modal degrees of freedom the law keeps (complex modes).
+    fn modes_kept(&self) -> usize;
     /// G1_ij = ∫₀^δt g_ij dτ, m/N (row-major).
-    pub fn instantaneous_compliance(&self) -> Vec<f64> {
-        match self {
-            Belt::Plate(b) => b.instantaneous_compliance(),
-            Belt::Modal(b) => b.instantaneous_compliance(),
-        }
+    fn instantaneous_compliance(&self) -> Vec<f64>;
+    /// g_ij(t), m/(N s); zero for t ≤ 0 (causality).
+    fn green(&self, i: usize, j: usize, t_s: f64) -> f64;
+    /// C_ij = ∫₀^∞ g_ij dt, m/N.
+    fn static_compliance(&self, i: usize, j: usize) -> f64;
+    /// C_ij for all node pairs, m/N (row-major).
+    fn static_compliance_matrix(&self) -> Vec<f64> {
+        let n = self.nodes();
+        (0..n * n).map(|k| self.static_compliance(k / n, k % n)).collect()
     }
-    pub fn green(&self, i: usize, j: usize, t_s: f64) -> f64 {
-        match self {
-            Belt::Plate(b) => b.green(i, j, t_s),
-            Belt::Modal(b) => b.green(i, j, t_s),
-        }
-    }
-    /// C_ij = ∫₀^∞ g_ij dt for all node pairs, m/N (row-major).
-    pub fn static_compliance_matrix(&self) -> Vec<f64> {
-        match self {
-            Belt::Plate(b) => b.static_compliance_matrix(),
-            Belt::Modal(b) => {
-                let n = b.nodes();
-                (0..n * n).map(|k| b.static_compliance(k / n, k % n)).collect()
-            }
-        }
-    }
-    pub fn static_compliance(&self, i: usize, j: usize) -> f64 {
-        match self {
-            Belt::Plate(b) => b.static_compliance(i, j),
-            Belt::Modal(b) => b.static_compliance(i, j),
-        }
-    }
-    pub fn zero_state(&self) -> BeltState {
-        match self {
-            Belt::Plate(b) => b.zero_state(),
-            Belt::Modal(b) => BeltState {
-                modal: vec![[Complex64::new(0.0, 0.0); 2]; b.modes()],
-            },
-        }
-    }
-    pub fn propagate(&self, state: &BeltState) -> BeltState {
-        match self {
-            Belt::Plate(b) => b.propagate(state),
-            Belt::Modal(b) => {
-                let q: Vec<Complex64> = state.modal.iter().map(|s| s[0]).collect();
-                BeltState {
-                    modal: b
-                        .propagate(&q)
-                        .into_iter()
-                        .map(|q| [q, Complex64::new(0.0, 0.0)])
-                        .collect(),
-                }
-            }
-        }
-    }
+    fn zero_state(&self) -> BeltState;
+    /// The state one step later with no force.
+    fn propagate(&self, state: &BeltState) -> BeltState;
     /// Node displacements of a state, m.
-    pub fn evaluate(&self, state: &BeltState, out_m: &mut [f64]) {
-        let amplitudes = BeltModes::displacement_amplitudes(state);
-        match self {
-            Belt::Plate(b) => b.evaluate(&amplitudes, out_m),
-            Belt::Modal(b) => b.evaluate(&amplitudes, out_m),
-        }
-    }
-    pub fn project(&self, forces_n: &[f64]) -> Vec<Complex64> {
-        match self {
-            Belt::Plate(b) => b.project(forces_n),
-            Belt::Modal(b) => b.project(forces_n),
-        }
-    }
-    pub fn add_held_force(&self, state: &mut BeltState, modal_force_n: &[Complex64]) {
-        match self {
-            Belt::Plate(b) => b.add_held_force(state, modal_force_n),
-            Belt::Modal(b) => {
-                let mut q: Vec<Complex64> = state.modal.iter().map(|s| s[0]).collect();
-                b.add_held_force(&mut q, modal_force_n);
-                for (s, q) in state.modal.iter_mut().zip(q) {
-                    s[0] = q;
-                }
-            }
-        }
-    }
-    /// Energy the belt's damping takes over a step, J; None when the model
-    /// carries no damping law of its own (modal data from a file).
-    pub fn damping_energy_over_step(&self, start: &BeltState, modal_force_n: &[Complex64]) -> Option<f64> {
-        match self {
-            Belt::Plate(b) => Some(b.damping_energy_over_step(start, modal_force_n).0),
-            Belt::Modal(_) => None,
-        }
+    fn evaluate(&self, state: &BeltState, out_m: &mut [f64]);
+    /// Modal forces of node forces, N.
+    fn project(&self, forces_n: &[f64]) -> Vec<Complex64>;
+    /// Adds the response to modal forces held over the step just propagated.
+    fn add_held_force(&self, state: &mut BeltState, modal_force_n: &[Complex64]);
+    /// Energy the belt's damping takes over a step, J; None when the law
+    /// carries no damping law of its own (modal data from a file), and the
+    /// run's energy balance gives the belt's share instead.
+    fn damping_energy_over_step(&self, _start: &BeltState, _modal_force_n: &[Complex64]) -> Option<f64> {
+        None
     }
     /// Fixed-frame energy of the dynamic part, J (None as above).
-    pub fn fixed_frame_energy_j(&self, state: &BeltState) -> Option<f64> {
-        match self {
-            Belt::Plate(b) => Some(b.fixed_frame_energy_j(state)),
-            Belt::Modal(_) => None,
-        }
+    fn fixed_frame_energy_j(&self, _state: &BeltState) -> Option<f64> {
+        None
+    }
+    /// Whether [`Self::damping_energy_over_step`] gives the belt's share.
+    fn accounts_damping(&self) -> bool {
+        false
+    }
+    /// The slowest material decay of the law's modes, 1/s, where the law
+    /// sets one per mode (the plate with a modal damping ratio); None: the
+    /// tyre's stated α.
+    fn slowest_mode_decay_per_s(&self) -> Option<f64> {
+        None
+    }
+    /// Decay of the Green's functions from source node `node` over `max_time_s`.
+    fn green_decay(&self, node: usize, max_time_s: f64) -> GreenDecay;
+    /// The law restricted to its modes symmetric about the belt's centre
+    /// line, when its modes are symmetric or antisymmetric by construction
+    /// (a symmetric load excites only those); None: solve in full.
+    fn symmetric_half(&self) -> Option<Arc<dyn Belt>> {
+        None
+    }
+    /// The built-in plate's modes, for what only the plate reports (its
+    /// mode list, export to a modal file, its closed-form first radial mode).
+    fn plate(&self) -> Option<&BeltModes> {
+        None
     }
 }

@@ -27,7 +27,7 @@
 use rustfft::num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
-use super::modal::ContactGrid;
+use super::modal::{BeltModes, BeltState, ContactGrid};
 use crate::error::Error;
 
 /// Largest accepted file, bytes: 173 nodes × 600 modes of complex pairs
@@ -364,7 +364,61 @@ pub fn model_from_file(file: &ModalFile, nt: usize, tread_stiffness_n_per_m: f64
         belt_static_m: belt_static,
         undeformed_height_m: undeformed,
         deflection_m: deflection,
-        belt: super::Belt::Modal(first_order_belt(file, dt)),
+        belt: std::sync::Arc::new(first_order_belt(file, dt)),
         grid,
     })
+}
+
+/// Modal data from a file as a belt law: the state's first components are
+/// the first-order modal amplitudes q (the second stays zero); the file
+/// carries no damping law of its own, and no symmetry is assumed.
+impl super::Belt for FirstOrderBelt {
+    fn nodes(&self) -> usize {
+        self.nodes
+    }
+    fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+    fn modes_kept(&self) -> usize {
+        self.modes()
+    }
+    fn instantaneous_compliance(&self) -> Vec<f64> {
+        FirstOrderBelt::instantaneous_compliance(self)
+    }
+    fn green(&self, i: usize, j: usize, t_s: f64) -> f64 {
+        FirstOrderBelt::green(self, i, j, t_s)
+    }
+    fn static_compliance(&self, i: usize, j: usize) -> f64 {
+        FirstOrderBelt::static_compliance(self, i, j)
+    }
+    fn zero_state(&self) -> BeltState {
+        BeltState {
+            modal: vec![[Complex64::new(0.0, 0.0); 2]; self.modes()],
+        }
+    }
+    fn propagate(&self, state: &BeltState) -> BeltState {
+        let q: Vec<Complex64> = state.modal.iter().map(|s| s[0]).collect();
+        BeltState {
+            modal: FirstOrderBelt::propagate(self, &q)
+                .into_iter()
+                .map(|q| [q, Complex64::new(0.0, 0.0)])
+                .collect(),
+        }
+    }
+    fn evaluate(&self, state: &BeltState, out_m: &mut [f64]) {
+        FirstOrderBelt::evaluate(self, &BeltModes::displacement_amplitudes(state), out_m)
+    }
+    fn project(&self, forces_n: &[f64]) -> Vec<Complex64> {
+        FirstOrderBelt::project(self, forces_n)
+    }
+    fn add_held_force(&self, state: &mut BeltState, modal_force_n: &[Complex64]) {
+        let mut q: Vec<Complex64> = state.modal.iter().map(|s| s[0]).collect();
+        FirstOrderBelt::add_held_force(self, &mut q, modal_force_n);
+        for (s, q) in state.modal.iter_mut().zip(q) {
+            s[0] = q;
+        }
+    }
+    fn green_decay(&self, node: usize, max_time_s: f64) -> super::summary::GreenDecay {
+        super::summary::sampled_decay(self, node, max_time_s)
+    }
 }

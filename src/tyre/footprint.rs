@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::plate::plate_modes;
-use super::{Belt, TyreModel};
+use super::TyreModel;
 
 /// A range a passenger tyre's footprint is known to lie in, and whether
 /// this model's value does.
@@ -89,10 +89,7 @@ pub fn footprint(model: &TyreModel) -> Footprint {
     let column_mean = load / cols as f64;
     let max_column_over_mean = column_load_n.iter().cloned().fold(0.0, f64::max) / column_mean;
     let centre = model.spec.tyre.belt_width_m / 2.0;
-    let first_radial_hz = match model.belt {
-        Belt::Plate(_) => Some(first_radial_hz(model)),
-        Belt::Modal(_) => None,
-    };
+    let first_radial_hz = model.belt.plate().map(|_| first_radial_hz(model));
     let deflection = model.deflection_m;
     let mut anchors = vec![
         anchor(

@@ -87,7 +87,8 @@ pub struct TyreModel {
     pub undeformed_height_m: Vec<f64>,
     /// Smooth-road tyre deflection, m.
     pub deflection_m: f64,
-    pub belt: Belt,
+    /// The belt law at the contact nodes (shared: a model is cloned per run).
+    pub belt: std::sync::Arc<dyn Belt>,
 }
 
 pub(crate) fn column_positions(tyre: &TyreParams, grid: &GridParams) -> Vec<f64> {
@@ -199,7 +200,7 @@ pub fn build_tyre(spec: &TyreSpec) -> Result<TyreModel, Error> {
         undeformed_height_m: pick(&h0),
         deflection_m: st.deflection_m,
         grid,
-        belt: Belt::Plate(belt),
+        belt: std::sync::Arc::new(belt),
     })
 }
 
@@ -218,8 +219,8 @@ impl TyreModel {
     /// its least damped mode. The seed's α for every plate mode; 2ζω₀ of
     /// the lowest mode with a modal damping ratio; a modal file's stated α.
     pub fn belt_decay_per_s(&self) -> f64 {
-        match (&self.belt, self.spec.tyre.damping_ratio) {
-            (Belt::Plate(b), Some(_)) => b.modes.iter().map(|m| m.damping_per_s).fold(f64::INFINITY, f64::min),
+        match (self.belt.slowest_mode_decay_per_s(), self.spec.tyre.damping_ratio) {
+            (Some(a), Some(_)) => a,
             _ => self.spec.tyre.damping_alpha_per_s,
         }
     }

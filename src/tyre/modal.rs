@@ -692,3 +692,67 @@ impl BeltModes {
         Ok((lambda, right, left))
     }
 }
+
+/// The plate (on its sidewalls or pinned) as a belt law: its own damping
+/// law, integrated in closed form, and modes symmetric or antisymmetric
+/// about the centre line by construction.
+impl super::Belt for BeltModes {
+    fn nodes(&self) -> usize {
+        BeltModes::nodes(self)
+    }
+    fn dt_s(&self) -> f64 {
+        BeltModes::dt_s(self)
+    }
+    fn modes_kept(&self) -> usize {
+        // n = 0 is real: its ± pair is one mode per lateral order.
+        self.modes.len() * 2 - self.q_max()
+    }
+    fn instantaneous_compliance(&self) -> Vec<f64> {
+        BeltModes::instantaneous_compliance(self)
+    }
+    fn green(&self, i: usize, j: usize, t_s: f64) -> f64 {
+        BeltModes::green(self, i, j, t_s)
+    }
+    fn static_compliance(&self, i: usize, j: usize) -> f64 {
+        BeltModes::static_compliance(self, i, j)
+    }
+    fn static_compliance_matrix(&self) -> Vec<f64> {
+        BeltModes::static_compliance_matrix(self)
+    }
+    fn zero_state(&self) -> BeltState {
+        BeltModes::zero_state(self)
+    }
+    fn propagate(&self, state: &BeltState) -> BeltState {
+        BeltModes::propagate(self, state)
+    }
+    fn evaluate(&self, state: &BeltState, out_m: &mut [f64]) {
+        BeltModes::evaluate(self, &Self::displacement_amplitudes(state), out_m)
+    }
+    fn project(&self, forces_n: &[f64]) -> Vec<Complex64> {
+        BeltModes::project(self, forces_n)
+    }
+    fn add_held_force(&self, state: &mut BeltState, modal_force_n: &[Complex64]) {
+        BeltModes::add_held_force(self, state, modal_force_n)
+    }
+    fn damping_energy_over_step(&self, start: &BeltState, modal_force_n: &[Complex64]) -> Option<f64> {
+        Some(BeltModes::damping_energy_over_step(self, start, modal_force_n).0)
+    }
+    fn fixed_frame_energy_j(&self, state: &BeltState) -> Option<f64> {
+        Some(BeltModes::fixed_frame_energy_j(self, state))
+    }
+    fn accounts_damping(&self) -> bool {
+        true
+    }
+    fn slowest_mode_decay_per_s(&self) -> Option<f64> {
+        Some(self.modes.iter().map(|m| m.damping_per_s).fold(f64::INFINITY, f64::min))
+    }
+    fn green_decay(&self, node: usize, max_time_s: f64) -> super::summary::GreenDecay {
+        super::summary::green_decay(self, node, max_time_s)
+    }
+    fn symmetric_half(&self) -> Option<std::sync::Arc<dyn super::Belt>> {
+        Some(std::sync::Arc::new(self.symmetric_lateral_only()))
+    }
+    fn plate(&self) -> Option<&BeltModes> {
+        Some(self)
+    }
+}

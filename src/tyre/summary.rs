@@ -8,7 +8,6 @@ use super::fe::FirstOrderBelt;
 use super::footprint::{footprint, Footprint};
 use super::modal::{BeltModes, ContactGrid};
 use super::plate::plate_modes;
-use super::Belt;
 use super::{TyreModel, TyreSpec};
 
 /// One natural frequency of the belt, in the static and the rolling tyre.
@@ -164,10 +163,7 @@ pub fn summarise(model: &TyreModel) -> TyreSummary {
         tension_lat_n_per_m: spec.tyre.tension_lat_n_per_m(),
         foundation_n_per_m3: spec.tyre.foundation_n_per_m3(),
         lowest_modes: lowest_modes(spec, 8),
-        modes_kept: match &model.belt {
-            Belt::Plate(b) => b.modes.len() * 2 - b.q_max(),
-            Belt::Modal(b) => b.modes(),
-        },
+        modes_kept: model.belt.modes_kept(),
         time_step_s: model.dt_s,
         rows: grid.rows(),
         columns: grid.columns(),
@@ -180,10 +176,7 @@ pub fn summarise(model: &TyreModel) -> TyreSummary {
         load_sum_n: load,
         mean_pressure_kpa: footprint.mean_pressure_kpa,
         point_static_compliance_m_per_n: model.belt.static_compliance(centre, centre),
-        green: match &model.belt {
-            Belt::Plate(b) => green_decay(b, centre, 0.1),
-            Belt::Modal(b) => sampled_decay(b, centre, 0.1),
-        },
+        green: model.belt.green_decay(centre, 0.1),
         footprint,
     }
 }
