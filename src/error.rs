@@ -8,7 +8,7 @@ use thiserror::Error;
 pub enum Error {
     /// The input file could not be turned into a profile.
     #[error("{0}")]
-    Read(#[from] crate::profile::ReadError),
+    Read(#[from] ReadError),
     /// A parameter is outside its documented range.
     #[error("parameter `{name}` = {value}: {reason}")]
     Parameter {
@@ -44,4 +44,39 @@ pub(crate) fn check_range(name: &'static str, value: f64, lo: f64, hi: f64) -> R
         return Err(Error::parameter(name, value, format!("must lie between {lo} and {hi}")));
     }
     Ok(value)
+}
+
+/// Why a file could not be read. Lines are counted from 1, as an editor shows them.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ReadError {
+    #[error("the file is {size} bytes; the limit is {limit} bytes (64 MiB)")]
+    TooLarge { size: usize, limit: usize },
+    #[error("the file is empty")]
+    Empty,
+    #[error("this does not look like a text profile (binary byte at offset {offset})")]
+    Binary { offset: usize },
+    #[error(
+        "this is {format}, not a profile or area scan texroll reads (text profiles and scans, OpenCRG text or binary)"
+    )]
+    BinaryFormat { format: &'static str },
+    #[error("no numeric data found: expected columns (x, z) or (z), one sample per line")]
+    NoData,
+    #[error("line {line}: {message}")]
+    Line { line: usize, message: String },
+    #[error("a one-column file needs the sample spacing: give `spacing_mm` (CLI: --spacing-mm)")]
+    SpacingNeeded,
+    #[error("parameter `{name}` = {value}: {reason}")]
+    Option {
+        name: &'static str,
+        value: String,
+        reason: String,
+    },
+    #[error("the profile is {length_mm:.1} mm long; at least {min_mm} mm (one MPD baseline) are needed")]
+    TooShort { length_mm: f64, min_mm: f64 },
+    #[error("the profile has {samples} samples on its grid; the limit is {limit}")]
+    TooManySamples { samples: usize, limit: usize },
+    #[error("every height is a drop-out: there is nothing to measure")]
+    AllDropouts,
+    #[error("this is an area scan ({shape}), not a profile: `texroll metrics`, `rrc` and `batch` and the page take it; this reads profiles only")]
+    AreaScan { shape: &'static str },
 }

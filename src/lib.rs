@@ -27,10 +27,12 @@ pub mod parallel;
 pub mod pavement;
 pub mod profile;
 pub mod report;
+pub mod request;
 pub mod rolling;
 pub mod stats;
 pub mod texture;
 pub mod tyre;
+pub mod util;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

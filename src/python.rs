@@ -112,6 +112,35 @@ fn default_request(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
     to_py(py, &RrcRequest::default())
 }
 
+/// The parameter table (`crate::request`): each parameter's field, flag
+/// (its snake_case is the keyword argument), units, range, default and
+/// source, as a list of dicts.
+#[pyfunction]
+fn parameters(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    to_py(py, &crate::request::PARAMETERS)
+}
+
+/// `request` (a whole request dict) with parameters of the table set by
+/// keyword (the CLI's flags in snake_case, each in the flag's unit, as
+/// `texroll rrc --tread-loss-factor 0.2`); an unknown keyword is named.
+#[pyfunction]
+fn apply_parameters<'py>(
+    py: Python<'py>,
+    request: &Bound<'py, PyAny>,
+    values: std::collections::BTreeMap<String, f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let request: RrcRequest = from_dict("request", Some(request))?;
+    let given = values
+        .iter()
+        .map(|(k, &v)| {
+            crate::request::by_flag(k)
+                .map(|p| (p, p.field_value(v)))
+                .ok_or_else(|| pyo3::exceptions::PyTypeError::new_err(format!("unknown parameter `{k}`")))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    to_py(py, &request.with_parameters(&given).map_err(fail)?)
+}
+
 /// A tyre, tread and operating point (an `RrcRequest`), with the tyre models
 /// it has built kept for its next runs.
 #[pyclass(module = "texroll._texroll", frozen)]
@@ -185,6 +214,8 @@ fn _texroll(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(metrics, m)?)?;
     m.add_function(wrap_pyfunction!(synth, m)?)?;
     m.add_function(wrap_pyfunction!(default_request, m)?)?;
+    m.add_function(wrap_pyfunction!(parameters, m)?)?;
+    m.add_function(wrap_pyfunction!(apply_parameters, m)?)?;
     m.add_class::<Model>()?;
     Ok(())
 }

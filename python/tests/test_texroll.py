@@ -71,6 +71,23 @@ def test_rrc_equals_the_clis_to_1e_12(shared: texroll.Profile) -> None:
     assert close(r50["rrc_texture"], slow["rrc_texture"])
 
 
+def test_every_parameter_of_the_table_is_a_keyword_as_the_clis_flag(shared: texroll.Profile) -> None:
+    table = {p["flag"].replace("-", "_"): p for p in texroll.parameters()}
+    assert {"tread_loss_factor", "belt_damping_ratio", "inflation_kpa", "max_revolutions", "windows"} <= set(table)
+    # Each keyword lands in its field, scaled from the flag's unit.
+    r = texroll.make_request(inflation_kpa=220, windows=2, contact_margin_mm=20, belt_damping_ratio=0.05)
+    assert r["tyre"]["tyre"]["inflation_pa"] == 220e3
+    assert r["run"]["measured_windows"] == 2
+    assert abs(r["tyre"]["grid"]["contact_margin_m"] - 0.02) < 1e-15
+    assert r["tyre"]["tyre"]["damping_ratio"] == 0.05
+    # A run with one is the CLI's run with the flag.
+    native = cli_json("rrc", str(SHARED), "--tread-loss-factor", "0.2")
+    run = texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm, tread_loss_factor=0.2)
+    assert close(run["rrc_texture"], native["rrc_texture"]), (run["rrc_texture"], native["rrc_texture"])
+    with pytest.raises(texroll.TexrollError, match="run.tread.loss_factor"):
+        texroll.make_request(tread_loss_factor=0.9)
+
+
 def test_a_model_builds_its_tyre_once_for_runs_on_one_grid(shared: texroll.Profile) -> None:
     model = texroll.Model(texroll.make_request(speed_kmh=80))
     a = model.rrc(shared.heights_mm, shared.spacing_mm, shared.start_mm)

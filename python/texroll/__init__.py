@@ -21,7 +21,7 @@ import json
 import os
 import threading
 from dataclasses import dataclass, field
-from typing import Any, Dict, Optional, Union
+from typing import Any, Dict, List, Optional, Union
 
 import numpy as np
 
@@ -36,6 +36,7 @@ __all__ = [
     "default_request",
     "make_request",
     "metrics",
+    "parameters",
     "read_profile",
     "rrc",
     "rrc_along",
@@ -91,15 +92,27 @@ def make_request(
     **run: Any,
 ) -> Dict[str, Any]:
     """A whole request: the default, changed by ``request`` (a partial dict,
-    merged key by key), then the operating point, the segment length and any
-    run parameter given by name (``max_revolutions=..., tread={...}``)."""
+    merged key by key), then the operating point, the segment length, any
+    parameter of the table by its CLI flag in snake_case and the flag's unit
+    (``tread_loss_factor=0.2``, ``belt_damping_ratio=0.05``,
+    ``inflation_kpa=220``; :func:`parameters` lists them, and
+    docs/parameters.md), and any run field by name (``tread={...}``)."""
     defaults = default_request()
     unknown = sorted(set(request or {}) - set(defaults))
     if unknown:
         raise TypeError(f"request: unknown field(s) {unknown}; known: {sorted(defaults)}")
+    keywords = {p["flag"].replace("-", "_") for p in _texroll.parameters()}
+    none = sorted(k for k, v in run.items() if k in keywords and v is None)
+    if none:
+        raise TypeError(f"parameter(s) {none} take a number in the flag's unit (texroll.parameters())")
+    flags = {k: float(v) for k, v in run.items() if k in keywords}
+    run = {k: v for k, v in run.items() if k not in keywords}
     unknown = sorted(set(run) - set(defaults["run"]))
     if unknown:
-        raise TypeError(f"unknown run parameter(s) {unknown}; known: {sorted(defaults['run'])} (others go in request=)")
+        raise TypeError(
+            f"unknown parameter(s) {unknown}; known: {sorted(keywords)} (texroll.parameters()) "
+            f"and the run fields {sorted(defaults['run'])} (others go in request=)"
+        )
     out = _merge(defaults, copy.deepcopy(request or {}))
     if speed_kmh is not None:
         out["tyre"]["operating_point"]["speed_kmh"] = float(speed_kmh)
@@ -108,7 +121,14 @@ def make_request(
     if segment_m is not None:
         out["run"]["segment_length_m"] = float(segment_m)
     _merge(out["run"], run)
-    return out
+    return _texroll.apply_parameters(out, flags) if flags else out
+
+
+def parameters() -> List[Dict[str, Any]]:
+    """The parameter table: each parameter's request field, CLI flag (its
+    snake_case is the keyword of :func:`rrc` and :func:`make_request`),
+    units, range, default and the source of the default."""
+    return _texroll.parameters()
 
 
 # Models by request, so that repeated calls at one operating point reuse

@@ -13,7 +13,7 @@
 
 use super::{profile_bytes, SYNTH_PREFIX};
 use crate::error::Error;
-use crate::stats::random::Normal;
+use crate::util::random::Normal;
 
 /// (intercept, slope per mm RMS, noise deviation, dressing offset).
 pub const RRC_LINE: (f64, f64, f64, f64) = (0.0080, 0.78e-3, 1.5e-4, 1.2e-3);

@@ -3,7 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_range, Error};
+use crate::error::Error;
+use crate::request;
 
 /// Tread parameters, seed table 3.1 unless stated.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -68,27 +69,22 @@ impl Default for TreadParams {
 
 impl TreadParams {
     pub fn validate(&self) -> Result<(), Error> {
-        check_range("tread.block_length_m", self.block_length_m, 2e-3, 0.1)?;
-        check_range("tread.block_width_m", self.block_width_m, 2e-3, 0.1)?;
-        check_range("tread.block_height_m", self.block_height_m, 1e-3, 0.02)?;
-        check_range("tread.elements_per_block", self.elements_per_block as f64, 1.0, 50.0)?;
-        check_range("tread.void_elements", self.void_elements as f64, 0.0, 50.0)?;
-        check_range("tread.stiffness_n_per_m", self.stiffness_n_per_m, 1e3, 1e8)?;
-        check_range("tread.damping_ns_per_m", self.damping_ns_per_m, 0.0, 1e4)?;
-        check_range("tread.shear_modulus_pa", self.shear_modulus_pa, 1e4, 1e9)?;
+        request::check("run.tread.block_length_m", self.block_length_m)?;
+        request::check("run.tread.block_width_m", self.block_width_m)?;
+        request::check("run.tread.block_height_m", self.block_height_m)?;
+        request::check("run.tread.elements_per_block", self.elements_per_block as f64)?;
+        request::check("run.tread.void_elements", self.void_elements as f64)?;
+        request::check("run.tread.stiffness_n_per_m", self.stiffness_n_per_m)?;
+        request::check("run.tread.damping_ns_per_m", self.damping_ns_per_m)?;
+        request::check("run.tread.shear_modulus_pa", self.shear_modulus_pa)?;
         if let Some(eta) = self.loss_factor {
-            check_range("tread.loss_factor", eta, 0.02, 0.5)?;
+            request::check("run.tread.loss_factor", eta)?;
         }
-        check_range(
-            "tread.column_stagger_elements",
-            self.column_stagger_elements as f64,
-            0.0,
-            100.0,
-        )?;
-        check_range("tread.rib_columns", self.rib_columns as f64, 0.0, 64.0)?;
+        request::check("run.tread.column_stagger_elements", self.column_stagger_elements as f64)?;
+        request::check("run.tread.rib_columns", self.rib_columns as f64)?;
         if self.rib_columns % 2 == 1 {
             return Err(Error::parameter(
-                "tread.rib_columns",
+                "run.tread.rib_columns",
                 self.rib_columns,
                 "must be even: the rib lies symmetric about the tread's centre line, between its columns",
             ));

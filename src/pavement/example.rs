@@ -29,7 +29,7 @@ pub fn log_frequencies(n: usize, lo_hz: f64, hi_hz: f64) -> Vec<f64> {
 /// parts independent normal of deviation `relative` (Box-Muller on ChaCha8
 /// from `seed`: the same numbers on every platform).
 pub fn noisy_frf(model: &PavementModel, f_hz: &[f64], relative: f64, seed: u64) -> MeasuredFrf {
-    let mut normal = crate::stats::random::Normal::seeded(seed);
+    let mut normal = crate::util::random::Normal::seeded(seed);
     let mut gauss = move || normal.sample();
     let k: Vec<Complex64> = f_hz
         .iter()

@@ -11,10 +11,10 @@ mod magic;
 pub(crate) use grid::fill_dropouts;
 mod reader;
 pub mod surface;
+pub use crate::error::ReadError;
 pub use surface::{Shape, Surface};
 
 use serde::{Deserialize, Serialize};
-use thiserror::Error;
 
 pub use reader::MAX_FILE_BYTES;
 
@@ -287,41 +287,6 @@ impl Profile {
     pub fn length_m(&self) -> f64 {
         self.spacing_m * self.len().saturating_sub(1) as f64
     }
-}
-
-/// Why a file could not be read. Lines are counted from 1, as an editor shows them.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum ReadError {
-    #[error("the file is {size} bytes; the limit is {limit} bytes (64 MiB)")]
-    TooLarge { size: usize, limit: usize },
-    #[error("the file is empty")]
-    Empty,
-    #[error("this does not look like a text profile (binary byte at offset {offset})")]
-    Binary { offset: usize },
-    #[error(
-        "this is {format}, not a profile or area scan texroll reads (text profiles and scans, OpenCRG text or binary)"
-    )]
-    BinaryFormat { format: &'static str },
-    #[error("no numeric data found: expected columns (x, z) or (z), one sample per line")]
-    NoData,
-    #[error("line {line}: {message}")]
-    Line { line: usize, message: String },
-    #[error("a one-column file needs the sample spacing: give `spacing_mm` (CLI: --spacing-mm)")]
-    SpacingNeeded,
-    #[error("parameter `{name}` = {value}: {reason}")]
-    Option {
-        name: &'static str,
-        value: String,
-        reason: String,
-    },
-    #[error("the profile is {length_mm:.1} mm long; at least {min_mm} mm (one MPD baseline) are needed")]
-    TooShort { length_mm: f64, min_mm: f64 },
-    #[error("the profile has {samples} samples on its grid; the limit is {limit}")]
-    TooManySamples { samples: usize, limit: usize },
-    #[error("every height is a drop-out: there is nothing to measure")]
-    AllDropouts,
-    #[error("this is an area scan ({shape}), not a profile: `texroll metrics`, `rrc` and `batch` and the page take it; this reads profiles only")]
-    AreaScan { shape: &'static str },
 }
 
 /// What a file holds: a profile ([`Shape::Line`]) or one of the area scans.

@@ -26,7 +26,7 @@ pub use road::Road;
 use serde::{Deserialize, Serialize};
 
 use crate::contact::{ContactLaw, TreadParams};
-use crate::error::{check_range, Error};
+use crate::error::Error;
 use crate::profile::Profile;
 use crate::tyre::TyreModel;
 
@@ -94,19 +94,18 @@ impl Default for RunParams {
 impl RunParams {
     pub fn validate(&self) -> Result<(), Error> {
         self.tread.validate()?;
-        check_range("rrc_smooth", self.rrc_smooth, 0.0, 0.05)?;
-        check_range("max_revolutions", self.max_revolutions, 1.0, 50.0)?;
-        check_range("tolerance_m", self.tolerance_m, 1e-14, 1e-6)?;
-        check_range("load_tolerance", self.load_tolerance, 1e-4, 0.1)?;
-        check_range("segment_length_m", self.segment_length_m, 1.0, 1000.0)?;
-        check_range("measured_windows", self.measured_windows as f64, 1.0, 10.0)?;
-        check_range("force_map_instants", self.force_map_instants as f64, 0.0, 200.0)?;
-        check_range(
-            "animation_frames",
-            self.animation_frames as f64,
-            0.0,
-            clip::MAX_CLIP_FRAMES as f64,
-        )?;
+        for (field, value) in [
+            ("run.rrc_smooth", self.rrc_smooth),
+            ("run.max_revolutions", self.max_revolutions),
+            ("run.tolerance_m", self.tolerance_m),
+            ("run.load_tolerance", self.load_tolerance),
+            ("run.segment_length_m", self.segment_length_m),
+            ("run.measured_windows", self.measured_windows as f64),
+            ("run.force_map_instants", self.force_map_instants as f64),
+            ("run.animation_frames", self.animation_frames as f64),
+        ] {
+            crate::request::check(field, value)?;
+        }
         if let Some(road) = &self.flexible_road {
             road.validate()?;
         }
@@ -157,7 +156,7 @@ pub fn simulate_with_reference(
         ));
     }
     let road = Road::from_profile(profile, &params.tread, params.contact_law)?;
-    simulate_road(profile, road, tyre, params, smooth_tread_w, progress)
+    run_road(profile, road, tyre, params, smooth_tread_w, progress)
 }
 
 /// The run of a road already built (from a profile, or from an area scan's
@@ -172,6 +171,18 @@ pub fn simulate_road(
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     params.validate()?;
+    run_road(profile, road, tyre, params, smooth_tread_w, progress)
+}
+
+/// [`simulate_road`] with `params` validated once, by the caller.
+fn run_road(
+    profile: &Profile,
+    road: Road,
+    tyre: &TyreModel,
+    params: &RunParams,
+    smooth_tread_w: Option<f64>,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RunResult, Error> {
     if profile.length_m() > params.segment_length_m {
         return along::run_along(profile, road, tyre, params, smooth_tread_w, progress);
     }

@@ -41,7 +41,7 @@ pub fn band_edges_mm(exact_centre_mm: f64) -> (f64, f64) {
 pub fn edit_band(profile: &Profile, lo_mm: f64, hi_mm: f64, edit: BandEdit) -> Profile {
     let n = profile.heights_m.len();
     let length_mm = n as f64 * profile.spacing_m * 1e3;
-    let (heights, _mean) = crate::rolling::road::edit_periodic_spectrum(&profile.heights_m, |coefficients| {
+    let (heights, _mean) = crate::util::periodic::edit_periodic_spectrum(&profile.heights_m, |coefficients| {
         for (k, c) in coefficients.iter_mut().enumerate() {
             let cycles = k.min(n - k) as f64;
             let inside = cycles > 0.0 && {

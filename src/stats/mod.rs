@@ -7,7 +7,7 @@ pub mod bands;
 pub mod correlation;
 pub mod model_check;
 pub mod partial;
-pub mod random;
+pub use crate::util::random;
 pub mod regression;
 pub mod robust;
 pub mod table;

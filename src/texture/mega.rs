@@ -111,7 +111,7 @@ pub fn lay_mega_texture(profile: &Profile, reference: &Profile) -> Result<MegaLa
                 *g += target - level;
             }
         }
-        let (heights, mean) = crate::rolling::road::edit_periodic_spectrum(&profile.heights_m, |coefficients| {
+        let (heights, mean) = crate::util::periodic::edit_periodic_spectrum(&profile.heights_m, |coefficients| {
             for (k, c) in coefficients.iter_mut().enumerate() {
                 let cycles = k.min(n - k) as f64;
                 if cycles == 0.0 {

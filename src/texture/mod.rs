@@ -8,7 +8,7 @@ pub mod category;
 pub mod category_area;
 mod detrend;
 mod envelope;
-pub(crate) mod fft;
+pub(crate) use crate::util::fft;
 mod filter;
 pub mod mega;
 mod mpd;

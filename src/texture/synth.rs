@@ -37,7 +37,7 @@ pub fn sine_profile(wavelength_m: f64, amplitude_m: f64, length_m: f64, spacing_
 /// A random-phase surrogate of `profile` (module docs), reproducible by seed.
 pub fn surrogate(profile: &Profile, seed: u64) -> Profile {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let (heights, mean) = crate::rolling::road::edit_periodic_spectrum(&profile.heights_m, |buf| {
+    let (heights, mean) = crate::util::periodic::edit_periodic_spectrum(&profile.heights_m, |buf| {
         let n = buf.len();
         for k in 1..n.div_ceil(2) {
             let phase: f64 = rng.gen_range(0.0..std::f64::consts::TAU);

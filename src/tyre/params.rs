@@ -216,7 +216,7 @@ impl TyreParams {
     /// and, on the sidewalls, that their arc is a sidewall's.
     pub fn validate(&self) -> Result<(), Error> {
         check_range("tyre.radius_m", self.radius_m, 0.15, 0.6)?;
-        check_range("tyre.inflation_pa", self.inflation_pa, 0.5e5, 5.0e5)?;
+        crate::request::check("tyre.tyre.inflation_pa", self.inflation_pa)?;
         check_range("tyre.belt_width_m", self.belt_width_m, 0.08, 0.4)?;
         check_range("tyre.areal_mass_kg_per_m2", self.areal_mass_kg_per_m2, 2.0, 60.0)?;
         check_range(
@@ -228,9 +228,9 @@ impl TyreParams {
         check_range("tyre.sidewall_height_m", self.sidewall_height_m, 0.03, 0.3)?;
         check_range("tyre.bending_circ_nm", self.bending_circ_nm, 0.01, 1000.0)?;
         check_range("tyre.bending_lat_nm", self.bending_lat_nm, 0.01, 1000.0)?;
-        check_range("tyre.damping_alpha_per_s", self.damping_alpha_per_s, 0.0, 5000.0)?;
+        crate::request::check("tyre.tyre.damping_alpha_per_s", self.damping_alpha_per_s)?;
         if let Some(zeta) = self.damping_ratio {
-            check_range("tyre.damping_ratio", zeta, 0.002, 0.5)?;
+            crate::request::check("tyre.tyre.damping_ratio", zeta)?;
         }
         if self.belt_edges == BeltEdges::Sidewalls {
             // The sidewall geometry, used only when the sidewalls carry the belt.
@@ -305,8 +305,8 @@ impl OperatingPoint {
     }
 
     pub fn validate(&self) -> Result<(), Error> {
-        check_range("speed_kmh", self.speed_kmh, 5.0, 200.0)?;
-        check_range("load_n", self.load_n, 500.0, 10000.0)?;
+        crate::request::check("tyre.operating_point.speed_kmh", self.speed_kmh)?;
+        crate::request::check("tyre.operating_point.load_n", self.load_n)?;
         Ok(())
     }
 }
@@ -378,8 +378,8 @@ impl GridParams {
         check_range("grid.element_length_m", self.element_length_m, 0.5e-3, 10e-3)?;
         check_range("grid.column_pitch_m", self.column_pitch_m, 2e-3, 0.05)?;
         check_range("grid.columns", self.columns as f64, 1.0, 32.0)?;
-        check_range("grid.nt", self.nt as f64, 1.0, 8.0)?;
-        check_range("grid.contact_margin_m", self.contact_margin_m, 0.0, 0.1)?;
+        crate::request::check("tyre.grid.nt", self.nt as f64)?;
+        crate::request::check("tyre.grid.contact_margin_m", self.contact_margin_m)?;
         check_range(
             "grid.texture_clearance_m",
             self.texture_clearance_m,
@@ -387,7 +387,7 @@ impl GridParams {
             MAX_TEXTURE_CLEARANCE_M,
         )?;
         check_range("grid.max_circ_order", self.max_circ_order as f64, 1.0, 2000.0)?;
-        check_range("grid.max_lat_order", self.max_lat_order as f64, 1.0, 200.0)?;
+        crate::request::check("tyre.grid.max_lat_order", self.max_lat_order as f64)?;
         Ok(())
     }
 

@@ -34,6 +34,8 @@ pub struct BandsArgs {
     belt: BeltArgs,
     #[command(flatten)]
     road: crate::read_args::RoadArgs,
+    #[command(flatten)]
+    model: crate::model_args::ModelArgs,
     /// Level change of a band for its sensitivity, dB (±).
     #[arg(long, default_value_t = 3.0)]
     gain_db: f64,
@@ -52,6 +54,7 @@ pub fn run(args: BandsArgs) -> Result<(), String> {
     args.road.apply(&mut request)?;
     request.tyre.operating_point = args.operating.point();
     args.belt.apply(&mut request.tyre.tyre);
+    let request = args.model.apply(&request)?;
     if let Some(file) = &args.file {
         let bytes = std::fs::read(file).map_err(|e| format!("{}: {e}", file.display()))?;
         if texroll::report::is_area_scan(&bytes) {

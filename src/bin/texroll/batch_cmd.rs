@@ -35,16 +35,14 @@ pub struct BatchArgs {
     /// row still says converged = false and why, in `error`).
     #[arg(long)]
     allow_unconverged: bool,
-    /// Measured windows per surface (1-10): RRC_texture is their mean, and
-    /// the column rrc_texture_standard_error its standard error (README,
-    /// "Noise of one run").
-    #[arg(long, default_value_t = 1)]
-    windows: usize,
+    #[command(flatten)]
+    model: crate::model_args::ModelArgs,
     /// The tyre, operating point, tread and run parameters as one JSON
     /// request (the `RrcRequest` the Python package's `make_request`
     /// gives; fields left out keep their defaults), in place of the
     /// operating, belt and window options. The reading and road options
-    /// still apply.
+    /// still apply, and a model flag (`--max-revolutions`, …) changes the
+    /// file's value.
     #[arg(long, value_name = "REQUEST_JSON", conflicts_with_all = ["speed_kmh", "load_n", "belt_edges", "belt_alpha_per_s", "belt_damping_ratio", "windows", "unevenness_cutoff_mm", "keep_unevenness"])]
     request: Option<PathBuf>,
 }
@@ -172,15 +170,14 @@ pub fn run(args: BatchArgs) -> Result<(), String> {
             let mut r: RrcRequest = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
             r.run.validate().map_err(|e| format!("{}: {e}", path.display()))?;
             args.road.apply_keeping_unevenness(&mut r)?;
-            r
+            args.model.apply(&r).map_err(|e| format!("{}: {e}", path.display()))?
         }
         None => {
             let mut r = RrcRequest::default();
             r.tyre.operating_point = args.operating.point();
             args.belt.apply(&mut r.tyre.tyre);
-            r.run.measured_windows = args.windows;
             args.road.apply(&mut r)?;
-            r
+            args.model.apply(&r)?
         }
     };
     let (names, results): (Vec<String>, Vec<Outcome>) = if args.stdin_jsonl {

@@ -52,6 +52,8 @@ pub struct CampaignArgs {
     belt: BeltArgs,
     #[command(flatten)]
     road: crate::read_args::RoadArgs,
+    #[command(flatten)]
+    model: crate::model_args::ModelArgs,
 }
 
 fn surfaces_csv(r: &CampaignReport) -> String {
@@ -212,6 +214,7 @@ pub fn run(args: CampaignArgs) -> Result<(), String> {
     args.road.apply(&mut rrc)?;
     args.belt.apply(&mut rrc.tyre.tyre);
     rrc.tyre.operating_point = args.operating.point();
+    let rrc = args.model.apply(&rrc)?;
     let request = CampaignRequest {
         rrc,
         model: !args.no_model,

@@ -4,6 +4,7 @@
 mod bands_cmd;
 mod batch_cmd;
 mod campaign_cmd;
+mod model_args;
 mod operating;
 mod read_args;
 mod regress_cmd;
@@ -76,6 +77,17 @@ enum Command {
     /// A measurement campaign: a table of surfaces, their profiles and
     /// measured columns, computed and regressed as the report's chapter 7.
     Campaign(Box<campaign_cmd::CampaignArgs>),
+    /// The parameter table: every model parameter's flag, request field,
+    /// unit, range, default and source (docs/parameters.md is its
+    /// `--markdown`).
+    Params {
+        /// Print docs/parameters.md.
+        #[arg(long, conflicts_with = "json")]
+        markdown: bool,
+        /// Print the table as JSON.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 fn unit_name(u: LengthUnit) -> &'static str {
@@ -265,6 +277,20 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Synth(args) => synth_cmd::run(args),
         Command::RoadFit(args) => road_fit_cmd::run(args),
         Command::Campaign(args) => campaign_cmd::run(*args),
+        Command::Params { markdown, json } => {
+            if json {
+                let text = serde_json::to_string_pretty(texroll::request::PARAMETERS).map_err(|e| e.to_string());
+                text.map(|t| println!("{t}"))
+            } else if markdown {
+                print!("{}", texroll::request::markdown());
+                Ok(())
+            } else {
+                for p in texroll::request::PARAMETERS {
+                    println!("--{:<26} {:<36} {}", p.flag, p.field, p.flag_unit);
+                }
+                Ok(())
+            }
+        }
     }
 }
 

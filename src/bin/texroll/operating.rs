@@ -52,6 +52,10 @@ pub struct BeltArgs {
     /// measured ζ of a passenger tyre is cited (docs/validation.md).
     #[arg(long, value_name = "ZETA", conflicts_with = "belt_alpha_per_s")]
     pub belt_damping_ratio: Option<f64>,
+    /// Inflation pressure, kPa (50-500): it sets the belt's tensions and
+    /// the sidewalls' stiffness (default 200: the seed's 2 bar).
+    #[arg(long, default_value_t = TyreParams::default().inflation_pa / 1e3)]
+    pub inflation_kpa: f64,
 }
 
 impl BeltArgs {
@@ -62,5 +66,6 @@ impl BeltArgs {
         };
         tyre.damping_alpha_per_s = self.belt_alpha_per_s;
         tyre.damping_ratio = self.belt_damping_ratio;
+        tyre.inflation_pa = self.inflation_kpa * 1e3;
     }
 }

@@ -33,15 +33,10 @@ pub struct RegressArgs {
     belt: BeltArgs,
     #[command(flatten)]
     road: crate::read_args::RoadArgs,
-    /// Upper limit of each model run's simulated distance, revolutions
-    /// (default 10; a lightly damped belt, `--belt-damping-ratio`, needs
-    /// more to settle).
-    #[arg(long)]
-    max_revolutions: Option<f64>,
-    /// A viscoelastic tread of loss factor η for the model runs (as `rrc
-    /// --tread-loss-factor`).
-    #[arg(long, value_name = "ETA")]
-    tread_loss_factor: Option<f64>,
+    #[command(flatten)]
+    operating: crate::operating::OperatingArgs,
+    #[command(flatten)]
+    model: crate::model_args::ModelArgs,
 }
 
 pub fn run(args: RegressArgs) -> Result<(), String> {
@@ -54,10 +49,8 @@ pub fn run(args: RegressArgs) -> Result<(), String> {
     let mut request = RrcRequest::default();
     args.road.apply(&mut request)?;
     args.belt.apply(&mut request.tyre.tyre);
-    if let Some(v) = args.max_revolutions {
-        request.run.max_revolutions = v;
-    }
-    request.run.tread.loss_factor = args.tread_loss_factor;
+    request.tyre.operating_point = args.operating.point();
+    let request = args.model.apply(&request)?;
     let reports: Vec<RrcReport> = map_on_all_cores(&rows, |row| {
         let path = base.join(&row.profile);
         std::fs::read(&path)

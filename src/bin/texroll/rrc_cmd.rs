@@ -20,96 +20,16 @@ pub struct RrcArgs {
     belt: BeltArgs,
     #[command(flatten)]
     road: crate::read_args::RoadArgs,
-    /// Road elements moved per time step, n_t. Above 1 each element skips
-    /// nodes and rough textures excite the belt more: on the default grid
-    /// n_t = 2 raises the chip seal's RRC_texture by a fifth (docs/model.md,
-    /// "Time step and grid").
-    #[arg(long, default_value_t = 1)]
-    nt: usize,
-    /// Void (groove) length between blocks, elements (0: slick).
-    #[arg(long)]
-    void_elements: Option<usize>,
-    /// Offset of the block pattern from one column to the next, elements
-    /// (0: grooves straight across; staggered blocks otherwise).
-    #[arg(long)]
-    column_stagger_elements: Option<usize>,
-    /// Central columns that run as a rib, without grooves: an even number
-    /// (2: the two middle columns; 0: blocks across the whole tread).
-    #[arg(long)]
-    rib_columns: Option<usize>,
-    /// Spring-dampers per 15 mm tread block; sets the element length δx
-    /// (default 7: δx = 2.14 mm). A refined grid of the same tread, for
-    /// convergence studies: voids keep their length, and each element's
-    /// stiffness and damping scale with δx (set them explicitly to override).
-    #[arg(long)]
-    elements_per_block: Option<usize>,
-    /// Splits each 20 mm contact column into N narrower ones (1, 2 or 4:
-    /// columns of 20, 10 or 5 mm across the same 160 mm), a finer lateral
-    /// grid of the same tread for convergence studies and area scans: each
-    /// element's stiffness and damping scale with its width (an explicit
-    /// --tread-stiffness-n-per-m or --tread-damping-ns-per-m is then the
-    /// narrow element's). The tyre is built for the grid (not the bundled
-    /// one).
-    #[arg(long, default_value_t = 1)]
-    columns_per_column: usize,
-    /// Lateral modes of the belt kept (default 15: cos(qπy/b), q < 15), for
-    /// convergence studies with finer lateral grids. The tyre is then built
-    /// for it.
-    #[arg(long)]
-    max_lat_order: Option<usize>,
-    /// Rows of contact nodes kept beyond the smooth-road patch at each end,
-    /// at least, mm (default 15); the grid grows further until the tread
-    /// clears the profile's highest peak (docs/model.md, "Grid margin").
-    #[arg(long)]
-    contact_margin_mm: Option<f64>,
+    #[command(flatten)]
+    model: crate::model_args::ModelArgs,
     /// The seed's grid: the smooth-road patch and the margin only, without
     /// clearing the texture peaks (elements may enter the grid in contact;
     /// the run then reports grid_clear = false).
     #[arg(long)]
     seed_grid: bool,
-    /// Tread element stiffness k_l, N/m.
-    #[arg(long)]
-    tread_stiffness_n_per_m: Option<f64>,
-    /// Tread element damping d, N·s/m.
-    #[arg(long)]
-    tread_damping_ns_per_m: Option<f64>,
-    /// A viscoelastic tread of loss factor η (0.02-0.5) in place of the
-    /// damper: each element a Kelvin chain fitted to k(1 + iη) over
-    /// 10 Hz-10 kHz, |k*| = k at 316 Hz (docs/model.md, "The tread's loss
-    /// law"). A sensitivity option: no tan δ curve of a tread is cited.
-    #[arg(long, value_name = "ETA", conflicts_with = "tread_damping_ns_per_m")]
-    tread_loss_factor: Option<f64>,
-    /// Tread rubber shear modulus for the contact law, Pa.
-    #[arg(long)]
-    shear_modulus_pa: Option<f64>,
     /// Use the seed's fifth-power contact law instead of the tabulated one.
     #[arg(long)]
     fifth_power: bool,
-    /// Smooth-road RRC added to the texture part.
-    #[arg(long)]
-    rrc_smooth: Option<f64>,
-    /// Tolerance of the load control: the measured window's mean contact
-    /// force must be within this fraction of the load (default 0.005).
-    #[arg(long)]
-    load_tolerance: Option<f64>,
-    /// Upper limit of the simulated distance, revolutions.
-    #[arg(long)]
-    max_revolutions: Option<f64>,
-    /// Consecutive windows to measure once the load is controlled (1-10):
-    /// RRC_texture is their mean, with its standard error; each meets the
-    /// tread pattern at another phase (docs/model.md, "Noise of one run").
-    #[arg(long, default_value_t = 1)]
-    windows: usize,
-    /// Snapshots of the contact-force map spread over the measured
-    /// window (0-200).
-    #[arg(long, default_value_t = texroll::rolling::RunParams::default().force_map_instants)]
-    frames: usize,
-    /// Frames of one tread block's passage through the patch (0-400), of
-    /// consecutive steps where they fit: the force maps, the block's rows
-    /// and the centre line (road, tip, belt) the page animates
-    /// (`histories.clip`).
-    #[arg(long, default_value_t = 0)]
-    animation_frames: usize,
     /// Exit with status 0 even when the run did not converge (the result
     /// still says `converged: false` and why, in `failure`).
     #[arg(long)]
@@ -118,10 +38,6 @@ pub struct RrcArgs {
     /// (default: the scan's centre).
     #[arg(long)]
     wheel_path_mm: Option<f64>,
-    /// Length of the segments a profile longer than one is rolled along
-    /// in, m (default 10; shorter profiles are repeated).
-    #[arg(long)]
-    segment_length_m: Option<f64>,
     /// Write the segments of a long profile as CSV to this file.
     #[arg(long)]
     segments_csv: Option<PathBuf>,
@@ -144,15 +60,10 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
     args.road.apply(&mut request)?;
     request.tyre.operating_point = args.operating.point();
     args.belt.apply(&mut request.tyre.tyre);
-    request.tyre.grid.nt = args.nt;
-    if let Some(mm) = args.contact_margin_mm {
-        request.tyre.grid.contact_margin_m = mm / 1e3;
-    }
     request.clear_texture_peaks = !args.seed_grid;
-    if let Some(v) = args.elements_per_block {
-        request.run.tread = request.run.tread.refined(v);
-    }
-    if args.modal.is_some() && (args.columns_per_column != 1 || args.max_lat_order.is_some()) {
+    if args.modal.is_some()
+        && (args.model.get("columns-per-column").is_some_and(|v| v != 1.0) || args.model.get("max-lat-order").is_some())
+    {
         return Err(
             "--columns-per-column and --max-lat-order refine the built-in tyre; a --modal file brings its own grid and modes"
                 .into(),
@@ -164,54 +75,11 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
                 .into(),
         );
     }
-    request
-        .split_columns(args.columns_per_column)
-        .map_err(|e| e.to_string())?;
-    if let Some(q) = args.max_lat_order {
-        request.tyre.grid.max_lat_order = q;
-    }
+    let mut request = args.model.apply(&request)?;
     let params = &mut request.run;
-    if let Some(v) = args.void_elements {
-        params.tread.void_elements = v;
-    }
-    if let Some(v) = args.column_stagger_elements {
-        if args.columns_per_column > 1 && v > 0 {
-            return Err("--column-stagger-elements offsets whole 20 mm blocks; with --columns-per-column the halves of a block would be offset from each other".into());
-        }
-        params.tread.column_stagger_elements = v;
-    }
-    if let Some(v) = args.rib_columns {
-        // In columns of the block width; split_columns ran above, so scale here.
-        params.tread.rib_columns = v.saturating_mul(args.columns_per_column);
-    }
-    if let Some(v) = args.tread_stiffness_n_per_m {
-        params.tread.stiffness_n_per_m = v;
-    }
-    if let Some(v) = args.tread_damping_ns_per_m {
-        params.tread.damping_ns_per_m = v;
-    }
-    if let Some(v) = args.shear_modulus_pa {
-        params.tread.shear_modulus_pa = v;
-    }
-    params.tread.loss_factor = args.tread_loss_factor;
     if args.fifth_power {
         params.contact_law = ContactLaw::FifthPower;
     }
-    if let Some(v) = args.rrc_smooth {
-        params.rrc_smooth = v;
-    }
-    if let Some(v) = args.max_revolutions {
-        params.max_revolutions = v;
-    }
-    if let Some(v) = args.load_tolerance {
-        params.load_tolerance = v;
-    }
-    if let Some(v) = args.segment_length_m {
-        params.segment_length_m = v;
-    }
-    params.measured_windows = args.windows;
-    params.force_map_instants = args.frames;
-    params.animation_frames = args.animation_frames;
     params.keep_node_histories = args.dump.is_some();
     request.wheel_path_mm = args.wheel_path_mm;
     if texroll::report::is_area_scan(&bytes) {
@@ -222,8 +90,9 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
         Some(path) => {
             let raw = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
             let file = texroll::tyre::fe::read_modal_file(&raw).map_err(|e| format!("{}: {e}", path.display()))?;
-            let model = texroll::tyre::fe::model_from_file(&file, args.nt, request.run.tread.stiffness_n_per_m)
-                .map_err(|e| format!("{}: {e}", path.display()))?;
+            let model =
+                texroll::tyre::fe::model_from_file(&file, request.tyre.grid.nt, request.run.tread.stiffness_n_per_m)
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
             Some(model)
         }
         None => None,

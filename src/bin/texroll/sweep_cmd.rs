@@ -33,6 +33,8 @@ pub struct SweepArgs {
     belt: BeltArgs,
     #[command(flatten)]
     road: crate::read_args::RoadArgs,
+    #[command(flatten)]
+    model: crate::model_args::ModelArgs,
 }
 
 pub fn run(args: SweepArgs) -> Result<(), String> {
@@ -64,6 +66,7 @@ pub fn run(args: SweepArgs) -> Result<(), String> {
         request.tyre.operating_point.speed_kmh = speed;
         request.tyre.operating_point.load_n = load;
         args.belt.apply(&mut request.tyre.tyre);
+        let request = args.model.apply(&request)?;
         let r = run_profile(&profiles[k], &request, &mut |_| true).map_err(|e| e.to_string());
         eprintln!(
             "texroll sweep: {}, {speed} km/h, {load} N done",

@@ -1,0 +1,237 @@
+//! The request of a run: how to read the file, the tyre, the run, and
+//! what the contact grid must clear. Every parameter's range, unit,
+//! default and source is in [`crate::request`].
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::profile::{Profile, ReadOptions};
+use crate::request::{Apply, Parameter};
+use crate::rolling::RunParams;
+use crate::texture::unevenness::{remove_unevenness, UnevennessRemoved};
+use crate::texture::TextureOptions;
+use crate::tyre::TyreSpec;
+
+/// Everything the analysis of one file needs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default)]
+pub struct AnalysisRequest {
+    pub read: ReadOptions,
+    pub texture: TextureOptions,
+    /// Points of the profile preview for plotting (min/max pairs per bucket);
+    /// 0 for none.
+    pub preview_points: usize,
+}
+
+/// Everything a rolling-resistance run of one file needs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RrcRequest {
+    /// How to read the file and which metrics to report with the RRC.
+    pub analysis: AnalysisRequest,
+    /// Tyre, operating point and grid. Its element length and column pitch
+    /// are set from the tread (block length / elements per block, and the
+    /// block width).
+    pub tyre: TyreSpec,
+    pub run: RunParams,
+    /// Extend the contact grid until the undeformed tread clears the
+    /// profile's highest peak (docs/model.md, "Grid margin"). Off, the grid is the
+    /// smooth-road patch and `tyre.grid.contact_margin_m` only, as in the
+    /// seed (margin 0).
+    pub clear_texture_peaks: bool,
+    /// Cut-off wavelength of the unevenness filter applied before the
+    /// contact run, mm (`None`: off); default 500 mm, the upper end of
+    /// megatexture (docs/model.md, "Unevenness").
+    pub unevenness_cutoff_mm: Option<f64>,
+    /// On an area scan, the tread's centre line in the scan's y, mm
+    /// (`None`: the scan's centre; [`crate::rolling::wheel_path`]).
+    pub wheel_path_mm: Option<f64>,
+}
+
+impl Default for RrcRequest {
+    fn default() -> Self {
+        RrcRequest {
+            analysis: AnalysisRequest::default(),
+            tyre: TyreSpec::default(),
+            run: RunParams::default(),
+            clear_texture_peaks: true,
+            unevenness_cutoff_mm: Some(crate::texture::unevenness::DEFAULT_CUTOFF_MM),
+            wheel_path_mm: None,
+        }
+    }
+}
+
+/// A profile as the contact run takes it, and what was filtered out of it.
+pub type RoadTexture = (Profile, Option<UnevennessRemoved>);
+
+// Higher peaks than the grid's largest clearance
+// (`tyre::params::MAX_TEXTURE_CLEARANCE_M`) are caught by the run's edge
+// check instead (`grid_clear`).
+use crate::tyre::params::MAX_TEXTURE_CLEARANCE_M;
+
+/// How far the road's mean plane is expected to rise above the smooth-road
+/// plane under load control, m: on texture the elements are softer (partial
+/// contact), so they must be indented further to carry the load. Measured
+/// rises on the bundled samples are 0.7-1.6 mm; a run that needs more is
+/// repeated once with the rise it measured (docs/model.md, "Grid margin").
+pub const EXPECTED_RISE_M: f64 = 2e-3;
+
+impl RrcRequest {
+    /// The grid of the one retry of runs on `spec` that met the grid's edge
+    /// (`edge_met`): the road rose further than expected, so the spec for
+    /// the largest rise they measured, with half a millimetre to spare.
+    /// None when peaks are not cleared, or it would clear no more.
+    pub fn wider_spec<'r>(
+        &self,
+        profiles: &[Profile],
+        spec: &TyreSpec,
+        deflection_m: f64,
+        edge_met: impl IntoIterator<Item = &'r crate::rolling::RunResult>,
+    ) -> Option<TyreSpec> {
+        if !self.clear_texture_peaks {
+            return None;
+        }
+        let rise = edge_met
+            .into_iter()
+            .map(|r| r.final_offset_m - deflection_m + 0.5e-3)
+            .fold(EXPECTED_RISE_M + 1e-3, f64::max);
+        let wider = self.tyre_spec_clearing(profiles, rise);
+        (wider.grid.texture_clearance_m > spec.grid.texture_clearance_m).then_some(wider)
+    }
+
+    /// Every parameter of the request against its range (the tyre, the run
+    /// and the unevenness filter; [`crate::request`]).
+    pub fn validate(&self) -> Result<(), Error> {
+        self.tyre.validate()?;
+        self.run.validate()?;
+        if let Some(cutoff) = self.unevenness_cutoff_mm {
+            crate::request::check("unevenness_cutoff_mm", cutoff)?;
+        }
+        Ok(())
+    }
+
+    /// The profile as the contact run takes it: refused if it cannot be
+    /// road texture ([`crate::texture::plausible`]), its unevenness removed
+    /// ([`crate::texture::unevenness`]) when the filter is on.
+    pub fn road_texture(&self, profile: &Profile) -> Result<RoadTexture, Error> {
+        // The reader's shortest profile, for profiles built in code too.
+        let length_mm = profile.length_m() * 1e3;
+        if profile.len() < 2 || length_mm < crate::profile::MIN_LENGTH_MM {
+            return Err(crate::profile::ReadError::TooShort {
+                length_mm,
+                min_mm: crate::profile::MIN_LENGTH_MM,
+            }
+            .into());
+        }
+        if let Some(cutoff) = self.unevenness_cutoff_mm {
+            crate::request::check("unevenness_cutoff_mm", cutoff)?;
+        }
+        crate::texture::plausible::check_for_contact(profile, self.unevenness_cutoff_mm.is_some())?;
+        Ok(match self.unevenness_cutoff_mm {
+            Some(cutoff) => {
+                let (heights_m, removed) = remove_unevenness(&profile.heights_m, profile.spacing_m, cutoff);
+                (
+                    Profile {
+                        heights_m,
+                        ..profile.clone()
+                    },
+                    Some(removed),
+                )
+            }
+            None => (profile.clone(), None),
+        })
+    }
+
+    /// A finer lateral grid: every contact column split into
+    /// `columns_per_column` (1, 2 or 4: columns of 20, 10 or 5 mm over the
+    /// same 160 mm), the tread's elements narrowed with them
+    /// ([`crate::contact::TreadParams::split_across`]). The tyre is then built for its grid
+    /// rather than taken from the bundled asset. Call it once: it splits
+    /// the request's columns as they stand.
+    pub fn split_columns(&mut self, columns_per_column: usize) -> Result<(), Error> {
+        crate::request::check("columns_per_column", columns_per_column as f64)?;
+        if !matches!(columns_per_column, 1 | 2 | 4) {
+            return Err(Error::parameter(
+                "columns_per_column",
+                columns_per_column,
+                "must be 1, 2 or 4 (contact columns of 20, 10 or 5 mm)",
+            ));
+        }
+        self.run.tread = self.run.tread.split_across(columns_per_column);
+        self.tyre.grid.columns *= columns_per_column;
+        Ok(())
+    }
+
+    /// The tyre spec of a run of this request on `profile`: the element
+    /// length, column pitch and smooth-road tread stiffness from the tread,
+    /// and the texture clearance from the profile's highest peak plus the
+    /// expected rise of the road ([`EXPECTED_RISE_M`]).
+    pub fn tyre_spec(&self, profile: &Profile) -> TyreSpec {
+        self.tyre_spec_clearing(std::slice::from_ref(profile), EXPECTED_RISE_M)
+    }
+
+    /// The tyre spec whose grid clears the highest peak of all `profiles`
+    /// plus `rise_m` (one tyre for a set of runs, as a band study's edits).
+    pub fn tyre_spec_clearing(&self, profiles: &[Profile], rise_m: f64) -> TyreSpec {
+        let mut spec = self.tyre.clone();
+        spec.grid.element_length_m = self.run.tread.element_length_m();
+        spec.grid.column_pitch_m = self.run.tread.block_width_m;
+        // The smooth-road contact with the run's own tread (the default is
+        // left implicit, so the bundled model still matches).
+        let k = self.run.tread.stiffness_n_per_m;
+        spec.tread_stiffness_n_per_m = (k != crate::tyre::DEFAULT_TREAD_STIFFNESS_N_PER_M).then_some(k);
+        if self.clear_texture_peaks {
+            let peak = profiles
+                .iter()
+                .map(crate::rolling::road::peak_above_mean_m)
+                .fold(0.0, f64::max);
+            let clearance = spec.grid.texture_clearance_m.max(peak + rise_m);
+            spec.grid.texture_clearance_m = clearance.min(MAX_TEXTURE_CLEARANCE_M);
+        }
+        spec
+    }
+}
+
+impl RrcRequest {
+    /// This request with parameters of the table set ([`crate::request`]),
+    /// each value in its field's unit: how the CLI's model flags and
+    /// Python's keyword arguments reach a request. A refined tread and split
+    /// columns are applied first (they rescale the tread), then the fields,
+    /// so that an explicit stiffness or damping is the refined or narrow
+    /// element's; rib columns are counted in block widths.
+    pub fn with_parameters(&self, values: &[(&'static Parameter, f64)]) -> Result<RrcRequest, Error> {
+        let mut request = self.clone();
+        let columns_per_column = values
+            .iter()
+            .find(|(p, _)| p.apply == Apply::SplitColumns)
+            .map_or(1, |&(_, v)| v as usize);
+        for &(p, v) in values {
+            if p.apply == Apply::RefineTread {
+                p.check(v)?;
+                request.run.tread = request.run.tread.refined(v as usize);
+            }
+        }
+        request.split_columns(columns_per_column)?;
+        let stagger = values
+            .iter()
+            .find(|(p, _)| p.field == "run.tread.column_stagger_elements");
+        if let Some(&(p, v)) = stagger.filter(|(_, v)| columns_per_column > 1 && *v > 0.0) {
+            return Err(Error::parameter(
+                p.field,
+                v,
+                "offsets whole 20 mm blocks; with columns split across a block its halves would be offset from each other",
+            ));
+        }
+        let mut json = serde_json::to_value(&request).map_err(|e| Error::Analysis(e.to_string()))?;
+        for &(p, v) in values.iter().filter(|(p, _)| p.apply == Apply::Field) {
+            p.check(v)?;
+            let v = if p.field == "run.tread.rib_columns" {
+                v * columns_per_column as f64
+            } else {
+                v
+            };
+            crate::request::set_in_json(&mut json, p, v)?;
+        }
+        serde_json::from_value(json).map_err(|e| Error::Analysis(format!("the request with its parameters: {e}")))
+    }
+}

@@ -1,0 +1,262 @@
+//! The parameter table: every numeric parameter of a rolling-resistance
+//! request once, with its place in the request, its CLI flag, its unit, its
+//! range, its default and the source of that default.
+//!
+//! The rest of texroll reads it rather than restating it:
+//!
+//! - the stages' `validate` check each value against [`Parameter::check`];
+//! - the CLI builds its model flags from it (src/bin/texroll/model_args.rs)
+//!   and a test checks every model command has every flag;
+//! - Python takes each flag as a keyword argument, snake_case;
+//! - the page's fields are checked against it (tests/parameters.rs), and
+//!   docs/parameters.md is generated from it (`texroll params --markdown`).
+//!
+//! A request value is in the field's unit (SI, or as the field's name says);
+//! a flag's value is in the flag's unit, `scale` times it gives the field's.
+
+use serde::Serialize;
+
+use crate::error::{check_range, Error};
+
+mod table;
+
+pub use table::PARAMETERS;
+
+/// What a parameter belongs to: which shared option group of the CLI
+/// carries it, and where docs/parameters.md lists it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Group {
+    /// Speed and load (`OperatingArgs`).
+    Operating,
+    /// The belt's damping law (`BeltArgs`).
+    Belt,
+    /// The contact grid.
+    Grid,
+    /// The tread.
+    Tread,
+    /// How the run is done and measured.
+    Run,
+    /// What is done to the texture before the run.
+    Texture,
+}
+
+/// How a value is applied to a request.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Apply {
+    /// Sets the field: a number (or a present optional number).
+    Field,
+    /// Refines the tread (`RrcRequest::refine_tread`): voids, stagger,
+    /// stiffness and damping scale with the element length.
+    RefineTread,
+    /// Splits the contact columns (`RrcRequest::split_columns`).
+    SplitColumns,
+}
+
+/// One parameter of a request.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Parameter {
+    /// The field in the request JSON, dotted (`run.tread.loss_factor`);
+    /// its last part names the field in its own struct's validation.
+    pub field: &'static str,
+    /// The CLI flag without its dashes; Python's keyword is its snake_case.
+    pub flag: &'static str,
+    pub group: Group,
+    /// Short label for the page and the docs.
+    pub label: &'static str,
+    /// Unit of the field's value ("-": none).
+    pub unit: &'static str,
+    /// Unit of the flag's value, and the field's value per flag unit.
+    pub flag_unit: &'static str,
+    pub scale: f64,
+    /// The allowed range in the field's unit, inclusive.
+    pub min: f64,
+    pub max: f64,
+    /// A count (integer) rather than a real number.
+    pub integer: bool,
+    /// The default in the field's unit; None: unset by default (an optional
+    /// law, off unless asked for).
+    pub default: Option<f64>,
+    /// Where the default comes from.
+    pub source: &'static str,
+    /// What it does (the CLI's help, the page's tooltip).
+    pub help: &'static str,
+    pub apply: Apply,
+    /// The flag of the other law of an either/or pair: the two cannot be
+    /// given together ("": none).
+    pub excludes: &'static str,
+}
+
+impl Parameter {
+    /// The value checked against the range, named by its field.
+    pub fn check(&self, value: f64) -> Result<f64, Error> {
+        check_range(self.field, value, self.min, self.max)
+    }
+
+    /// Python's keyword argument.
+    pub fn keyword(&self) -> String {
+        self.flag.replace('-', "_")
+    }
+
+    /// The field's value of a flag's value.
+    pub fn field_value(&self, flag_value: f64) -> f64 {
+        flag_value * self.scale
+    }
+}
+
+/// The parameter of a request field. The table is static, so a field not in
+/// it is a defect of the caller, caught by the tests of every stage's
+/// validation.
+pub fn parameter(field: &str) -> &'static Parameter {
+    PARAMETERS
+        .iter()
+        .find(|p| p.field == field)
+        .unwrap_or_else(|| panic!("no parameter `{field}` in the table (src/request/table.rs)"))
+}
+
+/// Checks `value` against the range of the request field `field`.
+pub fn check(field: &str, value: f64) -> Result<f64, Error> {
+    parameter(field).check(value)
+}
+
+/// The parameter of a CLI flag or Python keyword (dashes or underscores).
+pub fn by_flag(flag: &str) -> Option<&'static Parameter> {
+    let flag = flag.replace('_', "-");
+    PARAMETERS.iter().find(|p| p.flag == flag)
+}
+
+/// Sets `field_value` (in the field's unit) at the parameter's dotted path
+/// in a request as JSON. An integer parameter takes a whole number.
+pub fn set_in_json(request: &mut serde_json::Value, p: &Parameter, field_value: f64) -> Result<(), Error> {
+    let bad = |reason: &str| Error::Parameter {
+        name: p.field,
+        value: field_value.to_string(),
+        reason: reason.to_string(),
+    };
+    let number = if p.integer {
+        if field_value.fract() != 0.0 || field_value < 0.0 {
+            return Err(bad("must be a whole number, 0 or more"));
+        }
+        serde_json::Value::from(field_value as u64)
+    } else {
+        serde_json::Number::from_f64(field_value)
+            .map(serde_json::Value::Number)
+            .ok_or_else(|| bad("must be a finite number"))?
+    };
+    let mut at = request;
+    let parts: Vec<&str> = p.field.split('.').collect();
+    for part in &parts[..parts.len() - 1] {
+        at = at
+            .get_mut(*part)
+            .ok_or_else(|| bad("the request has no such field (src/request/table.rs)"))?;
+    }
+    let object = at
+        .as_object_mut()
+        .ok_or_else(|| bad("the request has no such field (src/request/table.rs)"))?;
+    object.insert(parts[parts.len() - 1].to_string(), number);
+    Ok(())
+}
+
+/// The table as markdown, docs/parameters.md (`texroll params --markdown`).
+pub fn markdown() -> String {
+    let mut out = String::from(
+        "# Parameters\n\n\
+         Every numeric parameter of a rolling-resistance request, generated from\n\
+         the parameter table (`src/request/table.rs`) by `texroll params --markdown`;\n\
+         a test fails when this file differs from it. Each is a flag of every\n\
+         command that runs the model (`rrc`, `batch`, `bands`, `sweep`, `regress`,\n\
+         `campaign`), a keyword argument of Python's `texroll.rrc` and\n\
+         `make_request` (the flag in snake_case), and a field of the request JSON.\n\
+         Ranges are inclusive and in the flag's unit.\n",
+    );
+    for group in [
+        Group::Operating,
+        Group::Belt,
+        Group::Grid,
+        Group::Tread,
+        Group::Run,
+        Group::Texture,
+    ] {
+        let title = match group {
+            Group::Operating => "Operating point",
+            Group::Belt => "Belt",
+            Group::Grid => "Contact grid",
+            Group::Tread => "Tread",
+            Group::Run => "Run",
+            Group::Texture => "Texture before the run",
+        };
+        out.push_str(&format!(
+            "\n## {title}\n\n| flag | request field | unit | range | default | source |\n| --- | --- | --- | --- | --- | --- |\n"
+        ));
+        for p in PARAMETERS.iter().filter(|p| p.group == group) {
+            let in_flag = |v: f64| format_number(v / p.scale);
+            let default = p.default.map_or("unset".to_string(), in_flag);
+            out.push_str(&format!(
+                "| `--{}` | `{}` | {} | {} – {} | {} | {} |\n",
+                p.flag,
+                p.field,
+                p.flag_unit,
+                in_flag(p.min),
+                in_flag(p.max),
+                default,
+                p.source
+            ));
+        }
+        out.push('\n');
+        for p in PARAMETERS.iter().filter(|p| p.group == group) {
+            out.push_str(&format!("- `--{}` ({}): {}\n", p.flag, p.label, p.help));
+        }
+    }
+    out
+}
+
+/// A number as the docs show it: shortest round-trip form, exponent for
+/// very large or small magnitudes.
+fn format_number(v: f64) -> String {
+    let rounded = (v * 1e9).round() / 1e9;
+    if rounded != 0.0 && (rounded.abs() >= 1e6 || rounded.abs() < 1e-3) {
+        format!("{v:e}")
+    } else {
+        format!("{rounded}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fields_and_flags_are_unique_and_ranges_hold_their_defaults() {
+        for (i, p) in PARAMETERS.iter().enumerate() {
+            assert!(PARAMETERS[..i].iter().all(|q| q.field != p.field), "{} twice", p.field);
+            assert!(PARAMETERS[..i].iter().all(|q| q.flag != p.flag), "--{} twice", p.flag);
+            assert!(p.min <= p.max, "{}", p.field);
+            if let Some(d) = p.default {
+                assert!(
+                    p.check(d).is_ok(),
+                    "{}: default {d} outside {}-{}",
+                    p.field,
+                    p.min,
+                    p.max
+                );
+            }
+            assert!(!p.source.is_empty() && !p.help.is_empty(), "{}", p.field);
+        }
+    }
+
+    #[test]
+    fn a_value_outside_the_range_is_named_by_its_field() {
+        let e = check("run.tread.loss_factor", 0.9).unwrap_err().to_string();
+        assert!(e.contains("run.tread.loss_factor") && e.contains("0.02"), "{e}");
+        assert_eq!(by_flag("tread_loss_factor").unwrap().field, "run.tread.loss_factor");
+    }
+
+    #[test]
+    fn a_value_is_set_at_its_path_and_a_count_must_be_whole() {
+        let mut v = serde_json::json!({"run": {"tread": {"void_elements": 2}}});
+        set_in_json(&mut v, parameter("run.tread.void_elements"), 3.0).unwrap();
+        assert_eq!(v["run"]["tread"]["void_elements"], 3);
+        assert!(set_in_json(&mut v, parameter("run.tread.void_elements"), 2.5).is_err());
+    }
+}

@@ -1,0 +1,138 @@
+//! The parameter table (src/request) is the one source of every model
+//! parameter: its defaults are the request's, the stages check its ranges,
+//! every command that runs the model has its flags, the page's fields take
+//! their limits from it, and docs/parameters.md is generated from it.
+
+use std::process::Command;
+
+use texroll::request::{Apply, Group, PARAMETERS};
+use texroll::RrcRequest;
+
+fn at<'a>(v: &'a serde_json::Value, path: &str) -> Option<&'a serde_json::Value> {
+    path.split('.').try_fold(v, |v, k| v.get(k))
+}
+
+#[test]
+fn docs_parameters_md_is_the_tables() {
+    let docs = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/parameters.md")).unwrap();
+    assert!(
+        docs == texroll::request::markdown(),
+        "docs/parameters.md is stale: regenerate it with `cargo run -- params --markdown > docs/parameters.md`"
+    );
+}
+
+#[test]
+fn the_defaults_are_the_requests() {
+    let request = serde_json::to_value(RrcRequest::default()).unwrap();
+    for p in PARAMETERS.iter().filter(|p| p.apply != Apply::SplitColumns) {
+        let value = at(&request, p.field).and_then(|v| v.as_f64());
+        assert_eq!(
+            value, p.default,
+            "{}: the request's default against the table's",
+            p.field
+        );
+    }
+}
+
+/// A request whose field is `value`, set past the table's own checks.
+fn with_raw(field: &str, value: f64) -> RrcRequest {
+    let mut json = serde_json::to_value(RrcRequest::default()).unwrap();
+    let p = texroll::request::parameter(field);
+    let number = if p.integer {
+        serde_json::json!(value as u64)
+    } else {
+        serde_json::json!(value)
+    };
+    let (parent, last) = field.rsplit_once('.').unwrap_or(("", field));
+    let object = if parent.is_empty() {
+        &mut json
+    } else {
+        parent.split('.').fold(&mut json, |v, k| v.get_mut(k).unwrap())
+    };
+    object[last] = number;
+    serde_json::from_value(json).unwrap()
+}
+
+fn validate(request: &RrcRequest) -> Result<(), texroll::Error> {
+    request.validate()
+}
+
+#[test]
+fn the_stages_check_the_tables_ranges() {
+    // Just inside each end passes, just outside fails naming the field.
+    for p in PARAMETERS.iter().filter(|p| p.apply != Apply::SplitColumns) {
+        let step = if p.integer {
+            1.0
+        } else {
+            (p.max - p.min).abs().max(p.max.abs()) * 1e-9
+        };
+        for (value, ok) in [
+            (p.min, true),
+            (p.max, true),
+            (p.max + step, false),
+            (p.min - step, false),
+        ] {
+            if value < 0.0 && p.integer {
+                continue;
+            }
+            // The rib's even count is a check of its own, beside the range.
+            if p.field == "run.tread.rib_columns" && value as u64 % 2 == 1 {
+                continue;
+            }
+            let outcome = validate(&with_raw(p.field, value));
+            if ok {
+                assert!(outcome.is_ok(), "{} = {value}: {outcome:?}", p.field);
+            } else {
+                let e = outcome.expect_err(&format!("{} = {value} passed", p.field)).to_string();
+                assert!(e.contains(p.field), "{} = {value}: {e}", p.field);
+            }
+        }
+    }
+}
+
+fn help(command: &str) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_texroll"))
+        .args([command, "--help"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn every_command_that_runs_the_model_has_every_flag() {
+    for command in ["rrc", "batch", "bands", "sweep", "regress", "campaign"] {
+        let text = help(command);
+        for p in PARAMETERS {
+            // A sweep takes lists of speeds and loads in their place.
+            if command == "sweep" && p.group == Group::Operating {
+                continue;
+            }
+            assert!(
+                text.contains(&format!("--{} ", p.flag)) || text.contains(&format!("--{} <", p.flag)),
+                "texroll {command} has no --{}",
+                p.flag
+            );
+        }
+    }
+}
+
+#[test]
+fn a_flag_reaches_its_field_in_the_flags_unit() {
+    let p = |flag| texroll::request::by_flag(flag).unwrap();
+    let r = RrcRequest::default()
+        .with_parameters(&[
+            (p("contact-margin-mm"), p("contact-margin-mm").field_value(20.0)),
+            (p("tread-loss-factor"), 0.2),
+            (p("windows"), 3.0),
+        ])
+        .unwrap();
+    assert!((r.tyre.grid.contact_margin_m - 0.02).abs() < 1e-15);
+    assert_eq!(r.run.tread.loss_factor, Some(0.2));
+    assert_eq!(r.run.measured_windows, 3);
+    let e = RrcRequest::default()
+        .with_parameters(&[(p("nt"), 9.0)])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("tyre.grid.nt") && e.contains("between 1 and 8"), "{e}");
+}
