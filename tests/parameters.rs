@@ -136,3 +136,64 @@ fn a_flag_reaches_its_field_in_the_flags_unit() {
         .to_string();
     assert!(e.contains("tyre.grid.nt") && e.contains("between 1 and 8"), "{e}");
 }
+
+fn read(path: &str) -> String {
+    std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+#[test]
+fn the_pages_table_is_current_and_its_fields_are_the_tables() {
+    assert!(
+        read("www/parameters.js") == texroll::request::javascript(),
+        "www/parameters.js is stale: regenerate it with `cargo run -- params --js > www/parameters.js`"
+    );
+    let rrc = read("www/rrc.js");
+    let html = read("www/index.html");
+    let block = &rrc[rrc.find("const MODEL_FIELDS = {").unwrap()..];
+    let block = &block[..block.find("\n};").unwrap()];
+    let mut flags = Vec::new();
+    for line in block.lines().filter(|l| l.contains("flag: '")) {
+        let id = line
+            .trim()
+            .split(':')
+            .next()
+            .unwrap()
+            .trim_matches(|c| c == '\'' || c == ' ');
+        let flag = line.split("flag: '").nth(1).unwrap().split('\'').next().unwrap();
+        assert!(
+            texroll::request::by_flag(flag).is_some(),
+            "www/rrc.js: field {id} names --{flag}, not in the table"
+        );
+        assert!(
+            html.contains(&format!("<input id=\"{id}\"")),
+            "www/index.html has no input {id}"
+        );
+        // Its limits and default come from the table, not from the HTML.
+        let input = &html[html.find(&format!("<input id=\"{id}\"")).unwrap()..];
+        let input = &input[..input.find('>').unwrap()];
+        assert!(
+            !input.contains(" min=") && !input.contains(" max=") && !input.contains(" value="),
+            "{input}"
+        );
+        flags.push(flag.to_string());
+    }
+    // The page reaches every option of the contact model the table lists,
+    // but the CLI-only grid studies (n_t aside) and run controls.
+    let cli_only = [
+        "inflation-kpa",
+        "belt-alpha-per-s",
+        "contact-margin-mm",
+        "max-lat-order",
+        "columns-per-column",
+        "tolerance-m",
+        "frames",
+        "animation-frames",
+    ];
+    for p in PARAMETERS {
+        assert!(
+            flags.iter().any(|f| f == p.flag) || cli_only.contains(&p.flag),
+            "the page has no field for --{}",
+            p.flag
+        );
+    }
+}

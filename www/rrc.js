@@ -11,31 +11,95 @@ import { download } from './params.js';
 import { comparableMetrics, plotHeightMap } from './surface.js';
 import { flexibleRoad } from './road.js';
 import { showAnimation, wireAnimation } from './animation.js';
+import { PARAMETERS } from './parameters.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** Documented limits (README, "Limits"); the core checks them too. */
-export const RRC_LIMITS = {
-  speed: { min: 5, max: 200, label: 'Speed' },
-  load: { min: 500, max: 10000, label: 'Load' },
-  'block-length': { min: 2, max: 100, label: 'Block length' },
-  'block-elements': { min: 1, max: 50, label: 'Elements per block', integer: true },
-  'block-width': { min: 2, max: 22, label: 'Block width' },
-  'block-height': { min: 1, max: 20, label: 'Block height' },
-  voids: { min: 0, max: 50, label: 'Void length', integer: true },
-  stagger: { min: 0, max: 100, label: 'Block stagger', integer: true },
-  ribs: { min: 0, max: 8, label: 'Centre rib', integer: true },
-  'tread-k': { min: 1e3, max: 1e8, label: 'Element stiffness k_l' },
-  'tread-d': { min: 0, max: 1e4, label: 'Element damping d' },
-  'tread-g': { min: 0.01, max: 1000, label: 'Shear modulus G' },
-  'rrc-smooth': { min: 0, max: 0.05, label: 'Smooth-road RRC' },
-  nt: { min: 1, max: 8, label: 'Elements per step n_t', integer: true },
-  revolutions: { min: 1, max: 50, label: 'Revolutions at most' },
-  windows: { min: 1, max: 10, label: 'Measured windows', integer: true },
-  'unevenness-cutoff': { min: 100, max: 10000, label: 'Unevenness cut-off' },
-  'load-tolerance': { min: 0.01, max: 10, label: 'Load tolerance' },
-  'segment-length': { min: 1, max: 1000, label: 'Segment length' },
+/**
+ * The page's model fields: each a parameter of the table (www/parameters.js,
+ * generated from src/request/table.rs), and the flag's value per unit the
+ * page shows (G in MPa, the load tolerance in %). Limits, defaults and
+ * tooltips come from the table; the core checks the same ranges.
+ */
+const MODEL_FIELDS = {
+  speed: { flag: 'speed-kmh', label: 'Speed' },
+  load: { flag: 'load-n', label: 'Load' },
+  'belt-zeta': { flag: 'belt-damping-ratio', label: 'Belt damping ratio ζ', optional: true },
+  'block-length': { flag: 'block-length-mm', label: 'Block length' },
+  'block-elements': { flag: 'elements-per-block', label: 'Elements per block' },
+  // Eight columns of the page's tread must fit the 180 mm belt.
+  'block-width': { flag: 'block-width-mm', label: 'Block width', max: 22 },
+  'block-height': { flag: 'block-height-mm', label: 'Block height' },
+  voids: { flag: 'void-elements', label: 'Void length' },
+  stagger: { flag: 'column-stagger-elements', label: 'Block stagger' },
+  // The page's tread has eight columns.
+  ribs: { flag: 'rib-columns', label: 'Centre rib', max: 8 },
+  'tread-k': { flag: 'tread-stiffness-n-per-m', label: 'Element stiffness k_l' },
+  'tread-d': { flag: 'tread-damping-ns-per-m', label: 'Element damping d' },
+  'tread-eta': { flag: 'tread-loss-factor', label: 'Tread loss factor η', optional: true },
+  'tread-g': { flag: 'shear-modulus-pa', perPage: 1e6, label: 'Shear modulus G' },
+  'rrc-smooth': { flag: 'rrc-smooth', label: 'Smooth-road RRC' },
+  nt: { flag: 'nt', label: 'Elements per step n_t' },
+  revolutions: { flag: 'max-revolutions', label: 'Revolutions at most' },
+  windows: { flag: 'windows', label: 'Measured windows' },
+  'unevenness-cutoff': { flag: 'unevenness-cutoff-mm', label: 'Unevenness cut-off' },
+  'load-tolerance': { flag: 'load-tolerance', perPage: 0.01, label: 'Load tolerance' },
+  'segment-length': { flag: 'segment-length-m', label: 'Segment length' },
 };
+
+const TABLE = Object.fromEntries(PARAMETERS.map((p) => [p.flag, p]));
+const tidy = (v) => Number(v.toPrecision(12));
+
+/**
+ * `v × scale`, by division by the whole inverse for a scale below 1, as the
+ * core's `request::scaled`: a decimal input gives the double nearest it,
+ * so a default request equals the bundled tyre's spec.
+ */
+const scaled = (v, scale) => (scale < 1 ? v / Math.round(1 / scale) : v * scale);
+
+/** A field value (page unit) as the request's (field unit), and back. */
+function toRequest(id, v) {
+  const f = MODEL_FIELDS[id];
+  return scaled(scaled(v, f.perPage ?? 1), TABLE[f.flag].scale);
+}
+function toPage(id, v) {
+  const f = MODEL_FIELDS[id];
+  return tidy(v / TABLE[f.flag].scale / (f.perPage ?? 1));
+}
+
+/** Each field's limits in the page's unit, from the table. */
+export const RRC_LIMITS = Object.fromEntries(
+  Object.entries(MODEL_FIELDS).map(([id, f]) => {
+    const p = TABLE[f.flag];
+    return [id, { min: toPage(id, p.min), max: f.max ?? toPage(id, p.max), label: f.label, integer: p.integer, optional: f.optional }];
+  }),
+);
+
+/** The inputs' value, min, max, step and tooltip from the table (before the URL's parameters apply). */
+export function describeRrcFields() {
+  for (const [id, lim] of Object.entries(RRC_LIMITS)) {
+    const p = TABLE[MODEL_FIELDS[id].flag];
+    const el = $(id);
+    el.min = String(lim.min);
+    el.max = String(lim.max);
+    if (p.integer) el.step = id === 'ribs' ? '2' : '1';
+    if (p.default !== null) el.value = String(toPage(id, p.default));
+    const shown = el.labels?.[0]?.textContent.match(/\[(.*)\]/)?.[1] ?? '';
+    const unit = shown === '–' ? '' : shown;
+    const d = p.default === null ? 'unset' : `${toPage(id, p.default)}${unit ? ` ${unit}` : ''}`;
+    el.title = `${p.help} Default ${d} (${p.source}). Range ${lim.min}-${lim.max}${unit ? ` ${unit}` : ''}.`;
+    if (el.labels?.[0]) el.labels[0].title = el.title;
+  }
+}
+
+/** Sets `value` at a dotted path of `object`, making the parts on the way. */
+function setPath(object, path, value) {
+  const parts = path.split('.');
+  const last = parts.pop();
+  let at = object;
+  for (const k of parts) at = at[k] ??= {};
+  at[last] = value;
+}
 
 let job = null;
 
@@ -54,39 +118,22 @@ function field(id) {
 export function readRrcRequest(analysis) {
   const f = Object.fromEntries(Object.keys(RRC_LIMITS).map((id) => [id, field(id)]));
   if (Object.values(f).some((x) => !x.ok)) return null;
-  return {
+  const request = {
     analysis: { ...analysis, preview_points: 0 },
-    tyre: {
-      tyre: { belt_edges: $('tyre-preset').value },
-      operating_point: { speed_kmh: f.speed.value, load_n: f.load.value },
-      grid: { nt: f.nt.value },
-    },
+    tyre: { tyre: { belt_edges: $('tyre-preset').value } },
     run: {
-      tread: {
-        block_length_m: f['block-length'].value / 1e3,
-        elements_per_block: f['block-elements'].value,
-        block_width_m: f['block-width'].value / 1e3,
-        block_height_m: f['block-height'].value / 1e3,
-        void_elements: f.voids.value,
-        column_stagger_elements: f.stagger.value,
-        rib_columns: f.ribs.value,
-        stiffness_n_per_m: f['tread-k'].value,
-        damping_ns_per_m: f['tread-d'].value,
-        shear_modulus_pa: f['tread-g'].value * 1e6,
-      },
-      rrc_smooth: f['rrc-smooth'].value,
-      max_revolutions: f.revolutions.value,
-      measured_windows: f.windows.value,
-      load_tolerance: f['load-tolerance'].value / 100,
-      segment_length_m: f['segment-length'].value,
       flexible_road: flexibleRoad(),
       // One block's passage through the patch, for its animation (the
       // physics is the same at any number; the CLI's --animation-frames).
       animation_frames: ANIMATION_FRAMES,
     },
-    unevenness_cutoff_mm: $('unevenness').checked ? f['unevenness-cutoff'].value : null,
     wheel_path_mm: $('wheel-path').value.trim() === '' ? null : Number($('wheel-path').value),
   };
+  for (const [id, { value }] of Object.entries(f)) {
+    if (value !== null) setPath(request, TABLE[MODEL_FIELDS[id].flag].field, toRequest(id, value));
+  }
+  if (!$('unevenness').checked) request.unevenness_cutoff_mm = null;
+  return request;
 }
 
 const fmt = (v, digits) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits));

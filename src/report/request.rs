@@ -219,7 +219,7 @@ impl RrcRequest {
             return Err(Error::parameter(
                 p.field,
                 v,
-                "offsets whole 20 mm blocks; with columns split across a block its halves would be offset from each other",
+                "offsets whole 20 mm blocks; with the columns split across a block (columns_per_column, --columns-per-column) its halves would be offset from each other",
             ));
         }
         let mut json = serde_json::to_value(&request).map_err(|e| Error::Analysis(e.to_string()))?;

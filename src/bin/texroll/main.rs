@@ -85,8 +85,11 @@ enum Command {
         #[arg(long, conflicts_with = "json")]
         markdown: bool,
         /// Print the table as JSON.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "js")]
         json: bool,
+        /// Print www/parameters.js, the page's copy of the table.
+        #[arg(long)]
+        js: bool,
     },
 }
 
@@ -277,8 +280,11 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Synth(args) => synth_cmd::run(args),
         Command::RoadFit(args) => road_fit_cmd::run(args),
         Command::Campaign(args) => campaign_cmd::run(*args),
-        Command::Params { markdown, json } => {
-            if json {
+        Command::Params { markdown, json, js } => {
+            if js {
+                print!("{}", texroll::request::javascript());
+                Ok(())
+            } else if json {
                 let text = serde_json::to_string_pretty(texroll::request::PARAMETERS).map_err(|e| e.to_string());
                 text.map(|t| println!("{t}"))
             } else if markdown {
