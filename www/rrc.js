@@ -83,7 +83,11 @@ export function describeRrcFields() {
     el.min = String(lim.min);
     el.max = String(lim.max);
     if (p.integer) el.step = id === 'ribs' ? '2' : '1';
-    if (p.default !== null) el.value = String(toPage(id, p.default));
+    // The default as the input's own (defaultValue): 'back to the defaults' reads it.
+    if (p.default !== null) {
+      el.defaultValue = String(toPage(id, p.default));
+      el.value = el.defaultValue;
+    }
     const shown = el.labels?.[0]?.textContent.match(/\[(.*)\]/)?.[1] ?? '';
     const unit = shown === '–' ? '' : shown;
     const d = p.default === null ? 'unset' : `${toPage(id, p.default)}${unit ? ` ${unit}` : ''}`;

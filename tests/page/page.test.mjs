@@ -273,6 +273,25 @@ test('more elements a block refine the grid of the same tread, as the CLI does',
   await page.close();
 });
 
+test('the fields come from the parameter table; a viscoelastic tread on the page is the CLI\'s --tread-loss-factor', async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  // Limits, default and tooltip of a field are the table's (src/request/table.rs).
+  assert.equal(await page.getAttribute('#speed', 'min'), '5');
+  assert.equal(await page.getAttribute('#speed', 'max'), '200');
+  assert.equal(await page.inputValue('#tread-g'), '0.6');
+  assert.match(await page.getAttribute('#tread-eta', 'title'), /Kelvin chain.*Range 0\.02-0\.5/);
+  await page.fill('#tread-eta', '0.9');
+  await page.click('#compute');
+  assert.equal(await page.textContent('#tread-eta-msg'), 'Tread loss factor η must be a number from 0.02 to 0.5.');
+  await page.fill('#tread-eta', '0.2');
+  await page.click('#compute');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  assertRrcAsCli(await rrcOnPage(page), cliJson('rrc', bundledProfile, '--tread-loss-factor', '0.2'));
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
 test('three measured windows give the mean and its standard error, as the CLI does', async () => {
   const { page, problems } = await openPage();
   const one = await rrcOnPage(page);
