@@ -90,16 +90,20 @@ fn request_from(options: JsValue) -> Result<AnalysisRequest, JsValue> {
     from_js_or_default(options, "options")
 }
 
-/// Texture metrics of the bytes of a profile file (`texroll metrics`).
+/// Texture metrics of the bytes of a profile file or an area scan
+/// (`texroll metrics`; an area scan's report has `areal`).
 #[wasm_bindgen]
 pub fn analyse(bytes: &[u8], options: JsValue) -> Result<JsValue, JsValue> {
     let request = request_from(options)?;
-    let report = crate::analyse_file(bytes, &request).map_err(|e| JsValue::from_str(&e.to_string()))?;
-    warn_recovered(&report);
+    let report = crate::report::analyse_any(bytes, &request).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    if let crate::report::FileMetrics::Line(r) = &report {
+        warn_recovered(r);
+    }
     to_js(&report)
 }
 
-/// Texture metrics and rolling resistance of a profile file (`texroll rrc`).
+/// Texture metrics and rolling resistance of a profile file or an area scan
+/// (`texroll rrc`; an area scan's report has its `wheel_path`).
 /// `progress`, if a function, is called with {revolutions, max_revolutions,
 /// phase}; a `false` return cancels the run.
 #[wasm_bindgen]
@@ -107,9 +111,9 @@ pub fn rrc(bytes: &[u8], request: JsValue, progress: JsValue) -> Result<JsValue,
     let request = rrc_request_from(request)?;
     let mut report_progress = progress_reporter(progress);
     let started = now_ms();
-    let mut report = crate::rolling_resistance(bytes, &request, &mut report_progress)
+    let mut report = crate::report::rolling_resistance_any(bytes, &request, &mut report_progress)
         .map_err(|e| JsValue::from_str(&e.to_string()))?;
-    report.result.wall_time_s = (now_ms() - started) / 1e3;
+    report.result_mut().wall_time_s = (now_ms() - started) / 1e3;
     to_js(&report)
 }
 
@@ -181,27 +185,6 @@ pub fn campaign_reanalyse(input: JsValue, options: JsValue) -> Result<JsValue, J
 #[wasm_bindgen]
 pub fn is_area_scan(bytes: &[u8]) -> bool {
     crate::report::is_area_scan(bytes)
-}
-
-/// Texture metrics of an area scan (`texroll metrics` of a 3D file).
-#[wasm_bindgen]
-pub fn analyse_surface(bytes: &[u8], options: JsValue) -> Result<JsValue, JsValue> {
-    let request = request_from(options)?;
-    let report = crate::report::analyse_surface_file(bytes, &request).map_err(|e| JsValue::from_str(&e.to_string()))?;
-    to_js(&report)
-}
-
-/// Metrics, rolling resistance and wheel path of an area scan (`texroll
-/// rrc` of a 3D file); `progress` as for [`rrc`].
-#[wasm_bindgen]
-pub fn rrc_surface(bytes: &[u8], request: JsValue, progress: JsValue) -> Result<JsValue, JsValue> {
-    let request = rrc_request_from(request)?;
-    let mut report_progress = progress_reporter(progress);
-    let started = now_ms();
-    let mut report = crate::report::rolling_resistance_surface(bytes, &request, &mut report_progress)
-        .map_err(|e| JsValue::from_str(&e.to_string()))?;
-    report.result.wall_time_s = (now_ms() - started) / 1e3;
-    to_js(&report)
 }
 
 /// The line of an area scan nearest to `y_mm` as the text of a profile

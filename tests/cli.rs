@@ -923,3 +923,34 @@ fn the_tread_loss_factor_is_checked_and_replaces_the_damper() {
     assert!(!modal.status.success());
     assert!(String::from_utf8_lossy(&modal.stderr).contains("their own damping"));
 }
+
+/// `texroll tyre --against-tir`: the tyre beside a fitted tyre's property
+/// file at the same load, inflation and speed, each value with its keys.
+#[test]
+fn tyre_against_a_property_file_gives_the_files_formulas() {
+    let tir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/tno_205_60_r15_keys.tir");
+    let out = texroll(&["tyre", "--against-tir", tir, "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = v["against_property_file"].as_array().unwrap();
+    let file = |q: &str| {
+        rows.iter().find(|r| r["quantity"] == q).unwrap()["file"]
+            .as_f64()
+            .unwrap()
+    };
+    // ../shared/SOURCES.md §2 at 4100 N, 2 bar, 80 km/h.
+    assert!((file("contact length") - 139.0).abs() < 1.0);
+    assert!((file("deflection") - 21.0).abs() < 0.5);
+    assert!((file("belt translation mode (n = 1, q = 0)") - 76.63).abs() < 1e-9);
+    assert!((file("smooth-road RRC") - 0.00965).abs() < 1e-5);
+    let texroll_patch = rows[0]["texroll"].as_f64().unwrap();
+    assert_eq!(texroll_patch, v["footprint"]["patch_length_mm"].as_f64().unwrap());
+    // A file without a key the model needs is refused, naming it.
+    let dir = scratch_dir("tir");
+    let broken = dir.join("broken.tir");
+    let text = std::fs::read_to_string(tir).unwrap().replace("FREQ_LONG", "FREQ_LONGX");
+    std::fs::write(&broken, text).unwrap();
+    let out = texroll(&["tyre", "--against-tir", broken.to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("[STRUCTURAL] FREQ_LONG is missing"));
+}

@@ -135,6 +135,14 @@ fn a_flag_reaches_its_field_in_the_flags_unit() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("tyre.grid.nt") && e.contains("between 1 and 8"), "{e}");
+    // Either/or laws: one or the other, named both.
+    let both =
+        RrcRequest::default().with_parameters(&[(p("tread-damping-ns-per-m"), 4.0), (p("tread-loss-factor"), 0.2)]);
+    let e = both.unwrap_err().to_string();
+    assert!(
+        e.contains("run.tread.loss_factor") && e.contains("run.tread.damping_ns_per_m"),
+        "{e}"
+    );
 }
 
 fn read(path: &str) -> String {

@@ -91,7 +91,7 @@ fn an_area_scan_of_one_line_repeated_is_the_2d_golden_in_wasm() {
         }
     }
     assert!(texroll::wasm::is_area_scan(text.as_bytes()));
-    let value = texroll::wasm::rrc_surface(text.as_bytes(), JsValue::UNDEFINED, JsValue::UNDEFINED).unwrap();
+    let value = texroll::wasm::rrc(text.as_bytes(), JsValue::UNDEFINED, JsValue::UNDEFINED).unwrap();
     let js: serde_json::Value = serde_wasm_bindgen::from_value(value).unwrap();
     let golden: serde_json::Value = serde_json::from_str(common::RANDOM_MACRO_RRC_GOLDEN).unwrap();
     json_close(

@@ -1,7 +1,7 @@
 // Area scans on the page: their metrics in the metric table (line means,
 // the areal parameters in the read summary), the height map with the wheel
 // path drawn on it, and the spectra along and across. Every number comes
-// from the core (`analyse_surface`, `rrc_surface` of the wasm façade).
+// from the core (`analyse`, `rrc` of the wasm façade, which take either shape).
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v, digits) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits));

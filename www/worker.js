@@ -1,9 +1,9 @@
 // The computations run here, off the page's thread, so that a large file or a
 // long simulation never freezes the page. Messages in:
-//   {id, bytes, options}                       texture metrics (`analyse`, or
-//                                              `analyse_surface` of an area scan)
+//   {id, bytes, options}                       texture metrics (`analyse`, of a
+//                                              profile or an area scan)
 //   {id, kind: 'rrc', bytes, request}          metrics and rolling resistance
-//                                              (`rrc`, or `rrc_surface`)
+//                                              (`rrc`, either shape)
 //   {id, kind: 'tyre', spec}                   the tyre model's summary
 //   {id, kind: 'bands', bytes, request, gain_db}  the band sensitivity
 //   {id, kind: 'road-fit', bytes, request}     a road FRF fitted (`road_fit`)
@@ -13,7 +13,7 @@
 // The page terminates the worker to cancel.
 
 import init, {
-  analyse, analyse_surface, band_study, campaign, is_area_scan, road_fit, rrc, rrc_surface, tyre_summary, version,
+  analyse, band_study, campaign, road_fit, rrc, tyre_summary, version,
 } from '../pkg/texroll.js';
 
 const ready = init();
@@ -22,7 +22,7 @@ function run({ id, kind, bytes, files, options, request, spec, gain_db }) {
   switch (kind ?? 'metrics') {
     case 'metrics': {
       const data = new Uint8Array(bytes);
-      return is_area_scan(data) ? analyse_surface(data, options) : analyse(data, options);
+      return analyse(data, options);
     }
     case 'rrc': {
       const data = new Uint8Array(bytes);
@@ -30,7 +30,7 @@ function run({ id, kind, bytes, files, options, request, spec, gain_db }) {
         self.postMessage({ id, progress });
         return true;
       };
-      return is_area_scan(data) ? rrc_surface(data, request, report) : rrc(data, request, report);
+      return rrc(data, request, report);
     }
     case 'tyre':
       return tyre_summary(spec);

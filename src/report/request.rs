@@ -200,6 +200,19 @@ impl RrcRequest {
     /// so that an explicit stiffness or damping is the refined or narrow
     /// element's; rib columns are counted in block widths.
     pub fn with_parameters(&self, values: &[(&'static Parameter, f64)]) -> Result<RrcRequest, Error> {
+        // Either/or laws (the table's `excludes`): one or the other.
+        for &(p, v) in values {
+            if let Some((q, _)) = values
+                .iter()
+                .find(|(q, _)| !p.excludes.is_empty() && q.flag == p.excludes)
+            {
+                return Err(Error::parameter(
+                    p.field,
+                    v,
+                    format!("is a law in place of `{}`: give one or the other", q.field),
+                ));
+            }
+        }
         let mut request = self.clone();
         let columns_per_column = values
             .iter()

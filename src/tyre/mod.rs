@@ -16,6 +16,7 @@ pub mod params;
 pub mod plate;
 pub mod statics;
 pub mod summary;
+pub mod tir;
 
 pub use belt::Belt;
 pub use modal::{BeltModes, BeltState, ContactGrid};

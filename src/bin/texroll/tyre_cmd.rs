@@ -38,6 +38,12 @@ pub struct TyreArgs {
     /// lower --max-circ-order and --max-lat-order for an example.
     #[arg(long)]
     export_modal: Option<PathBuf>,
+    /// Set the tyre beside an MF-Tyre/MF-Swift property file (.tir, MF 5.2,
+    /// 6.1, 6.2): the file's contact length, deflection, stiffness, belt
+    /// mode and rolling resistance at this load, inflation and speed
+    /// (Besselink et al. 2010), against texroll's.
+    #[arg(long, value_name = "FILE.tir")]
+    against_tir: Option<PathBuf>,
 }
 
 pub fn run(args: TyreArgs) -> Result<(), String> {
@@ -70,8 +76,22 @@ pub fn run(args: TyreArgs) -> Result<(), String> {
         std::fs::write(path, serde_json::to_vec(&file).map_err(|e| e.to_string())?)
             .map_err(|e| format!("{}: {e}", path.display()))?;
     }
+    let against = match &args.against_tir {
+        Some(path) => {
+            let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let file = texroll::tyre::tir::read_tir(&bytes)
+                .and_then(|f| texroll::tyre::tir::MfTyre::from_file(&f))
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            let rrc_smooth = texroll::rolling::DEFAULT_RRC_SMOOTH;
+            Some(texroll::tyre::tir::compare(&summary, &file, rrc_smooth))
+        }
+        None => None,
+    };
     if args.json {
         let mut value = serde_json::to_value(&summary).map_err(|e| e.to_string())?;
+        if let Some(rows) = &against {
+            value["against_property_file"] = serde_json::to_value(rows).map_err(|e| e.to_string())?;
+        }
         if let Some((c, r)) = &convergence {
             value["convergence"] = serde_json::to_value(c).map_err(|e| e.to_string())?;
             value["record_length"] = serde_json::to_value(r).map_err(|e| e.to_string())?;
@@ -79,6 +99,20 @@ pub fn run(args: TyreArgs) -> Result<(), String> {
         println!("{}", serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?);
     } else {
         print_summary(&summary);
+        if let Some(rows) = &against {
+            println!("\n  against the property file, at this load, inflation and speed:");
+            println!("    {:<42} {:>10} {:>10} {:>7}   keys", "", "texroll", "file", "ratio");
+            for r in rows {
+                println!(
+                    "    {:<42} {:>10.4} {:>10.4} {:>7.2}   {}",
+                    format!("{} [{}]", r.quantity, r.unit),
+                    r.texroll,
+                    r.file,
+                    r.texroll / r.file,
+                    r.keys
+                );
+            }
+        }
         if let Some((rows, records)) = convergence {
             println!("\n  modal convergence of the point response (centre of the belt):");
             println!(
