@@ -34,27 +34,12 @@ fn the_defaults_are_the_requests() {
     }
 }
 
-/// A request whose field is `value`, set past the table's own checks.
+/// A request whose field is `value`, set past the table's own checks
+/// (`set_in_json` sets, `with_parameters` would check).
 fn with_raw(field: &str, value: f64) -> RrcRequest {
     let mut json = serde_json::to_value(RrcRequest::default()).unwrap();
-    let p = texroll::request::parameter(field);
-    let number = if p.integer {
-        serde_json::json!(value as u64)
-    } else {
-        serde_json::json!(value)
-    };
-    let (parent, last) = field.rsplit_once('.').unwrap_or(("", field));
-    let object = if parent.is_empty() {
-        &mut json
-    } else {
-        parent.split('.').fold(&mut json, |v, k| v.get_mut(k).unwrap())
-    };
-    object[last] = number;
+    texroll::request::set_in_json(&mut json, texroll::request::parameter(field), value).unwrap();
     serde_json::from_value(json).unwrap()
-}
-
-fn validate(request: &RrcRequest) -> Result<(), texroll::Error> {
-    request.validate()
 }
 
 #[test]
@@ -79,7 +64,7 @@ fn the_stages_check_the_tables_ranges() {
             if p.field == "run.tread.rib_columns" && value as u64 % 2 == 1 {
                 continue;
             }
-            let outcome = validate(&with_raw(p.field, value));
+            let outcome = with_raw(p.field, value).validate();
             if ok {
                 assert!(outcome.is_ok(), "{} = {value}: {outcome:?}", p.field);
             } else {

@@ -104,10 +104,15 @@ impl RrcRequest {
     pub fn validate(&self) -> Result<(), Error> {
         self.tyre.validate()?;
         self.run.validate()?;
-        if let Some(cutoff) = self.unevenness_cutoff_mm {
-            crate::request::check("unevenness_cutoff_mm", cutoff)?;
+        self.check_unevenness_cutoff()
+    }
+
+    /// The unevenness filter's cut-off against its range, when the filter is on.
+    fn check_unevenness_cutoff(&self) -> Result<(), Error> {
+        match self.unevenness_cutoff_mm {
+            Some(cutoff) => crate::request::check("unevenness_cutoff_mm", cutoff).map(|_| ()),
+            None => Ok(()),
         }
-        Ok(())
     }
 
     /// The profile as the contact run takes it: refused if it cannot be
@@ -123,9 +128,7 @@ impl RrcRequest {
             }
             .into());
         }
-        if let Some(cutoff) = self.unevenness_cutoff_mm {
-            crate::request::check("unevenness_cutoff_mm", cutoff)?;
-        }
+        self.check_unevenness_cutoff()?;
         crate::texture::plausible::check_for_contact(profile, self.unevenness_cutoff_mm.is_some())?;
         Ok(match self.unevenness_cutoff_mm {
             Some(cutoff) => {
