@@ -957,6 +957,71 @@ fn tyre_against_a_property_file_gives_the_files_formulas() {
 
 /// `--tyre-file`: a fitted tyre's property file builds the tyre (the ring
 /// on its sidewalls, identified from the file's rigid ring) and gives the
+/// The tyre's construction flags (the parameter table's group `tyre`) set
+/// the tyre; with a property file, a flag given is the run's over the
+/// file's value, and `identified_from_file` says so.
+#[test]
+fn construction_flags_build_the_tyre_and_are_the_runs_over_a_files() {
+    let json = |args: &[&str]| -> serde_json::Value {
+        let out = texroll(args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    // T = p R: the circumferential tension follows the radius given.
+    let own = json(&["tyre", "--radius-mm", "330", "--json"]);
+    assert_eq!(own["spec"]["tyre"]["radius_m"], 0.33);
+    assert!((own["tension_circ_n_per_m"].as_f64().unwrap() - 2e5 * 0.33).abs() < 1e-9);
+    let tir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/tno_205_60_r15_keys.tir");
+    let file = json(&["tyre", "--tyre-file", tir, "--json"]);
+    let over = json(&[
+        "tyre",
+        "--tyre-file",
+        tir,
+        "--radius-mm",
+        "320",
+        "--ring-damping-ratio",
+        "0.06",
+        "--json",
+    ]);
+    assert_eq!(file["spec"]["tyre"]["radius_m"], 0.3135);
+    assert_eq!(over["spec"]["tyre"]["radius_m"], 0.32);
+    assert_eq!(over["spec"]["tyre"]["ring"]["damping_ratio"], 0.06);
+    // What a flag does not name stays the file's.
+    assert_eq!(
+        over["spec"]["tyre"]["section_width_m"],
+        file["spec"]["tyre"]["section_width_m"]
+    );
+    let translation = |v: &serde_json::Value| {
+        v["lowest_modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["n"] == 1 && m["q"] == 0)
+            .unwrap()["damping_ratio"]
+            .clone()
+    };
+    assert_eq!(translation(&over), 0.06);
+    let keys = |v: &serde_json::Value, field: &str| {
+        v["identified_from_file"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["field"] == field)
+            .unwrap()["keys"]
+            .clone()
+    };
+    assert_eq!(
+        keys(&over, "tyre.tyre.radius_m"),
+        "given, over the file's 0.3135 (UNLOADED_RADIUS)"
+    );
+    assert_eq!(keys(&over, "tyre.tyre.section_width_m"), "WIDTH");
+    assert_eq!(keys(&file, "tyre.tyre.radius_m"), "UNLOADED_RADIUS");
+    // Out of its range: refused, naming the field.
+    let out = texroll(&["tyre", "--radius-mm", "700"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("tyre.tyre.radius_m` = 0.7: must lie between 0.15 and 0.6"));
+}
+
 /// smooth-road RRC; `tyre --json` says what it took from which keys.
 #[test]
 fn a_tyre_file_builds_the_ring_and_gives_the_smooth_rrc() {

@@ -34,12 +34,33 @@ fn the_defaults_are_the_requests() {
     }
 }
 
+/// The default request, with what makes `field` count: the ring for the
+/// ring's parameters, a flexible road (two masses) for a road's.
+fn base_for(field: &str) -> serde_json::Value {
+    let mut json = serde_json::to_value(RrcRequest::default()).unwrap();
+    if field.starts_with("tyre.tyre.ring.") {
+        json["tyre"]["tyre"]["belt_edges"] = "ring".into();
+    }
+    if field.starts_with("run.flexible_road.") {
+        json["run"]["flexible_road"] = serde_json::json!({
+            "model": {"kind": "two-mass", "m1_kg": 0.5, "m2_kg": 0.01, "stiffness_n_per_m": 1e7, "damping_ns_per_m": 100.0},
+            "plate_area_m2": 1.2566e-3,
+        });
+    }
+    json
+}
+
 /// A request whose field is `value`, set past the table's own checks
 /// (`set_in_json` sets, `with_parameters` would check).
 fn with_raw(field: &str, value: f64) -> RrcRequest {
-    let mut json = serde_json::to_value(RrcRequest::default()).unwrap();
+    let mut json = base_for(field);
     texroll::request::set_in_json(&mut json, texroll::request::parameter(field), value).unwrap();
     serde_json::from_value(json).unwrap()
+}
+
+/// Whether `e` is a refusal of `field`'s value for its range.
+fn out_of_range(e: &str, field: &str) -> bool {
+    e.contains(&format!("`{field}`")) && e.contains("must lie between")
 }
 
 #[test]
@@ -65,11 +86,23 @@ fn the_stages_check_the_tables_ranges() {
                 continue;
             }
             let outcome = with_raw(p.field, value).validate();
-            if ok {
+            // The tyre's construction and the grid's columns are related
+            // (a rim inside the tyre, columns inside the belt): at an end of
+            // its range a value may break a relation with the default's
+            // other fields, but never its own range.
+            let related = p.group == Group::Tyre || p.field == "tyre.grid.columns";
+            if ok && related {
+                if let Err(e) = &outcome {
+                    assert!(!out_of_range(&e.to_string(), p.field), "{} = {value}: {e}", p.field);
+                }
+            } else if ok {
                 assert!(outcome.is_ok(), "{} = {value}: {outcome:?}", p.field);
             } else {
                 let e = outcome.expect_err(&format!("{} = {value} passed", p.field)).to_string();
                 assert!(e.contains(p.field), "{} = {value}: {e}", p.field);
+                if related {
+                    assert!(out_of_range(&e, p.field), "{} = {value}: {e}", p.field);
+                }
             }
         }
     }
@@ -86,11 +119,16 @@ fn help(command: &str) -> String {
 
 #[test]
 fn every_command_that_runs_the_model_has_every_flag() {
-    for command in ["rrc", "batch", "bands", "sweep", "regress", "campaign"] {
+    for command in ["rrc", "batch", "bands", "sweep", "regress", "campaign", "tyre"] {
         let text = help(command);
         for p in PARAMETERS {
-            // A sweep takes lists of speeds and loads in their place.
-            if command == "sweep" && p.group == Group::Operating {
+            // A sweep takes lists of speeds and loads in their place; a
+            // flexible road comes in a file (`--road FIT.json`), not flags;
+            // `tyre` builds the tyre alone, at an operating point.
+            if (command == "sweep" && p.group == Group::Operating)
+                || p.group == Group::Road
+                || (command == "tyre" && !matches!(p.group, Group::Operating | Group::Belt | Group::Tyre))
+            {
                 continue;
             }
             assert!(
@@ -238,12 +276,29 @@ fn the_pages_table_is_current_and_its_fields_are_the_tables() {
         "belt-alpha-per-s",
         "contact-margin-mm",
         "max-lat-order",
+        "max-circ-order",
+        "texture-clearance-mm",
+        // The page's tread is eight columns (its centre rib counts in them).
+        "columns",
         "columns-per-column",
         "tolerance-m",
         "frames",
         "animation-frames",
     ];
+    // The tyre's construction: its fields are made from the table's group
+    // (www/rrc.js, buildConstructionFields) into the page's two fieldsets.
+    let made_from_table = rrc.contains("const CONSTRUCTION = PARAMETERS.filter((p) => p.group === 'tyre');")
+        && html.contains("<fieldset id=\"construction-fields\">")
+        && html.contains("<fieldset id=\"construction-ring-fields\">");
+    assert!(
+        made_from_table,
+        "www/rrc.js no longer makes the construction's fields from the table"
+    );
     for p in PARAMETERS {
+        // A flexible road comes from the page's road fit (www/road.js), as a whole.
+        if p.group == Group::Road || p.group == Group::Tyre {
+            continue;
+        }
         assert!(
             flags.iter().any(|f| f == p.flag) || cli_only.contains(&p.flag),
             "the page has no field for --{}",

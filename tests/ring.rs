@@ -333,3 +333,29 @@ fn a_narrower_tyre_from_its_file_keeps_the_columns_that_fit_its_belt() {
     };
     assert_eq!(tno.resolved().unwrap().grid.columns, 8);
 }
+
+/// A value given in the request is the run's over the property file's
+/// (`fitted::with_given`), a value left at the default is the file's, and a
+/// resolved spec resolves to itself (the tyre cache looks models up by it).
+#[test]
+fn a_value_given_is_the_runs_over_the_files_and_resolving_is_idempotent() {
+    let file = String::from_utf8(TNO.to_vec()).unwrap();
+    let mut spec = TyreSpec {
+        file: Some(file),
+        ..TyreSpec::default()
+    };
+    let from_file = spec.resolved().unwrap();
+    assert_eq!(from_file.tyre.radius_m, tno().unloaded_radius_m);
+    assert_eq!(from_file.resolved().unwrap(), from_file);
+    spec.tyre.radius_m = 0.32;
+    spec.tyre.ring.damping_ratio = 0.06;
+    let given = spec.resolved().unwrap();
+    assert_eq!(given.tyre.radius_m, 0.32);
+    assert_eq!(given.tyre.ring.damping_ratio, 0.06);
+    assert_eq!(given.tyre.section_width_m, from_file.tyre.section_width_m);
+    assert_eq!(
+        given.tyre.ring.radial_foundation_n_per_m3,
+        from_file.tyre.ring.radial_foundation_n_per_m3
+    );
+    assert_eq!(given.resolved().unwrap(), given);
+}

@@ -3,7 +3,7 @@
 // number comes from the Rust core (pkg/, WebAssembly).
 
 import { react } from './plots.js';
-import { abandonRrc, clearRrc, computeRrc, describeRun, recordResult, describeRrcFields, forgetLastRun, lastConvergedRun, readRrcRequest, setupTyreFile, wireRrc } from './rrc.js';
+import { abandonRrc, clearRrc, computeRrc, describeRun, recordResult, describeRrcFields, forgetLastRun, lastConvergedRun, readRrcRequest, reanswer, setupTyreFile, wireRrc } from './rrc.js';
 import { answerCancelled, answerComputing, answerFailed, answerMetrics, answerRefused, showFileError } from './state.js';
 import { inPageWords } from './words.js';
 import { docLink, watchCitations } from './docs.js';
@@ -264,34 +264,70 @@ async function compute(precomputed = null) {
 }
 
 /**
+ * The order a batch sends its surfaces to the pool in: the one the page
+ * will show first, so that it is drawn while the others run, then the rest
+ * largest first (longest processing time first: the last to start are the
+ * short runs, so the workers end close together). Size in bytes stands for
+ * a run's length.
+ */
+function batchOrder(surfaces, shown) {
+  const rest = [...surfaces.keys()].filter((k) => k !== shown);
+  rest.sort((a, b) => surfaces[b].bytes.length - surfaces[a].bytes.length || a - b);
+  return [shown, ...rest];
+}
+
+/**
  * Many surfaces at the form's settings, into the comparison (issue 31):
  * their runs across the pool of workers, one per core, the rows in input
- * order; the last is then shown on the page as a single run is. Cancel
- * (the simulation's) stops every worker.
+ * order; the last is shown on the page as a single run is, drawn as soon as
+ * its run is in. Cancel (the simulation's) stops every worker.
  */
 async function computeMany(surfaces, what, dropNote = '') {
   const options = readOptions();
   const request = options && readRrcRequest(options);
   if (!request) return compute();
-  batchStopped = false;
   abandonRrc();
   // A surface the user picks while the batch runs is the page's from then on.
-  const mine = ++surfaceToken;
+  let mine = ++surfaceToken;
   const runName = (name) => (request.run.flexible_road ? `${name} on the fitted flexible road` : name);
   answerComputing(`${surfaces.length} ${what}`);
   showFileError(dropNote);
-  document.body.dataset.rrcState = 'running';
   const bar = $('rrc-progress');
-  [bar.value, bar.hidden, $('rrc-cancel').hidden] = [0, false, false];
   const lanes = Math.min(batchPool.size, surfaces.length);
-  $('compare-progress').textContent = `${surfaces.length} ${what} on ${lanes} worker${lanes > 1 ? 's' : ''}…`;
+  let finished = 0;
+  // The progress of the batch, and its state while the page is the batch's.
+  const showRunning = () => {
+    if (surfaceToken === mine) {
+      document.body.dataset.rrcState = 'running';
+      [bar.value, bar.hidden, $('rrc-cancel').hidden] = [finished / surfaces.length, false, false];
+    }
+    $('compare-progress').textContent = finished
+      ? `${finished} of ${surfaces.length} ${what} computed (${lanes} worker${lanes > 1 ? 's' : ''})…`
+      : `${surfaces.length} ${what} on ${lanes} worker${lanes > 1 ? 's' : ''}…`;
+  };
+  showRunning();
+  const shown = surfaces.length - 1;
+  let showing = null;
+  // How the shown run ended (done, or error for one that did not converge).
+  let shownState = 'done';
   let replies;
   try {
     replies = await batchPool.map(surfaces.map((s) => ({ kind: 'rrc', bytes: s.bytes, request })), (k, reply, done) => {
-      bar.value = done / surfaces.length;
-      $('compare-progress').textContent = `${done} of ${surfaces.length} ${what} computed (${lanes} worker${lanes > 1 ? 's' : ''})…`;
-    }, { settle: true });
+      finished = done;
+      if (k === shown && reply.ok && surfaceToken === mine) {
+        current = surfaces[k];
+        // Drawn on the page's thread while the workers go on; the batch's
+        // progress and cancel come back when it is drawn, if runs are left.
+        showing = compute(reply).then(() => {
+          shownState = document.body.dataset.rrcState;
+          if (finished < surfaces.length) showRunning();
+        });
+        mine = surfaceToken;
+      }
+      if (finished < surfaces.length) showRunning();
+    }, { settle: true, order: batchOrder(surfaces, shown) });
   } catch (e) {
+    await showing;
     bar.hidden = true;
     $('rrc-cancel').hidden = true;
     clearRrc('batch cancelled');
@@ -309,21 +345,28 @@ async function computeMany(surfaces, what, dropNote = '') {
     }
     recordResult(runName(s.name), reply.report.metrics, reply.report.result, request, described);
   });
+  if (showing) {
+    await showing;
+    if (surfaceToken === mine) {
+      [bar.hidden, $('rrc-cancel').hidden] = [true, true];
+      document.body.dataset.rrcState = shownState;
+    }
+    reanswer();
+  } else if (surfaceToken === mine) {
+    // The last surface's run failed: shown as a single run's failure is.
+    current = surfaces[shown];
+    await compute(null);
+  }
   if (surfaceToken !== mine) {
     $('compare-progress').textContent = `All ${what} computed; ${current?.name ?? 'the surface you picked'} stays on the page.`;
     return true;
   }
-  // The last surface on the page, its run not made again.
-  current = surfaces.at(-1);
-  const last = replies.at(-1);
-  await compute(last.ok ? last : null);
   showFileError(dropNote);
   $('compare-progress').textContent = `All ${what} computed.`;
   return true;
 }
 
 const SAMPLES = ['captif_chipseal_station1.dat', 'generated_random_macrotexture.txt', 'generated_sine_10mm.csv'];
-let batchStopped = false;
 const batchPool = new WorkerPool('batch');
 
 /** Every bundled sample, into the comparison. */
@@ -482,7 +525,6 @@ function wire() {
       savings: lastSavings(),
     }) + '\n', 'application/json'));
   $('rrc-cancel').addEventListener('click', () => {
-    batchStopped = true;
     batchPool.cancel();
   });
   $('cancel').addEventListener('click', () => metricsJob.cancel());

@@ -94,9 +94,10 @@ export class WorkerPool {
    * Runs each of `messages`; `onResult(k, reply, done)` as each ends. With
    * `settle`, a run's own error is its reply ({ok: false, error}) and the
    * others go on; a cancel always stops them all. `onProgress(k, p)` gets
-   * run k's progress messages.
+   * run k's progress messages. `order` (indices of `messages`) is the order
+   * they are sent in; the results stay in input order.
    */
-  async map(messages, onResult, { settle = false, onProgress = null } = {}) {
+  async map(messages, onResult, { settle = false, onProgress = null, order = [...messages.keys()] } = {}) {
     const lanes = Math.min(this.size, messages.length);
     while (this.jobs.length < lanes) this.jobs.push(new WorkerJob(`${this.what} (worker ${this.jobs.length + 1})`));
     const results = new Array(messages.length);
@@ -104,8 +105,8 @@ export class WorkerPool {
     let done = 0;
     let failed = null;
     const lane = async (job) => {
-      while (next < messages.length && !failed) {
-        const k = next++;
+      while (next < order.length && !failed) {
+        const k = order[next++];
         try {
           results[k] = await job.run(messages[k], onProgress && ((p) => onProgress(k, p)));
         } catch (e) {

@@ -1,6 +1,8 @@
 // The run parameters as a shareable set: read from and written to the form,
 // the URL (?speed_kmh=60&…) and a JSON file that can be loaded back.
 
+import { PARAMETERS } from './parameters.js';
+
 const $ = (id) => document.getElementById(id);
 
 /** Form field of each parameter, and how to read it. */
@@ -51,6 +53,8 @@ const FIELDS = {
   calibration_slope: ['savings-cal-b', 'number'],
   calibration_slope_low: ['savings-cal-b-low', 'number'],
   calibration_slope_high: ['savings-cal-b-high', 'number'],
+  // The tyre's construction, by its flags' keywords (www/rrc.js makes its fields from the table).
+  ...Object.fromEntries(PARAMETERS.filter((p) => p.group === 'tyre').map((p) => [p.flag.replaceAll('-', '_'), [`tyre-${p.flag}`, 'number']])),
 };
 
 export function collectParams() {

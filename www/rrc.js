@@ -52,7 +52,17 @@ const MODEL_FIELDS = {
   'segment-length': { flag: 'segment-length-m', label: 'Segment length' },
 };
 
-const TABLE = Object.fromEntries(PARAMETERS.map((p) => [p.flag, p]));
+/**
+ * The tyre's construction, the table's group `tyre`: its fields are made
+ * from the table (buildConstructionFields), ids `tyre-<flag>`, so that a
+ * row added to the table is a field of the page.
+ */
+const CONSTRUCTION = PARAMETERS.filter((p) => p.group === 'tyre');
+const constructionId = (p) => `tyre-${p.flag}`;
+const sentence = (s) => s.charAt(0).toUpperCase() + s.slice(1);
+for (const p of CONSTRUCTION) MODEL_FIELDS[constructionId(p)] = { flag: p.flag, label: sentence(p.label) };
+
+const TABLE = Object.fromEntries(PARAMETERS.filter((p) => p.flag).map((p) => [p.flag, p]));
 const tidy = (v) => Number(v.toPrecision(12));
 
 /**
@@ -80,8 +90,26 @@ export const RRC_LIMITS = Object.fromEntries(
   }),
 );
 
+/** The construction's inputs, one per row of the table's group `tyre`; the ring's in a fieldset of their own. */
+function buildConstructionFields() {
+  for (const p of CONSTRUCTION) {
+    const id = constructionId(p);
+    if ($(id)) continue;
+    const box = $(p.field.startsWith('tyre.tyre.ring.') ? 'construction-ring-fields' : 'construction-fields');
+    const label = Object.assign(document.createElement('label'), { htmlFor: id });
+    label.textContent = `${sentence(p.label)} [${p.flag_unit === '-' ? '–' : p.flag_unit}]`;
+    const input = Object.assign(document.createElement('input'), { id, type: 'text', inputMode: 'decimal', autocomplete: 'off' });
+    input.setAttribute('step', 'any');
+    input.setAttribute('aria-describedby', `${id}-msg`);
+    const msg = Object.assign(document.createElement('span'), { id: `${id}-msg`, className: 'field-msg' });
+    msg.setAttribute('role', 'alert');
+    box.append(label, input, msg);
+  }
+}
+
 /** The inputs' value, min, max, step and tooltip from the table (before the URL's parameters apply). */
 export function describeRrcFields() {
+  buildConstructionFields();
   for (const [id, lim] of Object.entries(RRC_LIMITS)) {
     const p = TABLE[MODEL_FIELDS[id].flag];
     const el = $(id);
@@ -204,7 +232,13 @@ export function readRrcRequest(analysis) {
     wheel_path_mm: $('wheel-path').value.trim() === '' ? null : parseDecimal($('wheel-path').value),
   };
   for (const [id, { value }] of Object.entries(f)) {
-    if (value !== null) setPath(request, TABLE[MODEL_FIELDS[id].flag].field, toRequest(id, value));
+    if (value === null) continue;
+    // A field left at its default sends the table's own number: a default
+    // of many digits (the ring's) shown rounded must still be the default,
+    // which a property file's value replaces (TyreSpec::resolved).
+    const p = TABLE[MODEL_FIELDS[id].flag];
+    const atDefault = p.default !== null && $(id).value.trim() === $(id).defaultValue;
+    setPath(request, p.field, atDefault ? p.default : toRequest(id, value));
   }
   if (!$('unevenness').checked) request.unevenness_cutoff_mm = null;
   // A smooth-road RRC typed in is the run's, over a tyre file's moment.
@@ -592,6 +626,13 @@ export function recordResult(name, metrics, r, request, described = describeRun(
 
 // The run the page is about: a reply for an older one is dropped.
 let runToken = 0;
+// The answer shown, and the run it is of.
+let answered = null;
+
+/** The shown answer again, against the comparison as it is now (a batch's rows came in after it). */
+export function reanswer() {
+  if (answered?.token === runToken) renderAnswer(...answered.args);
+}
 
 /** Stops a running simulation without a word: another surface takes its place. */
 export function abandonRrc() {
@@ -647,9 +688,11 @@ export async function computeRrc(name, bytes, request, metrics, precomputed = nu
     status.textContent = r.failure
       ? `${name}: simulated in ${data.ms.toFixed(0)} ms, but the run did not converge.`
       : `${name}: simulated in ${data.ms.toFixed(0)} ms.`;
-    recordResult(name, metrics, r, request, described);
+    // A batch's run is recorded by the batch, in its input order.
+    if (!precomputed) recordResult(name, metrics, r, request, described);
     lastRun = r.failure ? null : r;
-    renderAnswer(name, r, metrics, settingsKey(request));
+    answered = { token, args: [name, r, metrics, settingsKey(request)] };
+    renderAnswer(...answered.args);
     lap('rrc_shown_ms');
     document.body.dataset.rrcState = 'done';
     return true;

@@ -92,6 +92,12 @@ def test_every_parameter_of_the_table_is_a_keyword_as_the_clis_flag(shared: texr
     assert close(run["rrc_texture"], native["rrc_texture"]), (run["rrc_texture"], native["rrc_texture"])
     with pytest.raises(texroll.TexrollError, match="run.tread.loss_factor"):
         texroll.make_request(tread_loss_factor=0.9)
+    # The tyre's construction is in the table too: radius_mm= is --radius-mm.
+    r = texroll.make_request(radius_mm=330, ring_damping_ratio=0.06)
+    assert r["tyre"]["tyre"]["radius_m"] == 0.33
+    assert r["tyre"]["tyre"]["ring"]["damping_ratio"] == 0.06
+    with pytest.raises(texroll.TexrollError, match="tyre.tyre.radius_m"):
+        texroll.make_request(radius_mm=700)
 
 
 TIR = ROOT / "tests" / "golden" / "tno_205_60_r15_keys.tir"
@@ -107,6 +113,11 @@ def test_a_tyre_file_is_the_clis_tyre_file(shared: texroll.Profile) -> None:
     run = texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm, tyre_file=TIR)
     assert close(run["rrc_texture"], native["rrc_texture"]), (run["rrc_texture"], native["rrc_texture"])
     assert run["rrc_smooth_from_file"] and abs(run["rrc_smooth"] - 0.00965) < 1e-5
+    # A construction keyword with the file is the run's over the file's, as the CLI's flag.
+    over = cli_json("rrc", str(SHARED), "--tyre-file", str(TIR), "--ring-damping-ratio", "0.06")
+    damped = texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm, tyre_file=TIR, ring_damping_ratio=0.06)
+    assert close(damped["rrc_texture"], over["rrc_texture"]), (damped["rrc_texture"], over["rrc_texture"])
+    assert not close(damped["rrc_texture"], native["rrc_texture"])
     # A model keeps the file's tyre: two profiles, one tyre built.
     model = texroll.Model(r)
     for _ in range(2):

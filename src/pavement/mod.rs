@@ -26,7 +26,7 @@ pub use support::{FlexibleSupport, RigidRoad, RoadSupport};
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_range, Error};
+use crate::error::Error;
 
 /// A flexible road as the contact run takes it: a fitted model of a shaker
 /// measurement and the plate it was measured through.
@@ -42,13 +42,14 @@ pub struct FlexibleRoad {
 
 impl FlexibleRoad {
     pub fn validate(&self) -> Result<(), Error> {
-        check_range("flexible_road.plate_area_m2", self.plate_area_m2, 1e-7, 1.0)?;
+        use crate::request::check;
+        check("run.flexible_road.plate_area_m2", self.plate_area_m2)?;
         let m = &self.model;
-        check_range("flexible_road.model.stiffness_n_per_m", m.stiffness_n_per_m, 1e2, 1e18)?;
-        check_range("flexible_road.model.damping_ns_per_m", m.damping_ns_per_m, 1e-3, 1e6)?;
-        check_range("flexible_road.model.m1_kg", m.m1_kg, 0.0, 10.0)?;
+        check("run.flexible_road.model.stiffness_n_per_m", m.stiffness_n_per_m)?;
+        check("run.flexible_road.model.damping_ns_per_m", m.damping_ns_per_m)?;
+        check("run.flexible_road.model.m1_kg", m.m1_kg)?;
         if m.kind == ModelKind::TwoMass {
-            check_range("flexible_road.model.m2_kg", m.m2_kg, 1e-5, 10.0)?;
+            check("run.flexible_road.model.m2_kg", m.m2_kg)?;
         }
         Ok(())
     }

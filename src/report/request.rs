@@ -245,7 +245,7 @@ impl RrcRequest {
         let mut json = serde_json::to_value(&request).map_err(|e| Error::Analysis(e.to_string()))?;
         for &(p, v) in values.iter().filter(|(p, _)| p.apply == Apply::Field) {
             p.check(v)?;
-            let v = if p.field == "run.tread.rib_columns" {
+            let v = if p.field == "run.tread.rib_columns" || p.field == "tyre.grid.columns" {
                 v * columns_per_column as f64
             } else {
                 v

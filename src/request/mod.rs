@@ -31,6 +31,10 @@ pub enum Group {
     Operating,
     /// The belt's damping law (`BeltArgs`).
     Belt,
+    /// The tyre's construction: geometry, belt and ring (`BeltArgs`, from
+    /// the table). A property file sets some of them; a value given is the
+    /// run's over the file's (`TyreSpec::resolved`).
+    Tyre,
     /// The contact grid.
     Grid,
     /// The tread.
@@ -39,6 +43,10 @@ pub enum Group {
     Run,
     /// What is done to the texture before the run.
     Texture,
+    /// A flexible road's fitted model: set by `texroll road-fit`'s model
+    /// file (`--road FIT.json`, the page's road fit, or the request), not by
+    /// a flag, as its values go together.
+    Road,
 }
 
 /// How a value is applied to a request.
@@ -138,10 +146,35 @@ pub fn check(field: &str, value: f64) -> Result<f64, Error> {
     parameter(field).check(value)
 }
 
+/// Checks `value` of the request field `field` against its range and
+/// against `bound`, which `why` names: a relation between fields (a rim
+/// inside the tyre), which the table's fixed ranges cannot hold.
+pub fn check_at_most(field: &str, value: f64, bound: f64, why: &str) -> Result<f64, Error> {
+    let p = parameter(field);
+    p.check(value)?;
+    if value > bound {
+        let bound = format_number(bound);
+        return Err(Error::parameter(
+            p.field,
+            value,
+            format!("must be at most {bound} ({why})"),
+        ));
+    }
+    Ok(value)
+}
+
+/// Checks `value` of `name`, a field a run derives from the request field
+/// `from` (the smooth-road tread stiffness from the tread's), against the
+/// range of `from`, named as `name`.
+pub fn check_as(name: &'static str, from: &str, value: f64) -> Result<f64, Error> {
+    let p = parameter(from);
+    check_range(name, value, p.min, p.max)
+}
+
 /// The parameter of a CLI flag or Python keyword (dashes or underscores).
 pub fn by_flag(flag: &str) -> Option<&'static Parameter> {
     let flag = flag.replace('_', "-");
-    PARAMETERS.iter().find(|p| p.flag == flag)
+    PARAMETERS.iter().find(|p| !p.flag.is_empty() && p.flag == flag)
 }
 
 /// Sets `field_value` (in the field's unit) at the parameter's dotted path
@@ -175,10 +208,10 @@ pub fn set_in_json(request: &mut serde_json::Value, p: &Parameter, field_value: 
         .as_object_mut()
         .ok_or_else(|| bad("the request has no such field (src/request/table.rs)"))?;
     // The pair's two fields sit in one struct (src/request/table.rs).
-    for other in PARAMETERS
-        .iter()
-        .filter(|q| q.flag == p.excludes || q.excludes == p.flag)
-    {
+    let pair = |q: &&Parameter| {
+        (!p.excludes.is_empty() && q.flag == p.excludes) || (!q.excludes.is_empty() && q.excludes == p.flag)
+    };
+    for other in PARAMETERS.iter().filter(pair) {
         object.remove(other.field.rsplit('.').next().unwrap_or_default());
     }
     object.insert(parts[parts.len() - 1].to_string(), number);
@@ -193,25 +226,31 @@ pub fn markdown() -> String {
          the parameter table (`src/request/table.rs`) by `texroll params --markdown`;\n\
          a test fails when this file differs from it. Each is a flag of every\n\
          command that runs the model (`rrc`, `batch`, `bands`, `sweep`, `regress`,\n\
-         `campaign`), a keyword argument of Python's `texroll.rrc` and\n\
-         `make_request` (the flag in snake_case), and a field of the request JSON.\n\
-         Ranges are inclusive and in the flag's unit.\n",
+         `campaign`; the tyre's also of `tyre`), a keyword argument of Python's\n\
+         `texroll.rrc` and `make_request` (the flag in snake_case), and a field of\n\
+         the request JSON; a flexible road's, which go together, come from\n\
+         `texroll road-fit`'s model file instead. Ranges are inclusive and in the\n\
+         flag's unit (the field's, where there is no flag).\n",
     );
     for group in [
         Group::Operating,
         Group::Belt,
+        Group::Tyre,
         Group::Grid,
         Group::Tread,
         Group::Run,
         Group::Texture,
+        Group::Road,
     ] {
         let title = match group {
             Group::Operating => "Operating point",
             Group::Belt => "Belt",
+            Group::Tyre => "The tyre's construction (a property file, `--tyre-file`, sets radius, widths, rim and ring; a flag given is the run's over the file's)",
             Group::Grid => "Contact grid",
             Group::Tread => "Tread",
             Group::Run => "Run",
             Group::Texture => "Texture before the run",
+            Group::Road => "A flexible road (`--road FIT.json`, written by `texroll road-fit --out`)",
         };
         out.push_str(&format!(
             "\n## {title}\n\n| flag | request field | unit | range | default | source |\n| --- | --- | --- | --- | --- | --- |\n"
@@ -219,9 +258,14 @@ pub fn markdown() -> String {
         for p in PARAMETERS.iter().filter(|p| p.group == group) {
             let in_flag = |v: f64| format_number(v / p.scale);
             let default = p.default.map_or("unset".to_string(), in_flag);
+            let flag = if p.flag.is_empty() {
+                "—".to_string()
+            } else {
+                format!("`--{}`", p.flag)
+            };
             out.push_str(&format!(
-                "| `--{}` | `{}` | {} | {} – {}{} | {} | {} |\n",
-                p.flag,
+                "| {} | `{}` | {} | {} – {}{} | {} | {} |\n",
+                flag,
                 p.field,
                 p.flag_unit,
                 in_flag(p.min),
@@ -233,7 +277,9 @@ pub fn markdown() -> String {
         }
         out.push('\n');
         for p in PARAMETERS.iter().filter(|p| p.group == group) {
-            out.push_str(&format!("- `--{}` ({}): {}\n", p.flag, p.label, p.help));
+            let name = if p.flag.is_empty() { p.field } else { p.flag };
+            let dashes = if p.flag.is_empty() { "" } else { "--" };
+            out.push_str(&format!("- `{dashes}{name}` ({}): {}\n", p.label, p.help));
         }
     }
     out
@@ -268,7 +314,12 @@ mod tests {
     fn fields_and_flags_are_unique_and_ranges_hold_their_defaults() {
         for (i, p) in PARAMETERS.iter().enumerate() {
             assert!(PARAMETERS[..i].iter().all(|q| q.field != p.field), "{} twice", p.field);
-            assert!(PARAMETERS[..i].iter().all(|q| q.flag != p.flag), "--{} twice", p.flag);
+            assert!(
+                p.flag.is_empty() || PARAMETERS[..i].iter().all(|q| q.flag != p.flag),
+                "--{} twice",
+                p.flag
+            );
+            assert!(!p.flag.is_empty() || p.group == Group::Road, "{} has no flag", p.field);
             assert!(p.min <= p.max, "{}", p.field);
             if let Some(d) = p.default {
                 assert!(
@@ -296,6 +347,19 @@ mod tests {
         set_in_json(&mut v, parameter("run.tread.void_elements"), 3.0).unwrap();
         assert_eq!(v["run"]["tread"]["void_elements"], 3);
         assert!(set_in_json(&mut v, parameter("run.tread.void_elements"), 2.5).is_err());
+    }
+
+    #[test]
+    fn a_value_set_leaves_the_fields_beside_it() {
+        // Only an either/or partner goes; a row without a flag (a flexible
+        // road's) or without a partner names none.
+        let mut v = serde_json::json!({"run": {"tread": {"void_elements": 2, "stiffness_n_per_m": 1e5, "damping_ns_per_m": 5.0}}});
+        set_in_json(&mut v, parameter("run.tread.void_elements"), 3.0).unwrap();
+        assert_eq!(v["run"]["tread"]["stiffness_n_per_m"], 1e5);
+        assert_eq!(v["run"]["tread"]["damping_ns_per_m"], 5.0);
+        set_in_json(&mut v, parameter("run.tread.loss_factor"), 0.2).unwrap();
+        assert!(v["run"]["tread"].get("damping_ns_per_m").is_none());
+        assert_eq!(v["run"]["tread"]["stiffness_n_per_m"], 1e5);
     }
 
     #[test]

@@ -90,6 +90,204 @@ pub static PARAMETERS: &[Parameter] = &[
         excludes: "belt-alpha-per-s",
         ..row("tyre.tyre.damping_ratio", "belt-damping-ratio", Group::Belt)
     },
+    // The tyre's construction (a property file sets some: src/tyre/fitted.rs, FILE_SETS).
+    Parameter {
+        label: "rolling radius",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.15,
+        max: 0.6,
+        default: Some(0.316),
+        source: "seed section 3.4 (MODEL.md 3.4): 0.316 m",
+        help: "The tyre's rolling radius.",
+        ..row("tyre.tyre.radius_m", "radius-mm", Group::Tyre)
+    },
+    Parameter {
+        label: "belt width",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.08,
+        max: 0.4,
+        default: Some(0.18),
+        source: "a 225-section tyre: the tread about 0.8 of the section width (src/tyre/params.rs)",
+        help: "Width of the belt between its supported edges; the contact columns must fit inside it.",
+        ..row("tyre.tyre.belt_width_m", "belt-width-mm", Group::Tyre)
+    },
+    Parameter {
+        label: "belt areal mass",
+        unit: "kg/m²",
+        flag_unit: "kg/m²",
+        min: 2.0,
+        max: 60.0,
+        default: Some(13.0),
+        source: "our estimate: 9 mm of tread rubber at 1150 kg/m³ and two steel plies and a cap ply (src/tyre/params.rs)",
+        help: "Mass per unit area of belt and tread (the plate belts; the ring has its own).",
+        ..row("tyre.tyre.areal_mass_kg_per_m2", "areal-mass-kg-per-m2", Group::Tyre)
+    },
+    Parameter {
+        label: "radius of the widest section",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.05,
+        max: 0.6,
+        default: Some(0.277),
+        source: "a 16-in rim (0.203 m) plus 55 % of the 135 mm section height of a 225/60 R16 (src/tyre/params.rs)",
+        help: "Radius at which the sidewall bulges to the section width: it sets the lateral membrane tension. Below the rolling radius (at most 0.99 of it).",
+        ..row("tyre.tyre.max_width_radius_m", "max-width-radius-mm", Group::Tyre)
+    },
+    Parameter {
+        label: "sidewall height",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.03,
+        max: 0.3,
+        default: Some(0.1),
+        source: "the 135 mm section height of a 225/60 R16 less the rim flange and the crown (src/tyre/params.rs)",
+        help: "Radial height of one sidewall, from the rim flange's top to the belt edge.",
+        ..row("tyre.tyre.sidewall_height_m", "sidewall-height-mm", Group::Tyre)
+    },
+    Parameter {
+        label: "belt bending stiffness along the tyre",
+        unit: "N·m",
+        flag_unit: "N·m",
+        min: 0.01,
+        max: 1000.0,
+        default: Some(13.0),
+        source: "our estimate: two steel-cord plies as a sandwich, 2·E·t·(d/2)² plus their own bending (src/tyre/params.rs)",
+        help: "Circumferential bending stiffness of the belt per unit width.",
+        ..row("tyre.tyre.bending_circ_nm", "bending-circ-nm", Group::Tyre)
+    },
+    Parameter {
+        label: "belt bending stiffness across the tyre",
+        unit: "N·m",
+        flag_unit: "N·m",
+        min: 0.01,
+        max: 1000.0,
+        default: Some(2.6),
+        source: "our estimate: the same plies about five times softer across at ±22° (src/tyre/params.rs)",
+        help: "Lateral bending stiffness of the belt per unit width.",
+        ..row("tyre.tyre.bending_lat_nm", "bending-lat-nm", Group::Tyre)
+    },
+    Parameter {
+        label: "section width",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.1,
+        max: 0.5,
+        default: Some(0.225),
+        source: "the size designation of a 225/60 R16 (ETRTO)",
+        help: "Section width of the tyre: the sidewalls bulge to it (used when the sidewalls carry the belt).",
+        ..row("tyre.tyre.section_width_m", "section-width-mm", Group::Tyre)
+    },
+    Parameter {
+        label: "rim radius",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.1,
+        max: 0.6,
+        default: Some(0.2032),
+        source: "a 16-in rim: 16 in / 2",
+        help: "Radius of the rim's bead seat, below the radius of the widest section (used when the sidewalls carry the belt).",
+        ..row("tyre.tyre.rim_radius_m", "rim-radius-mm", Group::Tyre)
+    },
+    Parameter {
+        label: "rim width",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.05,
+        max: 0.5,
+        default: Some(0.165),
+        source: "6.5 in, the measuring rim of a 225/60 R16 (ETRTO)",
+        help: "Width of the rim between its flanges, at most the section width (used when the sidewalls carry the belt).",
+        ..row("tyre.tyre.rim_width_m", "rim-width-mm", Group::Tyre)
+    },
+    Parameter {
+        label: "rim flange height",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.0,
+        max: 0.05,
+        default: Some(0.0175),
+        source: "a J contour (ETRTO; ISO 4000-2)",
+        help: "Height of the rim flange; the sidewall leaves the rim at its top (used when the sidewalls carry the belt).",
+        ..row("tyre.tyre.rim_flange_height_m", "rim-flange-height-mm", Group::Tyre)
+    },
+    // The ring on its sidewalls (`--belt ring`; src/tyre/ring.rs).
+    Parameter {
+        label: "ring areal mass",
+        unit: "kg/m²",
+        flag_unit: "kg/m²",
+        min: 2.0,
+        max: 100.0,
+        default: Some(23.829594116804962),
+        source: "the TNO 205/60 R15 rigid ring per unit belt area (SOURCES.md §1, §3; RingParams::identify): BELT_MASS / (2πR b)",
+        help: "Mass of the ring per unit belt area.",
+        ..row("tyre.tyre.ring.areal_mass_kg_per_m2", "ring-areal-mass-kg-per-m2", Group::Tyre)
+    },
+    Parameter {
+        label: "ring radial foundation",
+        unit: "N/m³",
+        flag_unit: "N/m³",
+        min: 0.0,
+        max: 1e9,
+        default: Some(8259793.777926944),
+        source: "the TNO 205/60 R15 rigid ring per unit belt area (SOURCES.md §1, §3; RingParams::identify): FREQ_LONG and FREQ_WINDUP",
+        help: "The sidewalls' radial stiffness per unit belt area, at the reference pressure.",
+        ..row("tyre.tyre.ring.radial_foundation_n_per_m3", "ring-radial-foundation-n-per-m3", Group::Tyre)
+    },
+    Parameter {
+        label: "ring tangential foundation",
+        unit: "N/m³",
+        flag_unit: "N/m³",
+        min: 1e4,
+        max: 1e9,
+        default: Some(2788724.2505359165),
+        source: "the TNO 205/60 R15 rigid ring per unit belt area (SOURCES.md §1, §3; RingParams::identify): FREQ_WINDUP with BELT_IYY",
+        help: "The sidewalls' tangential stiffness per unit belt area, at the reference pressure.",
+        ..row("tyre.tyre.ring.tangential_foundation_n_per_m3", "ring-tangential-foundation-n-per-m3", Group::Tyre)
+    },
+    Parameter {
+        label: "ring reference pressure",
+        unit: "Pa",
+        flag_unit: "kPa",
+        scale: 1e3,
+        min: 5e4,
+        max: 5e5,
+        default: Some(220000.0),
+        source: "the TNO 205/60 R15 rigid ring per unit belt area (SOURCES.md §1, §3; RingParams::identify): NOMPRES",
+        help: "The pressure the ring's foundations hold at; they scale with the inflation pressure over it.",
+        ..row("tyre.tyre.ring.reference_pressure_pa", "ring-reference-pressure-kpa", Group::Tyre)
+    },
+    Parameter {
+        label: "ring damping ratio",
+        unit: "-",
+        flag_unit: "-",
+        min: 0.002,
+        max: 0.5,
+        default: Some(0.04881),
+        source: "the TNO 205/60 R15 rigid ring per unit belt area (SOURCES.md §1, §3; RingParams::identify): DAMP_LONG; the same ζ assumed above 100 Hz, where no source was found",
+        help: "Modal damping ratio ζ of every ring mode (`--belt-damping-ratio` replaces it).",
+        ..row("tyre.tyre.ring.damping_ratio", "ring-damping-ratio", Group::Tyre)
+    },
+    Parameter {
+        label: "ring membrane stiffness",
+        unit: "N/m",
+        flag_unit: "N/m",
+        min: 1e5,
+        max: 1e10,
+        default: Some(2e7),
+        source: "our estimate: two steel-cord plies 1 mm thick at about 10 GPa along the tyre (src/tyre/ring.rs)",
+        help: "The belt's circumferential membrane stiffness E t, which only breathing (n = 0) strains.",
+        ..row("tyre.tyre.ring.membrane_stiffness_n_per_m", "ring-membrane-stiffness-n-per-m", Group::Tyre)
+    },
     // The contact grid.
     Parameter {
         label: "elements moved per step n_t",
@@ -117,9 +315,43 @@ pub static PARAMETERS: &[Parameter] = &[
         min: 1.0,
         max: 200.0,
         default: Some(15.0),
-        source: "convergence, `texroll tyre --convergence` (docs/model.md, \"Modes and record length\")",
+        source: "convergence, `texroll tyre --convergence` (docs/model.md, \"Modes and record length, by convergence\")",
         help: "Lateral modes of the belt kept (cos(qπy/b), q < this), for convergence studies with finer lateral grids; the tyre is then built for it.",
         ..count("tyre.grid.max_lat_order", "max-lat-order", Group::Grid)
+    },
+    Parameter {
+        label: "circumferential belt modes kept",
+        unit: "-",
+        flag_unit: "-",
+        min: 1.0,
+        max: 2000.0,
+        default: Some(160.0),
+        source: "convergence, `texroll tyre --convergence` (docs/model.md, \"Modes and record length, by convergence\")",
+        help: "Highest circumferential order n of the belt modes kept (|n| ≤ this), for convergence studies; the tyre is then built for it.",
+        ..count("tyre.grid.max_circ_order", "max-circ-order", Group::Grid)
+    },
+    Parameter {
+        label: "contact columns",
+        unit: "-",
+        flag_unit: "-",
+        min: 1.0,
+        max: 32.0,
+        default: Some(8.0),
+        source: "seed table 3.1: 8 blocks of 20 mm, the 160 mm tread of a 225-section tyre",
+        help: "Contact columns across the tread, placed symmetric about the centre line; they must fit inside the belt.",
+        ..count("tyre.grid.columns", "columns", Group::Grid)
+    },
+    Parameter {
+        label: "texture clearance",
+        unit: "m",
+        flag_unit: "mm",
+        scale: 1e-3,
+        min: 0.0,
+        max: 0.03,
+        default: Some(0.0),
+        source: "texroll: 0, the run sets it from the profile's highest peak (docs/model.md, \"Grid margin\"; MAX_TEXTURE_CLEARANCE_M)",
+        help: "Height the undeformed tread must clear the smooth road by beyond the grid, at least: the run raises it to the profile's highest peak.",
+        ..row("tyre.grid.texture_clearance_m", "texture-clearance-mm", Group::Grid)
     },
     Parameter {
         label: "contact columns per block width",
@@ -336,5 +568,61 @@ pub static PARAMETERS: &[Parameter] = &[
         source: "ISO 13473-1: megatexture ends at 500 mm (docs/model.md, \"From profile to road texture\")",
         help: "Cut-off wavelength of the unevenness filter (zero-phase Butterworth, half the amplitude at the cut-off): longer waves are removed before the contact run.",
         ..row("unevenness_cutoff_mm", "unevenness-cutoff-mm", Group::Texture)
+    },
+    // A flexible road: set by road-fit's model file (`--road FIT.json`), not by a flag.
+    Parameter {
+        label: "shaker plate area",
+        unit: "m²",
+        flag_unit: "m²",
+        min: 1e-7,
+        max: 1.0,
+        default: None,
+        source: "unset: fitted by `texroll road-fit` to a shaker measurement (docs/model.md, \"Flexible road\")",
+        help: "Loaded area of the plate the road was measured through: a layer's stiffness, damping and mass per area are the plate's over it.",
+        ..row("run.flexible_road.plate_area_m2", "", Group::Road)
+    },
+    Parameter {
+        label: "road stiffness",
+        unit: "N/m",
+        flag_unit: "N/m",
+        min: 1e2,
+        max: 1e18,
+        default: None,
+        source: "unset: fitted by `texroll road-fit` to a shaker measurement (docs/model.md, \"Flexible road\")",
+        help: "Static stiffness of the fitted road model, as measured through the plate.",
+        ..row("run.flexible_road.model.stiffness_n_per_m", "", Group::Road)
+    },
+    Parameter {
+        label: "road damping",
+        unit: "N·s/m",
+        flag_unit: "N·s/m",
+        min: 1e-3,
+        max: 1e6,
+        default: None,
+        source: "unset: fitted by `texroll road-fit` to a shaker measurement (docs/model.md, \"Flexible road\")",
+        help: "Damping of the fitted road model, as measured through the plate.",
+        ..row("run.flexible_road.model.damping_ns_per_m", "", Group::Road)
+    },
+    Parameter {
+        label: "plate and rig mass",
+        unit: "kg",
+        flag_unit: "kg",
+        min: 0.0,
+        max: 10.0,
+        default: None,
+        source: "unset: fitted by `texroll road-fit` to a shaker measurement (docs/model.md, \"Flexible road\")",
+        help: "The moving mass of the rig and plate the fit found (the run drops it: the rig does not ride on the road under a tyre).",
+        ..row("run.flexible_road.model.m1_kg", "", Group::Road)
+    },
+    Parameter {
+        label: "road mass",
+        unit: "kg",
+        flag_unit: "kg",
+        min: 1e-5,
+        max: 10.0,
+        default: None,
+        source: "unset: fitted by `texroll road-fit` to a shaker measurement (docs/model.md, \"Flexible road\")",
+        help: "The road's own moving mass of the two-mass model (checked for that model only).",
+        ..row("run.flexible_road.model.m2_kg", "", Group::Road)
     },
 ];

@@ -48,6 +48,44 @@ pub fn tyre_of_file(file: &MfTyre, base: &TyreParams) -> TyreParams {
     }
 }
 
+/// The request fields a property file sets ([`tyre_of_file`]); the tyre's
+/// other fields (bending, areal mass, sidewall height, flange) stay the
+/// request's.
+pub const FILE_SETS: [&str; 12] = [
+    "tyre.tyre.radius_m",
+    "tyre.tyre.belt_width_m",
+    "tyre.tyre.section_width_m",
+    "tyre.tyre.rim_radius_m",
+    "tyre.tyre.rim_width_m",
+    "tyre.tyre.max_width_radius_m",
+    "tyre.tyre.ring.areal_mass_kg_per_m2",
+    "tyre.tyre.ring.radial_foundation_n_per_m3",
+    "tyre.tyre.ring.tangential_foundation_n_per_m3",
+    "tyre.tyre.ring.reference_pressure_pa",
+    "tyre.tyre.ring.damping_ratio",
+    "tyre.tyre.ring.membrane_stiffness_n_per_m",
+];
+
+/// The file's tyre with `given`'s value of each field the file sets where
+/// `given` holds another value than the default tyre's: a value given
+/// (`--radius-mm`, `radius_mm=`, the request) is the run's over the file's,
+/// as a given smooth-road RRC is over the file's moment. A value given equal
+/// to the default is the file's. Applied to its own result it changes
+/// nothing, so a resolved spec resolves to itself.
+pub fn with_given(file_tyre: TyreParams, given: &TyreParams) -> Result<TyreParams, Error> {
+    let json = |t: &TyreParams| serde_json::to_value(t).map_err(|e| Error::Analysis(e.to_string()));
+    let (mut out, given, default) = (json(&file_tyre)?, json(given)?, json(&TyreParams::default())?);
+    for field in FILE_SETS {
+        let path = format!("/{}", field.trim_start_matches("tyre.tyre.").replace('.', "/"));
+        if let Some(value) = given.pointer(&path).filter(|v| default.pointer(&path) != Some(*v)) {
+            if let Some(at) = out.pointer_mut(&path) {
+                *at = value.clone();
+            }
+        }
+    }
+    serde_json::from_value(out).map_err(|e| Error::Analysis(format!("tyre.file with the tyre given: {e}")))
+}
+
 /// One of the tyre's parameters as a property file set it.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Identified {
@@ -60,44 +98,86 @@ pub struct Identified {
 }
 
 /// What `tyre` (built by [`tyre_of_file`]) took from `file`, each value with
-/// its keys; `rrc_smooth` the smooth-road RRC the file's moment gives.
+/// its keys; a value given over the file's ([`with_given`]) says so, with
+/// the file's beside it. `rrc_smooth` is the smooth-road RRC the file's
+/// moment gives.
 pub fn identified(file: &MfTyre, tyre: &TyreParams, rrc_smooth: f64) -> Vec<Identified> {
+    let own = tyre_of_file(file, tyre);
     let (s_r, s_t) = tyre.ring.foundations_n_per_m3(tyre.inflation_pa);
-    let row = |field: &str, value: f64, unit: &str, keys: &str| Identified {
+    let (own_s_r, own_s_t) = own.ring.foundations_n_per_m3(tyre.inflation_pa);
+    let row = |field: &str, value: f64, unit: &str, keys: &str, files: f64| Identified {
         field: field.into(),
         value,
         unit: unit.into(),
-        keys: keys.into(),
+        keys: if value == files {
+            keys.into()
+        } else {
+            format!("given, over the file's {files} ({keys})")
+        },
     };
     vec![
-        row("tyre.tyre.radius_m", tyre.radius_m, "m", "UNLOADED_RADIUS"),
-        row("tyre.tyre.section_width_m", tyre.section_width_m, "m", "WIDTH"),
-        row("tyre.tyre.belt_width_m", tyre.belt_width_m, "m", "WIDTH × 0.8"),
-        row("tyre.tyre.rim_radius_m", tyre.rim_radius_m, "m", "RIM_RADIUS"),
-        row("tyre.tyre.rim_width_m", tyre.rim_width_m, "m", "RIM_WIDTH"),
+        row(
+            "tyre.tyre.radius_m",
+            tyre.radius_m,
+            "m",
+            "UNLOADED_RADIUS",
+            own.radius_m,
+        ),
+        row(
+            "tyre.tyre.section_width_m",
+            tyre.section_width_m,
+            "m",
+            "WIDTH",
+            own.section_width_m,
+        ),
+        row(
+            "tyre.tyre.belt_width_m",
+            tyre.belt_width_m,
+            "m",
+            "WIDTH × 0.8",
+            own.belt_width_m,
+        ),
+        row(
+            "tyre.tyre.rim_radius_m",
+            tyre.rim_radius_m,
+            "m",
+            "RIM_RADIUS",
+            own.rim_radius_m,
+        ),
+        row(
+            "tyre.tyre.rim_width_m",
+            tyre.rim_width_m,
+            "m",
+            "RIM_WIDTH",
+            own.rim_width_m,
+        ),
         row(
             "tyre.tyre.ring.areal_mass_kg_per_m2",
             tyre.ring.areal_mass_kg_per_m2,
             "kg/m²",
             "BELT_MASS, UNLOADED_RADIUS, WIDTH",
+            own.ring.areal_mass_kg_per_m2,
         ),
         row(
             "sidewalls' radial stiffness s_r at this inflation",
             s_r,
             "N/m³",
             "BELT_MASS, FREQ_LONG, BELT_IYY, FREQ_WINDUP, NOMPRES",
+            own_s_r,
         ),
         row(
             "sidewalls' tangential stiffness s_t at this inflation",
             s_t,
             "N/m³",
             "BELT_IYY, FREQ_WINDUP, NOMPRES",
+            own_s_t,
         ),
         row(
             "tyre.tyre.ring.damping_ratio",
             tyre.ring.damping_ratio,
             "-",
             "DAMP_LONG",
+            own.ring.damping_ratio,
         ),
         row(
             "smooth-road RRC",
@@ -108,6 +188,7 @@ pub fn identified(file: &MfTyre, tyre: &TyreParams, rrc_smooth: f64) -> Vec<Iden
             } else {
                 "QSY1, QSY3, QSY4, QSY7, LONGVL, FNOMIN"
             },
+            rrc_smooth,
         ),
     ]
 }

@@ -67,7 +67,7 @@ impl TyreSpec {
         let width = self.grid.columns as f64 * self.grid.column_pitch_m;
         if width >= self.tyre.belt_width_m {
             return Err(Error::parameter(
-                "grid.columns",
+                "tyre.grid.columns",
                 self.grid.columns,
                 format!(
                     "{} columns × {} m = {width:.3} m must be narrower than the belt ({} m)",
@@ -76,9 +76,22 @@ impl TyreSpec {
             ));
         }
         if let Some(k) = self.tread_stiffness_n_per_m {
-            crate::error::check_range("tread_stiffness_n_per_m", k, 1e3, 1e8)?;
+            crate::request::check_as("tyre.tread_stiffness_n_per_m", "run.tread.stiffness_n_per_m", k)?;
         }
         Ok(())
+    }
+
+    /// This spec with parameters of the table set (fields `tyre.…` of a
+    /// request, each value in its field's unit): how the CLI's tyre flags
+    /// reach a command that builds a tyre without a run.
+    pub fn with_parameters(&self, values: &[(&'static crate::request::Parameter, f64)]) -> Result<TyreSpec, Error> {
+        let mut json = serde_json::json!({ "tyre": self });
+        for &(p, v) in values {
+            p.check(v)?;
+            crate::request::set_in_json(&mut json, p, v)?;
+        }
+        serde_json::from_value(json["tyre"].take())
+            .map_err(|e| Error::Analysis(format!("the tyre with its parameters: {e}")))
     }
 
     pub fn tread_stiffness(&self) -> f64 {
@@ -104,7 +117,7 @@ impl TyreSpec {
         let mut spec = self.clone();
         let file = self.fitted_tyre()?;
         if let Some(file) = &file {
-            spec.tyre = fitted::tyre_of_file(file, &self.tyre);
+            spec.tyre = fitted::with_given(fitted::tyre_of_file(file, &self.tyre), &self.tyre)?;
             let fit = (spec.tyre.belt_width_m / spec.grid.column_pitch_m * (1.0 - 1e-9)).floor() as usize;
             spec.grid.columns = spec.grid.columns.min(fit.max(2) / 2 * 2);
         }

@@ -330,19 +330,20 @@ impl TyreParams {
     /// Checks every field against its documented range (README, "Limits")
     /// and, on the sidewalls, that their arc is a sidewall's.
     pub fn validate(&self) -> Result<(), Error> {
-        check_range("tyre.radius_m", self.radius_m, 0.15, 0.6)?;
-        crate::request::check("tyre.tyre.inflation_pa", self.inflation_pa)?;
-        check_range("tyre.belt_width_m", self.belt_width_m, 0.08, 0.4)?;
-        check_range("tyre.areal_mass_kg_per_m2", self.areal_mass_kg_per_m2, 2.0, 60.0)?;
-        check_range(
-            "tyre.max_width_radius_m",
+        use crate::request::{check, check_at_most};
+        check("tyre.tyre.radius_m", self.radius_m)?;
+        check("tyre.tyre.inflation_pa", self.inflation_pa)?;
+        check("tyre.tyre.belt_width_m", self.belt_width_m)?;
+        check("tyre.tyre.areal_mass_kg_per_m2", self.areal_mass_kg_per_m2)?;
+        check_at_most(
+            "tyre.tyre.max_width_radius_m",
             self.max_width_radius_m,
-            0.05,
             self.radius_m * 0.99,
+            "0.99 of the rolling radius tyre.tyre.radius_m",
         )?;
-        check_range("tyre.sidewall_height_m", self.sidewall_height_m, 0.03, 0.3)?;
-        check_range("tyre.bending_circ_nm", self.bending_circ_nm, 0.01, 1000.0)?;
-        check_range("tyre.bending_lat_nm", self.bending_lat_nm, 0.01, 1000.0)?;
+        check("tyre.tyre.sidewall_height_m", self.sidewall_height_m)?;
+        check("tyre.tyre.bending_circ_nm", self.bending_circ_nm)?;
+        check("tyre.tyre.bending_lat_nm", self.bending_lat_nm)?;
         match self.damping {
             BeltDamping::Rayleigh { alpha_per_s } => {
                 crate::request::check("tyre.tyre.damping_alpha_per_s", alpha_per_s)?
@@ -367,7 +368,7 @@ impl TyreParams {
             let breathing = super::ring::areal_stiffness_n_per_m3(self, 0, 0.0);
             if breathing.is_nan() || breathing <= 0.0 {
                 return Err(Error::parameter(
-                    "tyre.ring.membrane_stiffness_n_per_m",
+                    "tyre.tyre.ring.membrane_stiffness_n_per_m",
                     self.ring.membrane_stiffness_n_per_m,
                     format!("the ring's breathing stiffness is {breathing:.3e} N/m³: its membrane stiffness E t/R² and sidewalls must exceed the pressure's T_x/R²"),
                 ));
@@ -375,18 +376,23 @@ impl TyreParams {
         }
         if self.belt_edges == BeltEdges::Sidewalls {
             // The sidewall geometry, used only when the sidewalls carry the belt.
-            check_range("tyre.section_width_m", self.section_width_m, 0.1, 0.5)?;
-            check_range(
-                "tyre.rim_radius_m",
+            check("tyre.tyre.section_width_m", self.section_width_m)?;
+            check_at_most(
+                "tyre.tyre.rim_radius_m",
                 self.rim_radius_m,
-                0.1,
                 self.max_width_radius_m * 0.99,
+                "0.99 of the radius of the widest section tyre.tyre.max_width_radius_m",
             )?;
-            check_range("tyre.rim_width_m", self.rim_width_m, 0.05, self.section_width_m)?;
-            check_range("tyre.rim_flange_height_m", self.rim_flange_height_m, 0.0, 0.05)?;
+            check_at_most(
+                "tyre.tyre.rim_width_m",
+                self.rim_width_m,
+                self.section_width_m,
+                "the section width tyre.tyre.section_width_m",
+            )?;
+            check("tyre.tyre.rim_flange_height_m", self.rim_flange_height_m)?;
             if self.belt_width_m >= self.section_width_m {
                 return Err(Error::parameter(
-                    "tyre.belt_width_m",
+                    "tyre.tyre.belt_width_m",
                     self.belt_width_m,
                     format!(
                         "the belt must be narrower than the section ({} m) for the sidewalls to carry it",
@@ -399,7 +405,7 @@ impl TyreParams {
             // an arc of at most a semicircle-and-a-bit is a tyre's meridian.
             if !(phi > 0.05 && phi < 2.5) {
                 return Err(Error::parameter(
-                    "tyre.sidewall_height_m",
+                    "tyre.tyre.sidewall_height_m",
                     self.sidewall_height_m,
                     format!(
                         "the sidewall arc from the rim flange through the widest point (tyre.max_width_radius_m, tyre.section_width_m) to the belt edge spans {:.0}° of its circle; a sidewall bulges out between rim and belt (0.05-2.5 rad)",
@@ -516,18 +522,16 @@ impl Default for GridParams {
 
 impl GridParams {
     pub fn validate(&self) -> Result<(), Error> {
-        check_range("grid.element_length_m", self.element_length_m, 0.5e-3, 10e-3)?;
-        check_range("grid.column_pitch_m", self.column_pitch_m, 2e-3, 0.05)?;
-        check_range("grid.columns", self.columns as f64, 1.0, 32.0)?;
+        // The element length and pitch are the tread's (a run sets them
+        // from its blocks: RrcRequest::tyre_spec); these are the grid's own
+        // limits on them.
+        check_range("tyre.grid.element_length_m", self.element_length_m, 0.5e-3, 10e-3)?;
+        check_range("tyre.grid.column_pitch_m", self.column_pitch_m, 2e-3, 0.05)?;
+        crate::request::check("tyre.grid.columns", self.columns as f64)?;
         crate::request::check("tyre.grid.nt", self.nt as f64)?;
         crate::request::check("tyre.grid.contact_margin_m", self.contact_margin_m)?;
-        check_range(
-            "grid.texture_clearance_m",
-            self.texture_clearance_m,
-            0.0,
-            MAX_TEXTURE_CLEARANCE_M,
-        )?;
-        check_range("grid.max_circ_order", self.max_circ_order as f64, 1.0, 2000.0)?;
+        crate::request::check("tyre.grid.texture_clearance_m", self.texture_clearance_m)?;
+        crate::request::check("tyre.grid.max_circ_order", self.max_circ_order as f64)?;
         crate::request::check("tyre.grid.max_lat_order", self.max_lat_order as f64)?;
         Ok(())
     }

@@ -58,7 +58,7 @@ use serde::{Deserialize, Serialize};
 use super::params::TyreParams;
 use super::plate::{modes_of, ModeLaw, PlateMode};
 use super::tir::MfTyre;
-use crate::error::{check_range, Error};
+use crate::error::Error;
 
 /// The rigid-ring data a belt ring is identified from: a fitted tyre's
 /// [INERTIA] and [STRUCTURAL] keys and the ring's geometry.
@@ -184,26 +184,21 @@ impl RingParams {
     }
 
     pub fn validate(&self) -> Result<(), Error> {
-        check_range("tyre.ring.areal_mass_kg_per_m2", self.areal_mass_kg_per_m2, 2.0, 100.0)?;
-        check_range(
-            "tyre.ring.radial_foundation_n_per_m3",
+        use crate::request::check;
+        check("tyre.tyre.ring.areal_mass_kg_per_m2", self.areal_mass_kg_per_m2)?;
+        check(
+            "tyre.tyre.ring.radial_foundation_n_per_m3",
             self.radial_foundation_n_per_m3,
-            0.0,
-            1e9,
         )?;
-        check_range(
-            "tyre.ring.tangential_foundation_n_per_m3",
+        check(
+            "tyre.tyre.ring.tangential_foundation_n_per_m3",
             self.tangential_foundation_n_per_m3,
-            1e4,
-            1e9,
         )?;
-        check_range("tyre.ring.reference_pressure_pa", self.reference_pressure_pa, 5e4, 5e5)?;
-        check_range("tyre.ring.damping_ratio", self.damping_ratio, 0.002, 0.5)?;
-        check_range(
-            "tyre.ring.membrane_stiffness_n_per_m",
+        check("tyre.tyre.ring.reference_pressure_pa", self.reference_pressure_pa)?;
+        check("tyre.tyre.ring.damping_ratio", self.damping_ratio)?;
+        check(
+            "tyre.tyre.ring.membrane_stiffness_n_per_m",
             self.membrane_stiffness_n_per_m,
-            1e5,
-            1e10,
         )?;
         Ok(())
     }

@@ -26,8 +26,10 @@ export async function expandAll(page) {
  * The page at `viewport` once its first surface is computed (metrics and
  * RRC), with its console errors collected in `problems`.
  */
-export async function openPage(site, viewport = DESK, { expand = true, path = '/' } = {}) {
+export async function openPage(site, viewport = DESK, { expand = true, path = '/', workers = null } = {}) {
   const page = await site.browser.newPage({ viewport, hasTouch: viewport.width < 600 });
+  // The pools' size (www/job.js poolSize), for a test that needs one order of runs.
+  if (workers) await page.addInitScript((n) => { globalThis.TEXROLL_WORKERS = n; }, workers);
   const problems = [];
   page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
   page.on('pageerror', (e) => problems.push(e.message));

@@ -12,6 +12,7 @@ import { chromium } from 'playwright-core';
 import { startServer } from '../../scripts/serve.mjs';
 import { rrcText, sig } from '../../www/format.js';
 import { areaScanFile, axeViolations, expandAll } from './harness.mjs';
+import { PARAMETERS } from '../../www/parameters.js';
 
 const root = fileURLToPath(new URL('../..', import.meta.url));
 const artifacts = join(root, 'test-artifacts');
@@ -267,6 +268,41 @@ test("a tyre property file on the page is the CLI's --tyre-file: the ring, the f
   await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
   assertRrcAsCli(await rrcOnPage(page), cliJson('rrc', bundledProfile));
   assert.equal(await page.isVisible('#footprint-file'), false);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test("the tyre's construction on the page is the CLI's flags, a field for each row of the table, and over a property file's", async () => {
+  const { page, problems } = await openPage();
+  await rrcOnPage(page);
+  // One field per row of the table's group, made from the table.
+  const rows = PARAMETERS.filter((p) => p.group === 'tyre');
+  for (const p of rows) assert.equal(await page.locator(`#tyre-${p.flag}`).count(), 1, p.flag);
+  assert.equal(await page.inputValue('#tyre-radius-mm'), '316');
+  assert.equal(await page.inputValue('#tyre-ring-reference-pressure-kpa'), '220');
+  // Another tyre: the CLI's --radius-mm and --bending-circ-nm.
+  await page.fill('#tyre-radius-mm', '330');
+  await page.fill('#tyre-bending-circ-nm', '8');
+  await page.click('#compute');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  assertRrcAsCli(await rrcOnPage(page), cliJson('rrc', bundledProfile, '--radius-mm', '330', '--bending-circ-nm', '8'));
+  assert.match(await page.textContent('#compare-body'), /Rolling radius = 330, Belt bending stiffness along the tyre = 8/);
+  // Out of its range: refused beside the field, as the CLI refuses it.
+  await page.fill('#tyre-radius-mm', '700');
+  await page.click('#compute');
+  assert.equal(await page.textContent('#tyre-radius-mm-msg'), 'Rolling radius must be a number from 150 to 600 (it is “700”).');
+  await page.fill('#tyre-radius-mm', '316');
+  await page.fill('#tyre-bending-circ-nm', '13');
+  // With a property file, a ring value changed is the run's over the file's.
+  const tir = join(root, 'tests', 'golden', 'tno_205_60_r15_keys.tir');
+  await page.setInputFiles('#tyre-file', tir);
+  await page.waitForFunction(() => document.querySelector('#tyre-file-msg').textContent.includes('ring'));
+  await page.fill('#tyre-ring-damping-ratio', '0.06');
+  await page.click('#compute');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  const overFile = await rrcOnPage(page);
+  assertRrcAsCli(overFile, cliJson('rrc', bundledProfile, '--tyre-file', tir, '--ring-damping-ratio', '0.06'));
+  assert.notEqual(overFile.rrc_texture, rrcText(cliJson('rrc', bundledProfile, '--tyre-file', tir).rrc_texture));
   assert.deepEqual(problems, []);
   await page.close();
 });

@@ -50,6 +50,29 @@ test('a surface picked while a batch runs stays on the page when the batch ends'
   await page.close();
 });
 
+test('a batch shows its last surface as soon as that run is in, and its answer against the rest once they are', async () => {
+  // One worker, so that the order is fixed: the shown surface (the sine) runs first.
+  const { page, problems } = await openPage(site, undefined, { workers: 1 });
+  await page.click('#compare-all');
+  await page.waitForFunction(() => document.getElementById('answer-name').textContent === 'generated_sine_10mm.csv'
+    && document.getElementById('answer').dataset.state === 'done', null, { timeout: 120000 });
+  assert.match(await page.textContent('#compare-progress'), /^1 of 3 samples computed \(1 worker\)…$/);
+  assert.equal(await page.evaluate(() => document.body.dataset.rrcState), 'running');
+  assert.equal(await page.isVisible('#rrc-cancel'), true, 'the rest of the batch can still be cancelled');
+  await page.waitForFunction(() => document.getElementById('compare-progress').textContent === 'All samples computed.', null, { timeout: 180000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.rrcState), 'done');
+  assert.equal(await page.isVisible('#rrc-cancel'), false);
+  const rows = await comparisonOnPage(page);
+  assert.deepEqual(rows.map((r) => r.name), ['captif_chipseal_station1.dat', 'generated_random_macrotexture.txt', 'generated_sine_10mm.csv']);
+  // The verdict is against the rows that came in after the sine was shown.
+  const lowest = rows.reduce((a, b) => (Number(b.rrc_total) < Number(a.rrc_total) ? b : a));
+  const verdict = await page.textContent('#answer-verdict');
+  if (lowest.name === 'generated_sine_10mm.csv') assert.match(verdict, /^The lowest surface here/);
+  else assert.match(verdict, new RegExp(`over the lowest surface here at these settings \\(${lowest.name.replace('.', '\\.')}\\)`));
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
 test('a sweep across the pool is cancelled as a whole, and the next one runs', async () => {
   const { page, problems } = await openPage(site);
   await page.click('#sweep-speed');

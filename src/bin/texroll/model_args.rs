@@ -1,26 +1,57 @@
 //! The contact model's flags, built from the parameter table
 //! ([`texroll::request`]): every command that runs the model flattens
 //! [`ModelArgs`], so each grid, tread and run parameter is a flag of each
-//! with the table's name, unit, range and default in its help. Speed and
-//! load ([`crate::operating::OperatingArgs`]), the belt
+//! with the table's name, unit, range and default in its help; every
+//! command that builds a tyre flattens [`TyreArgs`] (in
+//! [`crate::operating::BeltArgs`]), the tyre's construction. Speed and
+//! load ([`crate::operating::OperatingArgs`]), the belt's law
 //! ([`crate::operating::BeltArgs`]) and the texture's filter
 //! ([`crate::read_args::RoadArgs`]) keep their own shared groups.
+
+use std::marker::PhantomData;
 
 use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
 use texroll::request::{Group, Parameter, PARAMETERS};
 use texroll::RrcRequest;
 
-/// The table's grid, tread and run parameters given on the command line,
-/// each with its value in the field's unit.
-#[derive(Debug, Clone, Default)]
-pub struct ModelArgs {
-    pub values: Vec<(&'static Parameter, f64)>,
+/// Which of the table's groups a set of flags carries.
+pub trait Carries: Clone + std::fmt::Debug + Default + Send + Sync + 'static {
+    fn carries(p: &Parameter) -> bool;
 }
 
-impl ModelArgs {
+/// The grid, tread and run: the flags of every command that runs the model.
+#[derive(Debug, Clone, Default)]
+pub struct Model;
+impl Carries for Model {
+    fn carries(p: &Parameter) -> bool {
+        matches!(p.group, Group::Grid | Group::Tread | Group::Run)
+    }
+}
+
+/// The tyre's construction: the flags of every command that builds a tyre.
+#[derive(Debug, Clone, Default)]
+pub struct Construction;
+impl Carries for Construction {
+    fn carries(p: &Parameter) -> bool {
+        p.group == Group::Tyre
+    }
+}
+
+/// The table's parameters of the groups `C` carries given on the command
+/// line, each with its value in the field's unit.
+#[derive(Debug, Clone, Default)]
+pub struct TableArgs<C: Carries> {
+    pub values: Vec<(&'static Parameter, f64)>,
+    carries: PhantomData<C>,
+}
+
+pub type ModelArgs = TableArgs<Model>;
+pub type TyreArgs = TableArgs<Construction>;
+
+impl<C: Carries> TableArgs<C> {
     /// The parameters this group carries.
     pub fn carries(p: &Parameter) -> bool {
-        matches!(p.group, Group::Grid | Group::Tread | Group::Run)
+        C::carries(p)
     }
 
     /// `request` with the given parameters set.
@@ -53,7 +84,7 @@ fn help(p: &Parameter) -> String {
     )
 }
 
-impl Args for ModelArgs {
+impl<C: Carries> Args for TableArgs<C> {
     fn augment_args(cmd: Command) -> Command {
         PARAMETERS.iter().filter(|p| Self::carries(p)).fold(cmd, |cmd, p| {
             let mut arg = Arg::new(p.flag)
@@ -74,14 +105,17 @@ impl Args for ModelArgs {
     }
 }
 
-impl FromArgMatches for ModelArgs {
+impl<C: Carries> FromArgMatches for TableArgs<C> {
     fn from_arg_matches(matches: &ArgMatches) -> Result<Self, clap::Error> {
         let values = PARAMETERS
             .iter()
             .filter(|p| Self::carries(p))
             .filter_map(|p| matches.get_one::<f64>(p.flag).map(|&v| (p, p.field_value(v))))
             .collect();
-        Ok(ModelArgs { values })
+        Ok(TableArgs {
+            values,
+            carries: PhantomData,
+        })
     }
     fn update_from_arg_matches(&mut self, matches: &ArgMatches) -> Result<(), clap::Error> {
         *self = Self::from_arg_matches(matches)?;

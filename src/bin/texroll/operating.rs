@@ -67,13 +67,20 @@ pub struct BeltArgs {
     /// pressure stays --inflation-kpa.
     #[arg(long, value_name = "FILE.tir")]
     pub tyre_file: Option<std::path::PathBuf>,
+    /// The tyre's construction, from the parameter table: a value given is
+    /// the run's, over a property file's.
+    #[command(flatten)]
+    pub construction: crate::model_args::TyreArgs,
 }
 
 impl BeltArgs {
-    /// Sets the belt's law and the tyre file on `spec`; a file that cannot
-    /// be read is named.
+    /// Sets the belt's law, the tyre's construction and the tyre file on
+    /// `spec`; a file that cannot be read is named.
     pub fn apply(&self, spec: &mut TyreSpec) -> Result<(), String> {
         self.apply_to_tyre(&mut spec.tyre);
+        *spec = spec
+            .with_parameters(&self.construction.values)
+            .map_err(|e| e.to_string())?;
         if let Some(path) = &self.tyre_file {
             // As the page and Python read it: a stray byte is replaced, not fatal.
             let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
