@@ -272,8 +272,6 @@ fn the_pages_table_is_current_and_its_fields_are_the_tables() {
     // The page reaches every option of the contact model the table lists,
     // but the CLI-only grid studies (n_t aside) and run controls.
     let cli_only = [
-        "inflation-kpa",
-        "belt-alpha-per-s",
         "contact-margin-mm",
         "max-lat-order",
         "max-circ-order",

@@ -17,6 +17,8 @@ const FIELDS = {
   envelope_curvature_per_m: ['kappa', 'number'],
   speed_kmh: ['speed', 'number'],
   load_n: ['load', 'number'],
+  inflation_kpa: ['inflation', 'number'],
+  belt_alpha_per_s: ['belt-alpha', 'number'],
   belt_edges: ['tyre-preset', 'select'],
   belt_damping_ratio: ['belt-zeta', 'number'],
   block_length_mm: ['block-length', 'number'],

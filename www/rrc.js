@@ -29,6 +29,8 @@ const $ = (id) => document.getElementById(id);
 const MODEL_FIELDS = {
   speed: { flag: 'speed-kmh', label: 'Speed' },
   load: { flag: 'load-n', label: 'Load' },
+  inflation: { flag: 'inflation-kpa', label: 'Inflation pressure' },
+  'belt-alpha': { flag: 'belt-alpha-per-s', label: 'Belt damping α' },
   'belt-zeta': { flag: 'belt-damping-ratio', label: 'Belt damping ratio ζ', optional: true },
   'block-length': { flag: 'block-length-mm', label: 'Block length' },
   'block-elements': { flag: 'elements-per-block', label: 'Elements per block' },

@@ -272,7 +272,7 @@ test("a tyre property file on the page is the CLI's --tyre-file: the ring, the f
   await page.close();
 });
 
-test("the tyre's construction on the page is the CLI's flags, a field for each row of the table, and over a property file's", async () => {
+test("the tyre's construction, inflation and α on the page are the CLI's flags, a field for each row of the table, and over a property file's", async () => {
   const { page, problems } = await openPage();
   await rrcOnPage(page);
   // One field per row of the table's group, made from the table.
@@ -293,6 +293,20 @@ test("the tyre's construction on the page is the CLI's flags, a field for each r
   assert.equal(await page.textContent('#tyre-radius-mm-msg'), 'Rolling radius must be a number from 150 to 600 (it is “700”).');
   await page.fill('#tyre-radius-mm', '316');
   await page.fill('#tyre-bending-circ-nm', '13');
+  // The inflation and the seed's α are the page's too: --inflation-kpa, --belt-alpha-per-s.
+  await page.fill('#inflation', '240');
+  await page.fill('#belt-alpha', '300');
+  await page.click('#compute');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  assertRrcAsCli(await rrcOnPage(page), cliJson('rrc', bundledProfile, '--inflation-kpa', '240', '--belt-alpha-per-s', '300'));
+  // A typed ζ takes α's place, as --belt-damping-ratio does.
+  await page.fill('#belt-zeta', '0.05');
+  await page.dispatchEvent('#belt-zeta', 'input');
+  assert.equal(await page.isDisabled('#belt-alpha'), true);
+  await page.fill('#belt-zeta', '');
+  await page.dispatchEvent('#belt-zeta', 'input');
+  await page.fill('#inflation', '200');
+  await page.fill('#belt-alpha', '500');
   // With a property file, a ring value changed is the run's over the file's.
   const tir = join(root, 'tests', 'golden', 'tno_205_60_r15_keys.tir');
   await page.setInputFiles('#tyre-file', tir);
