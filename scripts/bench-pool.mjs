@@ -5,23 +5,32 @@
 // (one worker per core), alternated in one headless Chromium so that both
 // meet the same machine load.
 //
-//   node scripts/bench-pool.mjs [rounds] [case]   (after scripts/setup.sh;
-//   case: a part of a case's name, e.g. band)
+//   node scripts/bench-pool.mjs [rounds] [case] [--against DIR]
+//   (after scripts/setup.sh; case: a part of a case's name, e.g. band;
+//   DIR: a worktree of another commit, e.g. `git worktree add /tmp/prev
+//   HEAD~1` with pkg/ and node_modules/ linked in, whose page is timed in
+//   the same alternation, so that two commits meet the same machine load)
 
+import { resolve } from 'node:path';
 import { cpus } from 'node:os';
 import { startSite } from './site.mjs';
 
-const rounds = Number(process.argv[2] ?? 3);
+const args = process.argv.slice(2);
+const at = args.indexOf('--against');
+const against = at >= 0 ? resolve(args.splice(at, 2)[1]) : null;
+const rounds = Number(args[0] ?? 3);
 // Only the cases whose name holds this (e.g. "band"), if given.
-const only = process.argv[3] ?? '';
+const only = args[1] ?? '';
 const site = await startSite();
-const { base, browser } = site;
+const sites = [['this commit', site]];
+if (against) sites.push([against, await (await import(`${against}/scripts/site.mjs`)).startSite()]);
 
 /**
- * Seconds from the click on `button` until `done()` holds in the page, with
- * `workers` workers (null: the pool's own size).
+ * Seconds from the click on `button` until `done()` holds in the page of
+ * `at` (a started site), with `workers` workers (null: the pool's own size).
  */
-async function seconds(workers, button, done, setup = '') {
+async function seconds(at, workers, button, done, setup = '') {
+  const { base, browser } = at;
   const page = await browser.newPage();
   if (workers) await page.addInitScript((n) => { globalThis.TEXROLL_WORKERS = n; }, workers);
   await page.goto(`${base}/`);
@@ -49,23 +58,27 @@ const CASES = [
 try {
   const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
   const size = await (async () => {
-    const page = await browser.newPage();
-    await page.goto(`${base}/`);
+    const page = await site.browser.newPage();
+    await page.goto(`${site.base}/`);
     const n = await page.evaluate(async () => (await import('/www/job.js')).poolSize());
     await page.close();
     return n;
   })();
   console.log(`machine: ${cpus()[0].model}, ${cpus().length} cores; pool of ${size} workers; ${rounds} rounds, alternated`);
   for (const [what, button, done, setup] of CASES.filter(([w]) => w.includes(only))) {
-    const one = [];
-    const pool = [];
+    const times = sites.map(() => ({ one: [], pool: [] }));
     for (let k = 0; k < rounds; k++) {
-      one.push(await seconds(1, button, done, setup));
-      pool.push(await seconds(null, button, done, setup));
+      for (const [i, [, at]] of sites.entries()) {
+        times[i].one.push(await seconds(at, 1, button, done, setup));
+        times[i].pool.push(await seconds(at, null, button, done, setup));
+      }
     }
-    console.log(`${what}: one worker ${one.map((x) => x.toFixed(1)).join(', ')} s; pool ${pool.map((x) => x.toFixed(1)).join(', ')} s; ` +
-      `medians ${median(one).toFixed(1)} / ${median(pool).toFixed(1)} s, ratio ${(median(pool) / median(one)).toFixed(2)}`);
+    for (const [i, [name]] of sites.entries()) {
+      const { one, pool } = times[i];
+      console.log(`${what}${sites.length > 1 ? ` [${name}]` : ''}: one worker ${one.map((x) => x.toFixed(2)).join(', ')} s; pool ${pool.map((x) => x.toFixed(2)).join(', ')} s; ` +
+        `medians ${median(one).toFixed(2)} / ${median(pool).toFixed(2)} s, ratio ${(median(pool) / median(one)).toFixed(2)}`);
+    }
   }
 } finally {
-  await site.close();
+  for (const [, at] of sites) await at.close();
 }
