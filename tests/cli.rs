@@ -1078,3 +1078,56 @@ fn a_tyre_file_builds_the_ring_and_gives_the_smooth_rrc() {
         "{err}"
     );
 }
+
+/// `texroll lateral` of the real transverse profiles and of an area, and
+/// `synth --surrogate-of --width-mm` with a lateral correlation (issue 29).
+#[test]
+fn lateral_statistics_of_transverse_profiles_and_of_a_correlated_area() {
+    let real = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/data/captif_transverse_cpx_demo.csv"
+    );
+    let out = texroll(&["lateral", real, "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["of"], "transverse profiles");
+    assert_eq!(v["lines"], 9);
+    assert!(
+        (v["correlation_length_mm"].as_f64().unwrap() - 11.15).abs() < 0.01,
+        "{v}"
+    );
+    let dir = scratch_dir("lateral");
+    let sample = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/www/samples/generated_random_macrotexture.txt"
+    );
+    let area = dir.join("area.txt");
+    let synth = |l: &str| {
+        texroll(&[
+            "synth",
+            "--surrogate-of",
+            sample,
+            "--width-mm",
+            "40",
+            "--line-spacing-mm",
+            "1",
+            "--lateral-correlation-mm",
+            l,
+            "--out",
+            area.to_str().unwrap(),
+        ])
+    };
+    assert!(synth("4").status.success());
+    let v: serde_json::Value =
+        serde_json::from_slice(&texroll(&["lateral", area.to_str().unwrap(), "--json"]).stdout).unwrap();
+    assert_eq!(v["of"], "an area scan's lines across");
+    assert_eq!(v["lines"].as_u64().unwrap() > 100, true, "{v}");
+    // Every line alike: no texture across, said so.
+    assert!(synth("inf").status.success());
+    let flat = texroll(&["lateral", area.to_str().unwrap()]);
+    assert!(!flat.status.success());
+    assert!(String::from_utf8_lossy(&flat.stderr).contains("no line of 3 points or more with texture"));
+    // A correlation length of 0 is refused by name.
+    let zero = synth("0");
+    assert!(String::from_utf8_lossy(&zero.stderr).contains("lateral_correlation_mm"));
+}

@@ -11,6 +11,7 @@ mod magic;
 pub(crate) use grid::fill_dropouts;
 mod reader;
 pub mod surface;
+pub mod transverse;
 pub use crate::error::ReadError;
 pub use surface::{Shape, Surface};
 

@@ -4,6 +4,7 @@
 mod bands_cmd;
 mod batch_cmd;
 mod campaign_cmd;
+mod lateral_cmd;
 mod model_args;
 mod operating;
 mod read_args;
@@ -75,6 +76,10 @@ enum Command {
     Sweep(sweep_cmd::SweepArgs),
     /// Synthetic profiles: a sine, or a random-phase surrogate of a profile.
     Synth(synth_cmd::SynthArgs),
+    /// How a texture varies across the tyre: height distribution, lateral
+    /// correlation length and the spread of the tops, of transverse
+    /// profiles or of an area scan's lines across.
+    Lateral(lateral_cmd::LateralArgs),
     /// Fit a road surface's measured FRF (shaker and impedance head) to
     /// the report's one- or two-mass model, for `rrc --road`.
     RoadFit(road_fit_cmd::RoadFitArgs),
@@ -283,6 +288,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Regress(args) => regress_cmd::run(args),
         Command::Sweep(args) => sweep_cmd::run(args),
         Command::Synth(args) => synth_cmd::run(args),
+        Command::Lateral(args) => lateral_cmd::run(args),
         Command::RoadFit(args) => road_fit_cmd::run(args),
         Command::Campaign(args) => campaign_cmd::run(*args),
         Command::Params { markdown, json, js } => {

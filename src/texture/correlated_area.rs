@@ -1,0 +1,121 @@
+//! An area whose every line along the road has a measured profile's
+//! spectrum, and whose lines are correlated across by exp(−|Δy|/ℓ) for a
+//! chosen correlation length ℓ (issue 29). It is the study of how the 3D
+//! run depends on how alike the texture is across the tread: ℓ → ∞ is the
+//! 2D run's extrusion (every line the same), ℓ → 0 lines as independent as
+//! the scan's spacing allows.
+//!
+//! The lines are a first-order autoregression across of random-phase
+//! surrogates s_j of the profile ([`super::synth::surrogate`], each of the
+//! profile's amplitude spectrum):
+//!
+//! ```text
+//! h_0 = s_0,   h_j = ρ h_{j−1} + √(1 − ρ²) s_j,   ρ = exp(−Δy/ℓ)
+//! ```
+//!
+//! so that every line has the profile's spectrum in expectation and
+//! corr(h_j, h_k) = ρ^|j−k| = exp(−|y_j − y_k|/ℓ): the exponential
+//! (Ornstein-Uhlenbeck) covariance across, the AR(1) process of Box,
+//! Jenkins & Reinsel (Time Series Analysis, §3.2.4) sampled at Δy. The
+//! covariance is separable (the same across at every wavelength along), a
+//! model's simplification: a real road's stones make short waves less
+//! alike across than long ones.
+
+use super::synth::surrogate;
+use crate::error::{check_range, Error};
+use crate::profile::{Profile, Surface};
+
+/// The area of module docs: `profile`'s spectrum along, correlation length
+/// `correlation_m` across (`f64::INFINITY`: the extrusion of one
+/// surrogate), `width_m` wide at `line_spacing_m`, reproducible by `seed`.
+pub fn laterally_correlated(
+    profile: &Profile,
+    correlation_m: f64,
+    width_m: f64,
+    line_spacing_m: f64,
+    seed: u64,
+) -> Result<Surface, Error> {
+    if correlation_m.is_nan() || correlation_m <= 0.0 {
+        return Err(Error::parameter(
+            "lateral_correlation_mm",
+            correlation_m * 1e3,
+            "must be above 0 (inf: every line alike, the 2D run's extrusion)",
+        ));
+    }
+    check_range("width_mm", width_m * 1e3, 10.0, 1000.0)?;
+    check_range("line_spacing_mm", line_spacing_m * 1e3, 0.01, 50.0)?;
+    let ny = (width_m / line_spacing_m).round() as usize + 1;
+    let mut line = surrogate(profile, seed).heights_m;
+    let nx = line.len();
+    if nx * ny > crate::profile::MAX_SAMPLES {
+        return Err(Error::parameter(
+            "width_mm",
+            width_m * 1e3,
+            format!("{nx} × {ny} points: more than {}", crate::profile::MAX_SAMPLES),
+        ));
+    }
+    let rho = (-line_spacing_m / correlation_m).exp();
+    let fresh = (1.0 - rho * rho).max(0.0).sqrt();
+    let mut s = Surface::extruded(profile.spacing_m, &vec![0.0; nx], ny, line_spacing_m);
+    s.report.format = "synthesized".into();
+    for j in 0..ny {
+        if j > 0 && fresh > 0.0 {
+            let new = surrogate(profile, seed.wrapping_add(j as u64)).heights_m;
+            for (h, n) in line.iter_mut().zip(&new) {
+                *h = rho * *h + fresh * n;
+            }
+        }
+        s.heights_m[j * nx..(j + 1) * nx].copy_from_slice(&line);
+    }
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::texture::lateral::lateral_stats;
+
+    fn profile() -> Profile {
+        // A broadband line: a surrogate of a sum of sines, 0.5 m at 0.5 mm.
+        let mut p = Profile::flat(0.5e-3, 0.5);
+        for (i, z) in p.heights_m.iter_mut().enumerate() {
+            let x = i as f64 * 0.5e-3;
+            *z = (1..40)
+                .map(|k| (std::f64::consts::TAU * k as f64 * x / 0.05 + k as f64).sin() / k as f64)
+                .sum::<f64>()
+                * 1e-4;
+        }
+        p
+    }
+
+    #[test]
+    fn infinite_correlation_is_the_extrusion_of_one_surrogate() {
+        let p = profile();
+        let s = laterally_correlated(&p, f64::INFINITY, 0.1, 5e-3, 3).unwrap();
+        let first = &s.heights_m[..s.nx];
+        assert_eq!(first, &surrogate(&p, 3).heights_m[..]);
+        assert!(s.heights_m.chunks(s.nx).all(|l| l == first));
+    }
+
+    #[test]
+    fn lines_are_correlated_across_by_the_length_asked() {
+        // Across at x = const: the lateral lines of the area.
+        let p = profile();
+        let s = laterally_correlated(&p, 4e-3, 0.4, 0.5e-3, 7).unwrap();
+        let across: Vec<Vec<f64>> = (0..s.nx)
+            .step_by(10)
+            .map(|ix| (0..s.ny).map(|iy| s.heights_m[iy * s.nx + ix]).collect())
+            .collect();
+        let l = lateral_stats(&across, 0.5e-3, 5e-3)
+            .unwrap()
+            .correlation_length_mm
+            .unwrap();
+        assert!((l - 4.0).abs() < 0.4, "{l}");
+        // Along, each line keeps the profile's power (in expectation).
+        let power = |z: &[f64]| z.iter().map(|v| v * v).sum::<f64>() / z.len() as f64;
+        let mean_line_power = s.heights_m.chunks(s.nx).map(power).sum::<f64>() / s.ny as f64;
+        let p0 = power(&surrogate(&p, 7).heights_m);
+        assert!((mean_line_power / p0 - 1.0).abs() < 0.1, "{}", mean_line_power / p0);
+        assert!(laterally_correlated(&p, 0.0, 0.4, 0.5e-3, 7).is_err());
+    }
+}
