@@ -1121,7 +1121,7 @@ fn lateral_statistics_of_transverse_profiles_and_of_a_correlated_area() {
     let v: serde_json::Value =
         serde_json::from_slice(&texroll(&["lateral", area.to_str().unwrap(), "--json"]).stdout).unwrap();
     assert_eq!(v["of"], "an area scan's lines across");
-    assert_eq!(v["lines"].as_u64().unwrap() > 100, true, "{v}");
+    assert!(v["lines"].as_u64().unwrap() > 100, "{v}");
     // Every line alike: no texture across, said so.
     assert!(synth("inf").status.success());
     let flat = texroll(&["lateral", area.to_str().unwrap()]);
