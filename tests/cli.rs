@@ -1016,6 +1016,11 @@ fn construction_flags_build_the_tyre_and_are_the_runs_over_a_files() {
     );
     assert_eq!(keys(&over, "tyre.tyre.section_width_m"), "WIDTH");
     assert_eq!(keys(&file, "tyre.tyre.radius_m"), "UNLOADED_RADIUS");
+    // A --modal file is its own tyre: a flag that builds one is refused beside it.
+    let sample = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples/generated_sine_10mm.csv");
+    let out = texroll(&["rrc", sample, "--modal", "modes.json", "--radius-mm", "330"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--radius-mm builds the tyre"));
     // Out of its range: refused, naming the field.
     let out = texroll(&["tyre", "--radius-mm", "700"]);
     assert!(!out.status.success());

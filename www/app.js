@@ -310,6 +310,18 @@ async function computeMany(surfaces, what, dropNote = '') {
   let showing = null;
   // How the shown run ended (done, or error for one that did not converge).
   let shownState = 'done';
+  let drawn = false;
+  const described = describeRun(request);
+  // Each run that ended, in input order, into the comparison.
+  const record = (replies) => surfaces.forEach((s, k) => {
+    const reply = replies[k];
+    if (!reply) return;
+    if (!reply.ok) {
+      recordRun({ name: runName(s.name), metrics: null, result: null, failure: `failed: ${inPageWords(reply.error)}`, request, described });
+      return;
+    }
+    recordResult(runName(s.name), reply.report.metrics, reply.report.result, request, described);
+  });
   let replies;
   try {
     replies = await batchPool.map(surfaces.map((s) => ({ kind: 'rrc', bytes: s.bytes, request })), (k, reply, done) => {
@@ -318,8 +330,10 @@ async function computeMany(surfaces, what, dropNote = '') {
         current = surfaces[k];
         // Drawn on the page's thread while the workers go on; the batch's
         // progress and cancel come back when it is drawn, if runs are left.
-        showing = compute(reply).then(() => {
-          shownState = document.body.dataset.rrcState;
+        showing = compute(reply).then((shown) => {
+          // Not shown (the form became invalid, the metrics were cancelled): the batch's state is not its.
+          shownState = shown ? document.body.dataset.rrcState : 'cancelled';
+          drawn = shown;
           if (finished < surfaces.length) showRunning();
         });
         mine = surfaceToken;
@@ -328,23 +342,26 @@ async function computeMany(surfaces, what, dropNote = '') {
     }, { settle: true, order: batchOrder(surfaces, shown) });
   } catch (e) {
     await showing;
-    bar.hidden = true;
-    $('rrc-cancel').hidden = true;
-    clearRrc('batch cancelled');
-    answerCancelled(`${surfaces.length} ${what}`);
-    document.body.dataset.rrcState = 'cancelled';
-    $('compare-progress').textContent = e.message === 'cancelled' ? 'Batch cancelled.' : `The batch stopped: ${inPageWords(e.message)}`;
+    // The runs that ended before the cancel are kept, the shown one too.
+    const kept = (e.results ?? []).filter(Boolean).length;
+    record(e.results ?? []);
+    if (surfaceToken === mine) {
+      bar.hidden = true;
+      $('rrc-cancel').hidden = true;
+      if (drawn) {
+        reanswer();
+        document.body.dataset.rrcState = shownState;
+      } else {
+        clearRrc('batch cancelled');
+        answerCancelled(`${surfaces.length} ${what}`);
+        document.body.dataset.rrcState = 'cancelled';
+      }
+    }
+    const stopped = e.message === 'cancelled' ? 'Batch cancelled' : `The batch stopped: ${inPageWords(e.message)}`;
+    $('compare-progress').textContent = kept ? `${stopped}; ${kept} of ${surfaces.length} ${what} computed, in the comparison.` : `${stopped}.`;
     return false;
   }
-  const described = describeRun(request);
-  surfaces.forEach((s, k) => {
-    const reply = replies[k];
-    if (!reply.ok) {
-      recordRun({ name: runName(s.name), metrics: null, result: null, failure: `failed: ${inPageWords(reply.error)}`, request, described });
-      return;
-    }
-    recordResult(runName(s.name), reply.report.metrics, reply.report.result, request, described);
-  });
+  record(replies);
   if (showing) {
     await showing;
     if (surfaceToken === mine) {

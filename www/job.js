@@ -123,6 +123,8 @@ export class WorkerPool {
     await Promise.all(this.jobs.slice(0, lanes).map(lane));
     if (failed) {
       this.cancel();
+      // The runs that ended before it, for the caller to keep (undefined: not run).
+      failed.results = results;
       throw failed;
     }
     return results;

@@ -5,8 +5,10 @@
 # chip seal (resampled to 0.5 mm) correlated across by exp(-|dy|/l)
 # (src/texture/correlated_area.rs); l = inf is the extrusion of one line,
 # whose 3D run is its 2D run. For each l: the mean over the seeds of the 3D
-# RRC_texture, its ratio to the mean 2D run (l = inf), and the lateral
-# statistics of the first seed's area across (src/texture/lateral.rs).
+# RRC_texture, its ratio to the mean 2D run (l = inf), each seed's ratio, the
+# lateral statistics of the first seed's area across (src/texture/lateral.rs:
+# apparent correlation length, RMS across, spread of the tops), and the first
+# seed's belt loss and the tread's loss above the smooth road's (W).
 #
 #   bash docs/studies/lateral_correlation.sh [TEXROLL] [SEEDS]
 set -euo pipefail
@@ -16,26 +18,29 @@ profile=www/samples/captif_chipseal_station1.dat
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 json() { python3 -c "import json,sys; print(json.load(sys.stdin)$1)"; }
-echo "l_mm mean_rrc_texture_3d ratio_to_2d per_seed apparent_l_mm tops_spread_mm"
-for l in inf 50 20 10 5 2; do
+echo "l_mm mean_rrc_texture_3d ratio_to_2d per_seed apparent_l_mm rms_across_mm tops_spread_mm belt_w tread_w"
+for l in inf 50 25 20 10 5 2; do
   runs=()
   for seed in $seeds; do
     "$bin" synth --surrogate-of "$profile" --grid-mm 0.5 --width-mm 200 --line-spacing-mm 2 \
       --lateral-correlation-mm "$l" --seed "$seed" --out "$dir/area-$seed.txt"
-    runs+=("$(TEXROLL_THREADS=1 "$bin" rrc "$dir/area-$seed.txt" --json | json "['rrc_texture']")")
+    TEXROLL_THREADS=1 "$bin" rrc "$dir/area-$seed.txt" --json > "$dir/run-$seed.json"
+    runs+=("$(json "['rrc_texture']" < "$dir/run-$seed.json")")
   done
   first=${seeds%% *}
   stats=$("$bin" lateral "$dir/area-$first.txt" --json 2>/dev/null || echo '{}')
   [ "$l" = inf ] && two_d=("${runs[@]}")
-  python3 - "$l" "$stats" "${#runs[@]}" "${runs[@]}" "${two_d[@]}" <<'PY'
+  python3 - "$l" "$stats" "$dir/run-$first.json" "${#runs[@]}" "${runs[@]}" "${two_d[@]}" <<'PY'
 import json, sys
-l, stats, n = sys.argv[1], json.loads(sys.argv[2]), int(sys.argv[3])
-runs = [float(v) for v in sys.argv[4:4 + n]]
-two_d = [float(v) for v in sys.argv[4 + n:]]
+l, stats, n = sys.argv[1], json.loads(sys.argv[2]), int(sys.argv[4])
+energy = json.load(open(sys.argv[3]))["energy"]
+runs = [float(v) for v in sys.argv[5:5 + n]]
+two_d = [float(v) for v in sys.argv[5 + n:]]
 mean = sum(runs) / n
 ratio = mean / (sum(two_d) / len(two_d))
 fmt = lambda v: "-" if v is None else f"{v:.2f}"
 print(l, f"{mean:.3e}", f"{ratio:.3f}", " ".join(f"{r / d:.2f}" for r, d in zip(runs, two_d)),
-      fmt(stats.get("correlation_length_mm")), fmt(stats.get("tops_spread_mm")))
+      fmt(stats.get("correlation_length_mm")), fmt(stats.get("rms_mm")), fmt(stats.get("tops_spread_mm")),
+      f"{energy['belt_damping_w']:.1f}", f"{energy['tread_damping_w'] - energy['tread_smooth_road_w']:.2f}")
 PY
 done

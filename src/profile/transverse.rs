@@ -34,15 +34,18 @@ pub fn read_transverse(text: &str) -> Result<TransverseLines, ReadError> {
                 .map(|v| {
                     v.trim()
                         .parse::<f64>()
-                        .map_err(|_| bad(i + 1, format!("`{}` is not a number", v.trim())))
+                        .ok()
+                        .filter(|x| x.is_finite())
+                        .ok_or_else(|| bad(i + 1, format!("`{}` is not a finite number", v.trim())))
                 })
                 .collect::<Result<Vec<f64>, _>>()?;
             Ok((i + 1, numbers))
         })
         .collect::<Result<_, ReadError>>()?;
     if rows.len() < 2 || rows.len() % 2 != 0 {
+        let last = rows.last().map_or(1, |(line, _)| *line);
         return Err(bad(
-            rows.len(),
+            last,
             "transverse profiles come in pairs of lines: positions, then heights",
         ));
     }
@@ -50,7 +53,13 @@ pub fn read_transverse(text: &str) -> Result<TransverseLines, ReadError> {
     let mut lines = Vec::new();
     for pair in rows.chunks(2) {
         let ((at, positions), (hat, heights)) = (&pair[0], &pair[1]);
-        if positions.len() < 4 || heights.len() != positions.len() || positions[0] != heights[0] {
+        if positions.len() < 4 {
+            return Err(bad(
+                *at,
+                "a line of positions needs a timestamp and at least 3 positions",
+            ));
+        }
+        if heights.len() != positions.len() || positions[0] != heights[0] {
             return Err(bad(
                 *hat,
                 format!(
@@ -90,5 +99,13 @@ mod tests {
         assert_eq!(t.lines[1][2], -94.3e-3);
         let e = read_transverse("1,0,0.5,1,1.5\n1,-95,-95.2\n").unwrap_err().to_string();
         assert!(e.contains("line 2"), "{e}");
+        let e = read_transverse("1,0,0.5,1,1.5\n1,-95,nan,-95.1,-95\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 2") && e.contains("finite"), "{e}");
+        let e = read_transverse("1,0,0.5,1,1.5\n1,-95,-95.2,-95.1,-95\n2,0,0.5,1,1.5\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 3") && e.contains("pairs"), "{e}");
     }
 }

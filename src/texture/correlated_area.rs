@@ -56,18 +56,43 @@ pub fn laterally_correlated(
     }
     let rho = (-line_spacing_m / correlation_m).exp();
     let fresh = (1.0 - rho * rho).max(0.0).sqrt();
+    if fresh == 0.0 {
+        // ℓ = ∞: the extrusion of the first surrogate, to the bit.
+        let mut s = Surface::extruded(profile.spacing_m, &line, ny, line_spacing_m);
+        s.report.format = "synthesized".into();
+        return Ok(s);
+    }
+    // The recursion mixes the zero-mean parts; the mean is added once, so
+    // that every line keeps the profile's (a mixed mean would grow across
+    // by √((1 + ρ)/(1 − ρ))).
+    let mean = line.iter().sum::<f64>() / nx as f64;
+    line.iter_mut().for_each(|h| *h -= mean);
     let mut s = Surface::extruded(profile.spacing_m, &vec![0.0; nx], ny, line_spacing_m);
     s.report.format = "synthesized".into();
     for j in 0..ny {
-        if j > 0 && fresh > 0.0 {
-            let new = surrogate(profile, seed.wrapping_add(j as u64)).heights_m;
+        if j > 0 {
+            let new = surrogate(profile, line_seed(seed, j)).heights_m;
+            let new_mean = new.iter().sum::<f64>() / nx as f64;
             for (h, n) in line.iter_mut().zip(&new) {
-                *h = rho * *h + fresh * n;
+                *h = rho * *h + fresh * (n - new_mean);
             }
         }
-        s.heights_m[j * nx..(j + 1) * nx].copy_from_slice(&line);
+        for (out, h) in s.heights_m[j * nx..(j + 1) * nx].iter_mut().zip(&line) {
+            *out = h + mean;
+        }
     }
     Ok(s)
+}
+
+/// The seed of line j > 0 of the area of `seed`: SplitMix64 of both
+/// (Steele, Lea & Flood, OOPSLA 2014), so that two areas' lines never share
+/// a surrogate (seed + j would make the area of seed 2 that of seed 1
+/// shifted by a line).
+fn line_seed(seed: u64, j: usize) -> u64 {
+    let mut z = seed ^ (j as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
 }
 
 #[cfg(test)]
@@ -93,7 +118,7 @@ mod tests {
         let p = profile();
         let s = laterally_correlated(&p, f64::INFINITY, 0.1, 5e-3, 3).unwrap();
         let first = &s.heights_m[..s.nx];
-        assert_eq!(first, &surrogate(&p, 3).heights_m[..]);
+        assert!(first == &surrogate(&p, 3).heights_m[..]);
         assert!(s.heights_m.chunks(s.nx).all(|l| l == first));
     }
 
@@ -117,5 +142,23 @@ mod tests {
         let p0 = power(&surrogate(&p, 7).heights_m);
         assert!((mean_line_power / p0 - 1.0).abs() < 0.1, "{}", mean_line_power / p0);
         assert!(laterally_correlated(&p, 0.0, 0.4, 0.5e-3, 7).is_err());
+    }
+
+    #[test]
+    fn every_line_keeps_the_profiles_mean_and_two_seeds_share_no_line() {
+        // A profile 95 mm below its zero, as a laser's range offset puts it.
+        let mut p = profile();
+        p.heights_m.iter_mut().for_each(|z| *z -= 0.095);
+        let mean = |z: &[f64]| z.iter().sum::<f64>() / z.len() as f64;
+        let own = mean(&surrogate(&p, 1).heights_m);
+        let a = laterally_correlated(&p, 50e-3, 0.2, 2e-3, 1).unwrap();
+        for line in a.heights_m.chunks(a.nx) {
+            assert!((mean(line) - own).abs() < 1e-12, "{} vs {own}", mean(line));
+        }
+        let b = laterally_correlated(&p, 2e-3, 0.2, 2e-3, 2).unwrap();
+        let c = laterally_correlated(&p, 2e-3, 0.2, 2e-3, 1).unwrap();
+        for (k, line) in b.heights_m.chunks(b.nx).enumerate().skip(1) {
+            assert!(c.heights_m.chunks(c.nx).all(|other| other != line), "line {k}");
+        }
     }
 }

@@ -53,7 +53,8 @@ pub fn lateral_stats(lines: &[Vec<f64>], spacing_m: f64, top_window_m: f64) -> O
     if m2.sqrt() <= 1e-9 {
         return None;
     }
-    let half_window = ((top_window_m / 2.0) / spacing_m).round().max(1.0) as usize;
+    let longest = detrended.iter().map(Vec::len).max().unwrap_or(0);
+    let half_window = ((top_window_m / 2.0) / spacing_m).round().clamp(1.0, longest as f64) as usize;
     let tops: Vec<f64> = detrended.iter().flat_map(|l| tops_of(l, half_window)).collect();
     let tops_mean = tops.iter().sum::<f64>() / tops.len().max(1) as f64;
     let tops_var = tops.iter().map(|t| (t - tops_mean).powi(2)).sum::<f64>() / tops.len().max(1) as f64;

@@ -543,8 +543,12 @@ test('cancel stops a running batch; several files upload into the comparison', a
   await page.click('#compare-all');
   await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
   await page.click('#rrc-cancel');
-  await page.waitForFunction(() => document.getElementById('compare-progress').textContent === 'Batch cancelled.', null, { timeout: 60000 });
-  assert.equal(await page.locator('#compare-body tr').count(), rowsBefore, 'no surface added by the cancelled batch');
+  await page.waitForFunction(() => /^Batch cancelled/.test(document.getElementById('compare-progress').textContent), null, { timeout: 60000 });
+  // The runs that ended before the cancel are kept (on a fast machine one may have), none other.
+  const kept = Number((await page.textContent('#compare-progress')).match(/; (\d) of 3 samples computed/)?.[1] ?? 0);
+  assert.ok(kept < 3, 'the batch was stopped before its end');
+  const rowsAfter = await page.locator('#compare-body tr').count();
+  assert.ok(rowsAfter <= rowsBefore + kept, `${rowsAfter} rows: no surface beyond the kept ones`);
   const sine = join(root, 'www', 'samples', 'generated_sine_10mm.csv');
   const random = join(root, 'www', 'samples', 'generated_random_macrotexture.txt');
   await page.setInputFiles('#file', [sine, random]);

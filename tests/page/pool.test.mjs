@@ -56,7 +56,8 @@ test('a batch shows its last surface as soon as that run is in, and its answer a
   await page.click('#compare-all');
   await page.waitForFunction(() => document.getElementById('answer-name').textContent === 'generated_sine_10mm.csv'
     && document.getElementById('answer').dataset.state === 'done', null, { timeout: 120000 });
-  assert.match(await page.textContent('#compare-progress'), /^1 of 3 samples computed \(1 worker\)…$/);
+  // Drawn while the others still run (how many are left depends on the machine's speed).
+  assert.match(await page.textContent('#compare-progress'), /^[12] of 3 samples computed \(1 worker\)…$/);
   assert.equal(await page.evaluate(() => document.body.dataset.rrcState), 'running');
   assert.equal(await page.isVisible('#rrc-cancel'), true, 'the rest of the batch can still be cancelled');
   await page.waitForFunction(() => document.getElementById('compare-progress').textContent === 'All samples computed.', null, { timeout: 180000 });
@@ -64,11 +65,33 @@ test('a batch shows its last surface as soon as that run is in, and its answer a
   assert.equal(await page.isVisible('#rrc-cancel'), false);
   const rows = await comparisonOnPage(page);
   assert.deepEqual(rows.map((r) => r.name), ['captif_chipseal_station1.dat', 'generated_random_macrotexture.txt', 'generated_sine_10mm.csv']);
-  // The verdict is against the rows that came in after the sine was shown.
-  const lowest = rows.reduce((a, b) => (Number(b.rrc_total) < Number(a.rrc_total) ? b : a));
+  // The verdict is against the rows that came in after the sine was shown:
+  // when it was drawn only the page's first surface (the chip seal) was there.
+  const others = rows.filter((r) => r.name !== 'generated_sine_10mm.csv');
+  const best = others.reduce((a, b) => (Number(b.rrc_total) < Number(a.rrc_total) ? b : a));
+  assert.equal(best.name, 'generated_random_macrotexture.txt', 'the surface the verdict must name came in after the sine');
   const verdict = await page.textContent('#answer-verdict');
-  if (lowest.name === 'generated_sine_10mm.csv') assert.match(verdict, /^The lowest surface here/);
-  else assert.match(verdict, new RegExp(`over the lowest surface here at these settings \\(${lowest.name.replace('.', '\\.')}\\)`));
+  assert.match(verdict, /generated_random_macrotexture\.txt/);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('a batch cancelled after its shown surface was drawn keeps that surface and the runs that ended', async () => {
+  const { page, problems } = await openPage(site, undefined, { workers: 1 });
+  await page.click('#compare-all');
+  await page.waitForFunction(() => document.getElementById('answer-name').textContent === 'generated_sine_10mm.csv'
+    && document.getElementById('answer').dataset.state === 'done', null, { timeout: 120000 });
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  await page.click('#rrc-cancel');
+  await page.waitForFunction(() => /^Batch cancelled/.test(document.getElementById('compare-progress').textContent), null, { timeout: 60000 });
+  assert.match(await page.textContent('#compare-progress'), /^Batch cancelled; [12] of 3 samples computed, in the comparison\.$/);
+  // The sine stays the page's, with the CLI's number, and its row is kept.
+  assert.equal(await page.textContent('#answer-name'), 'generated_sine_10mm.csv');
+  const sine = rrcText(cliJson('rrc', join(samples, 'generated_sine_10mm.csv')).rrc_total);
+  assert.equal(await page.textContent('[data-answer="rrc_total"]'), sine);
+  const rows = await comparisonOnPage(page);
+  assert.equal(rows.find((r) => r.name === 'generated_sine_10mm.csv')?.rrc_total, sine);
+  assert.equal(await page.evaluate(() => document.body.dataset.rrcState), 'done');
   assert.deepEqual(problems, []);
   await page.close();
 });

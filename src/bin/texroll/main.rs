@@ -303,7 +303,13 @@ fn run(cli: Cli) -> Result<(), String> {
                 Ok(())
             } else {
                 for p in texroll::request::PARAMETERS {
-                    println!("--{:<26} {:<36} {}", p.flag, p.field, p.flag_unit);
+                    // A flexible road's rows have no flag: they come in road-fit's file.
+                    let flag = if p.flag.is_empty() {
+                        "(--road FIT.json)".to_string()
+                    } else {
+                        format!("--{}", p.flag)
+                    };
+                    println!("{flag:<28} {:<36} {}", p.field, p.flag_unit);
                 }
                 Ok(())
             }

@@ -69,6 +69,18 @@ pub fn run(args: RrcArgs) -> Result<(), String> {
                 .into(),
         );
     }
+    // A --modal file is its own tyre: the flags that build one would be carried and not run.
+    let builds_a_tyre = ["columns", "max-circ-order", "texture-clearance-mm"]
+        .iter()
+        .find(|f| args.model.get(f).is_some())
+        .map(|f| f.to_string())
+        .or_else(|| args.belt.construction.values.first().map(|(p, _)| p.flag.to_string()))
+        .or_else(|| args.belt.tyre_file.as_ref().map(|_| "tyre-file".to_string()));
+    if let (Some(_), Some(flag)) = (&args.modal, builds_a_tyre) {
+        return Err(format!(
+            "--{flag} builds the tyre; a --modal file brings its own tyre, grid and modes"
+        ));
+    }
     if args.modal.is_some() && args.belt.belt_damping_ratio.is_some() {
         return Err(
             "--belt-damping-ratio damps the built-in belt's modes; a --modal file's modes carry their own damping"
