@@ -1135,4 +1135,25 @@ fn lateral_statistics_of_transverse_profiles_and_of_a_correlated_area() {
     // A correlation length of 0 is refused by name.
     let zero = synth("0");
     assert!(String::from_utf8_lossy(&zero.stderr).contains("lateral_correlation_mm"));
+    // The long waves alike in every line: written, and a cut of 0 refused by name.
+    let alike = |mm: &str| {
+        texroll(&[
+            "synth",
+            "--surrogate-of",
+            sample,
+            "--width-mm",
+            "40",
+            "--lateral-correlation-mm",
+            "4",
+            "--alike-above-mm",
+            mm,
+            "--out",
+            area.to_str().unwrap(),
+        ])
+    };
+    assert!(alike("50").status.success());
+    assert!(std::fs::read_to_string(&area)
+        .unwrap()
+        .contains("waves above 50 mm alike in every line"));
+    assert!(String::from_utf8_lossy(&alike("0").stderr).contains("alike_above_mm"));
 }

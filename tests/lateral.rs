@@ -52,7 +52,7 @@ fn the_3d_run_is_the_2d_run_when_the_lines_are_alike_and_falls_as_they_decorrela
     let line = sample();
     let request = RrcRequest::default();
     let three_d = |l_m: f64| {
-        let area = laterally_correlated(&line, l_m, 0.22, 5e-3, 1).unwrap();
+        let area = laterally_correlated(&line, l_m, 0.22, 5e-3, 1, f64::INFINITY).unwrap();
         let (r, _) = run_surface(&area, &request, &mut |_| true).unwrap();
         assert!(r.converged, "{l_m}: {:?}", r.failure);
         r.rrc_texture

@@ -10,10 +10,16 @@
 # apparent correlation length, RMS across, spread of the tops), and the first
 # seed's belt loss and the tread's loss above the smooth road's (W).
 #
-#   bash docs/studies/lateral_correlation.sh [TEXROLL] [SEEDS]
+# With ALIKE_MM, waves longer than it stay alike in every line and only the
+# shorter ones are mixed (50: the mega texture and the unevenness alike,
+# ISO 13473-1's macrotexture mixed).
+#
+#   bash docs/studies/lateral_correlation.sh [TEXROLL] [SEEDS] [ALIKE_MM]
 set -euo pipefail
 bin=${1:-target/release/texroll}
 seeds=${2:-1 2 3 4}
+alike=()
+[ -n "${3:-}" ] && alike=(--alike-above-mm "$3")
 profile=www/samples/captif_chipseal_station1.dat
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -23,7 +29,7 @@ for l in inf 50 25 20 10 5 2; do
   runs=()
   for seed in $seeds; do
     "$bin" synth --surrogate-of "$profile" --grid-mm 0.5 --width-mm 200 --line-spacing-mm 2 \
-      --lateral-correlation-mm "$l" --seed "$seed" --out "$dir/area-$seed.txt"
+      --lateral-correlation-mm "$l" "${alike[@]}" --seed "$seed" --out "$dir/area-$seed.txt"
     TEXROLL_THREADS=1 "$bin" rrc "$dir/area-$seed.txt" --json > "$dir/run-$seed.json"
     runs+=("$(json "['rrc_texture']" < "$dir/run-$seed.json")")
   done

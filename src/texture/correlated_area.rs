@@ -19,7 +19,10 @@
 //! Jenkins & Reinsel (Time Series Analysis, §3.2.4) sampled at Δy. The
 //! covariance is separable (the same across at every wavelength along), a
 //! model's simplification: a real road's stones make short waves less
-//! alike across than long ones.
+//! alike across than long ones. With `alike_above_m`, the waves longer than
+//! it are the first line's in every line and only the shorter ones are
+//! mixed: at 50 mm, the mega texture and the unevenness (ISO 13473-1: above
+//! 50 mm) stay alike across a tread and the macrotexture decorrelates.
 
 use super::synth::surrogate;
 use crate::error::{check_range, Error};
@@ -27,14 +30,24 @@ use crate::profile::{Profile, Surface};
 
 /// The area of module docs: `profile`'s spectrum along, correlation length
 /// `correlation_m` across (`f64::INFINITY`: the extrusion of one
-/// surrogate), `width_m` wide at `line_spacing_m`, reproducible by `seed`.
+/// surrogate), `width_m` wide at `line_spacing_m`, reproducible by `seed`;
+/// waves longer than `alike_above_m` alike in every line (`f64::INFINITY`:
+/// every wavelength mixed).
 pub fn laterally_correlated(
     profile: &Profile,
     correlation_m: f64,
     width_m: f64,
     line_spacing_m: f64,
     seed: u64,
+    alike_above_m: f64,
 ) -> Result<Surface, Error> {
+    if alike_above_m.is_nan() || alike_above_m <= 0.0 {
+        return Err(Error::parameter(
+            "alike_above_mm",
+            alike_above_m * 1e3,
+            "must be above 0 (inf: every wavelength mixed across)",
+        ));
+    }
     if correlation_m.is_nan() || correlation_m <= 0.0 {
         return Err(Error::parameter(
             "lateral_correlation_mm",
@@ -62,26 +75,55 @@ pub fn laterally_correlated(
         s.report.format = "synthesized".into();
         return Ok(s);
     }
-    // The recursion mixes the zero-mean parts; the mean is added once, so
-    // that every line keeps the profile's (a mixed mean would grow across
-    // by √((1 + ρ)/(1 − ρ))).
-    let mean = line.iter().sum::<f64>() / nx as f64;
-    line.iter_mut().for_each(|h| *h -= mean);
+    // The recursion mixes the zero-mean short waves; the mean and the long
+    // waves (the first line's) are added once, so that every line keeps the
+    // profile's mean (a mixed mean would grow across by √((1 + ρ)/(1 − ρ))).
+    let (common, short) = split_at(&line, profile.spacing_m, alike_above_m);
+    line = short;
     let mut s = Surface::extruded(profile.spacing_m, &vec![0.0; nx], ny, line_spacing_m);
     s.report.format = "synthesized".into();
     for j in 0..ny {
         if j > 0 {
-            let new = surrogate(profile, line_seed(seed, j)).heights_m;
-            let new_mean = new.iter().sum::<f64>() / nx as f64;
+            let (_, new) = split_at(
+                &surrogate(profile, line_seed(seed, j)).heights_m,
+                profile.spacing_m,
+                alike_above_m,
+            );
             for (h, n) in line.iter_mut().zip(&new) {
-                *h = rho * *h + fresh * (n - new_mean);
+                *h = rho * *h + fresh * n;
             }
         }
-        for (out, h) in s.heights_m[j * nx..(j + 1) * nx].iter_mut().zip(&line) {
-            *out = h + mean;
+        for ((out, h), c) in s.heights_m[j * nx..(j + 1) * nx].iter_mut().zip(&line).zip(&common) {
+            *out = h + c;
         }
     }
     Ok(s)
+}
+
+/// `z` as (its mean and the waves longer than `cutoff_m`, the shorter
+/// waves), split by its discrete Fourier transform over its own length, over
+/// which a surrogate is periodic; `f64::INFINITY` keeps only the mean.
+fn split_at(z: &[f64], spacing_m: f64, cutoff_m: f64) -> (Vec<f64>, Vec<f64>) {
+    use rustfft::num_complex::Complex;
+    let n = z.len();
+    let mut spectrum: Vec<Complex<f64>> = z.iter().map(|&v| Complex::new(v, 0.0)).collect();
+    crate::util::fft::forward(n).process(&mut spectrum);
+    // Harmonic k has the wavelength n Δx / k: long where k < n Δx / cutoff.
+    let long_below = (n as f64 * spacing_m / cutoff_m).ceil() as usize;
+    let mut long = spectrum.clone();
+    for (k, (l, s)) in long.iter_mut().zip(spectrum.iter_mut()).enumerate() {
+        let harmonic = k.min(n - k);
+        if harmonic == 0 || harmonic < long_below {
+            *s = Complex::new(0.0, 0.0);
+        } else {
+            *l = Complex::new(0.0, 0.0);
+        }
+    }
+    let back = |mut c: Vec<Complex<f64>>| {
+        crate::util::fft::inverse(n).process(&mut c);
+        c.iter().map(|v| v.re / n as f64).collect::<Vec<f64>>()
+    };
+    (back(long), back(spectrum))
 }
 
 /// The seed of line j > 0 of the area of `seed`: SplitMix64 of both
@@ -116,7 +158,7 @@ mod tests {
     #[test]
     fn infinite_correlation_is_the_extrusion_of_one_surrogate() {
         let p = profile();
-        let s = laterally_correlated(&p, f64::INFINITY, 0.1, 5e-3, 3).unwrap();
+        let s = laterally_correlated(&p, f64::INFINITY, 0.1, 5e-3, 3, f64::INFINITY).unwrap();
         let first = &s.heights_m[..s.nx];
         assert!(first == &surrogate(&p, 3).heights_m[..]);
         assert!(s.heights_m.chunks(s.nx).all(|l| l == first));
@@ -126,7 +168,7 @@ mod tests {
     fn lines_are_correlated_across_by_the_length_asked() {
         // Across at x = const: the lateral lines of the area.
         let p = profile();
-        let s = laterally_correlated(&p, 4e-3, 0.4, 0.5e-3, 7).unwrap();
+        let s = laterally_correlated(&p, 4e-3, 0.4, 0.5e-3, 7, f64::INFINITY).unwrap();
         let across: Vec<Vec<f64>> = (0..s.nx)
             .step_by(10)
             .map(|ix| (0..s.ny).map(|iy| s.heights_m[iy * s.nx + ix]).collect())
@@ -141,7 +183,24 @@ mod tests {
         let mean_line_power = s.heights_m.chunks(s.nx).map(power).sum::<f64>() / s.ny as f64;
         let p0 = power(&surrogate(&p, 7).heights_m);
         assert!((mean_line_power / p0 - 1.0).abs() < 0.1, "{}", mean_line_power / p0);
-        assert!(laterally_correlated(&p, 0.0, 0.4, 0.5e-3, 7).is_err());
+        assert!(laterally_correlated(&p, 0.0, 0.4, 0.5e-3, 7, f64::INFINITY).is_err());
+    }
+
+    #[test]
+    fn waves_longer_than_the_cut_are_alike_in_every_line() {
+        // The test profile's waves are 50/k mm: above 20 mm, k = 1 and 2.
+        let p = profile();
+        let a = laterally_correlated(&p, 1e-3, 0.05, 1e-3, 5, 20e-3).unwrap();
+        let lines: Vec<&[f64]> = a.heights_m.chunks(a.nx).collect();
+        let (long0, _) = split_at(lines[0], p.spacing_m, 20e-3);
+        for line in &lines[1..] {
+            let (long, short) = split_at(line, p.spacing_m, 20e-3);
+            let gap = long.iter().zip(&long0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            assert!(gap < 1e-15, "{gap}");
+            // The short waves differ from line to line.
+            assert!(short.iter().zip(lines[0]).any(|(s, z)| (s - z).abs() > 1e-6));
+        }
+        assert!(laterally_correlated(&p, 1e-3, 0.05, 1e-3, 5, 0.0).is_err());
     }
 
     #[test]
@@ -151,12 +210,12 @@ mod tests {
         p.heights_m.iter_mut().for_each(|z| *z -= 0.095);
         let mean = |z: &[f64]| z.iter().sum::<f64>() / z.len() as f64;
         let own = mean(&surrogate(&p, 1).heights_m);
-        let a = laterally_correlated(&p, 50e-3, 0.2, 2e-3, 1).unwrap();
+        let a = laterally_correlated(&p, 50e-3, 0.2, 2e-3, 1, f64::INFINITY).unwrap();
         for line in a.heights_m.chunks(a.nx) {
             assert!((mean(line) - own).abs() < 1e-12, "{} vs {own}", mean(line));
         }
-        let b = laterally_correlated(&p, 2e-3, 0.2, 2e-3, 2).unwrap();
-        let c = laterally_correlated(&p, 2e-3, 0.2, 2e-3, 1).unwrap();
+        let b = laterally_correlated(&p, 2e-3, 0.2, 2e-3, 2, f64::INFINITY).unwrap();
+        let c = laterally_correlated(&p, 2e-3, 0.2, 2e-3, 1, f64::INFINITY).unwrap();
         for (k, line) in b.heights_m.chunks(b.nx).enumerate().skip(1) {
             assert!(c.heights_m.chunks(c.nx).all(|other| other != line), "line {k}");
         }

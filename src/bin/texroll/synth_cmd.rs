@@ -40,6 +40,12 @@ pub struct SynthArgs {
     /// extrusion; docs/validation.md, "Texture across the tread").
     #[arg(long, requires_all = ["surrogate_of", "width_mm"])]
     lateral_correlation_mm: Option<f64>,
+    /// With --lateral-correlation-mm: waves longer than this, mm, are alike
+    /// in every line and only the shorter ones decorrelate (50: the mega
+    /// texture and the unevenness alike, ISO 13473-1's macrotexture
+    /// mixed). Default: every wavelength mixed.
+    #[arg(long, requires = "lateral_correlation_mm")]
+    alike_above_mm: Option<f64>,
     /// Line spacing across of an area scan, mm.
     #[arg(long, default_value_t = 2.0)]
     line_spacing_mm: f64,
@@ -118,10 +124,14 @@ fn write_correlated_area(args: &SynthArgs, path: &PathBuf, width_mm: f64) -> Res
         width_mm / 1e3,
         args.line_spacing_mm / 1e3,
         args.seed,
+        args.alike_above_mm.map_or(f64::INFINITY, |mm| mm / 1e3),
     )
     .map_err(|e| e.to_string())?;
+    let alike = args
+        .alike_above_mm
+        .map_or(String::new(), |mm| format!(", waves above {mm} mm alike in every line"));
     let origin = format!(
-        "random-phase surrogates of {} correlated across by exp(-|dy|/{correlation_mm} mm), seed {}",
+        "random-phase surrogates of {} correlated across by exp(-|dy|/{correlation_mm} mm){alike}, seed {}",
         path.display(),
         args.seed
     );
