@@ -1107,8 +1107,10 @@ fn lateral_statistics_of_transverse_profiles_and_of_a_correlated_area() {
         "/www/samples/generated_random_macrotexture.txt"
     );
     let area = dir.join("area.txt");
-    let synth = |l: &str| {
-        texroll(&[
+    // An area of surrogates of the sample, 40 mm wide, with `extra`'s options.
+    let synth_with = |extra: &[&str]| {
+        let out = area.to_str().unwrap();
+        let mut args = vec![
             "synth",
             "--surrogate-of",
             sample,
@@ -1116,12 +1118,13 @@ fn lateral_statistics_of_transverse_profiles_and_of_a_correlated_area() {
             "40",
             "--line-spacing-mm",
             "1",
-            "--lateral-correlation-mm",
-            l,
             "--out",
-            area.to_str().unwrap(),
-        ])
+            out,
+        ];
+        args.extend_from_slice(extra);
+        texroll(&args)
     };
+    let synth = |l: &str| synth_with(&["--lateral-correlation-mm", l]);
     assert!(synth("4").status.success());
     let v: serde_json::Value =
         serde_json::from_slice(&texroll(&["lateral", area.to_str().unwrap(), "--json"]).stdout).unwrap();
@@ -1136,21 +1139,7 @@ fn lateral_statistics_of_transverse_profiles_and_of_a_correlated_area() {
     let zero = synth("0");
     assert!(String::from_utf8_lossy(&zero.stderr).contains("lateral_correlation_mm"));
     // The long waves alike in every line: written, and a cut of 0 refused by name.
-    let alike = |mm: &str| {
-        texroll(&[
-            "synth",
-            "--surrogate-of",
-            sample,
-            "--width-mm",
-            "40",
-            "--lateral-correlation-mm",
-            "4",
-            "--alike-above-mm",
-            mm,
-            "--out",
-            area.to_str().unwrap(),
-        ])
-    };
+    let alike = |mm: &str| synth_with(&["--lateral-correlation-mm", "4", "--alike-above-mm", mm]);
     assert!(alike("50").status.success());
     assert!(std::fs::read_to_string(&area)
         .unwrap()
