@@ -330,10 +330,10 @@ async function computeMany(surfaces, what, dropNote = '') {
         current = surfaces[k];
         // Drawn on the page's thread while the workers go on; the batch's
         // progress and cancel come back when it is drawn, if runs are left.
-        showing = compute(reply).then((shown) => {
-          // Not shown (the form became invalid, the metrics were cancelled): the batch's state is not its.
-          shownState = shown ? document.body.dataset.rrcState : 'cancelled';
-          drawn = shown;
+        showing = compute(reply).then((onPage) => {
+          // Not drawn (the form became invalid, the metrics were cancelled): the batch's state is not its.
+          shownState = onPage ? document.body.dataset.rrcState : 'cancelled';
+          drawn = onPage;
           if (finished < surfaces.length) showRunning();
         });
         mine = surfaceToken;
