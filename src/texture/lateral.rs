@@ -1,7 +1,7 @@
 //! How texture varies across the tyre: statistics of transverse profiles
 //! (lines across the driving direction), to hold a synthesized area against
 //! a real road's (issue 29; `../shared/data/captif_transverse_cpx_demo.csv`,
-//! nine transverse lines of a chip seal).
+//! nine transverse lines of a CAPTIF surface).
 //!
 //! Each transverse line is detrended (least-squares line, as the amplitude
 //! metrics are: ISO 13473-4 §9.2), and the statistics are pooled over the
