@@ -75,6 +75,11 @@ impl Surface {
         &self.heights_m[iy * self.nx..(iy + 1) * self.nx]
     }
 
+    /// The heights across the scan at point `ix` along it, one per line.
+    pub fn across(&self, ix: usize) -> Vec<f64> {
+        (0..self.ny).map(|iy| self.heights_m[iy * self.nx + ix]).collect()
+    }
+
     pub fn length_m(&self) -> f64 {
         self.spacing_x_m * self.nx.saturating_sub(1) as f64
     }

@@ -169,10 +169,7 @@ mod tests {
         // Across at x = const: the lateral lines of the area.
         let p = profile();
         let s = laterally_correlated(&p, 4e-3, 0.4, 0.5e-3, 7, f64::INFINITY).unwrap();
-        let across: Vec<Vec<f64>> = (0..s.nx)
-            .step_by(10)
-            .map(|ix| (0..s.ny).map(|iy| s.heights_m[iy * s.nx + ix]).collect())
-            .collect();
+        let across: Vec<Vec<f64>> = (0..s.nx).step_by(10).map(|ix| s.across(ix)).collect();
         let l = lateral_stats(&across, 0.5e-3, 5e-3)
             .unwrap()
             .correlation_length_mm

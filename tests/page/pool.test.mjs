@@ -50,12 +50,20 @@ test('a surface picked while a batch runs stays on the page when the batch ends'
   await page.close();
 });
 
-test('a batch shows its last surface as soon as that run is in, and its answer against the rest once they are', async () => {
-  // One worker, so that the order is fixed: the shown surface (the sine) runs first.
-  const { page, problems } = await openPage(site, undefined, { workers: 1 });
-  await page.click('#compare-all');
-  await page.waitForFunction(() => document.getElementById('answer-name').textContent === 'generated_sine_10mm.csv'
+/**
+ * "Compute all samples" on one worker, so that the order is fixed: the
+ * shown surface (the sine) runs first; returns once its answer is drawn.
+ */
+async function batchUntilTheSineIsDrawn() {
+  const opened = await openPage(site, undefined, { workers: 1 });
+  await opened.page.click('#compare-all');
+  await opened.page.waitForFunction(() => document.getElementById('answer-name').textContent === 'generated_sine_10mm.csv'
     && document.getElementById('answer').dataset.state === 'done', null, { timeout: 120000 });
+  return opened;
+}
+
+test('a batch shows its last surface as soon as that run is in, and its answer against the rest once they are', async () => {
+  const { page, problems } = await batchUntilTheSineIsDrawn();
   // Drawn while the others still run (how many are left depends on the machine's speed).
   assert.match(await page.textContent('#compare-progress'), /^[12] of 3 samples computed \(1 worker\)…$/);
   assert.equal(await page.evaluate(() => document.body.dataset.rrcState), 'running');
@@ -77,10 +85,7 @@ test('a batch shows its last surface as soon as that run is in, and its answer a
 });
 
 test('a batch cancelled after its shown surface was drawn keeps that surface and the runs that ended', async () => {
-  const { page, problems } = await openPage(site, undefined, { workers: 1 });
-  await page.click('#compare-all');
-  await page.waitForFunction(() => document.getElementById('answer-name').textContent === 'generated_sine_10mm.csv'
-    && document.getElementById('answer').dataset.state === 'done', null, { timeout: 120000 });
+  const { page, problems } = await batchUntilTheSineIsDrawn();
   await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
   await page.click('#rrc-cancel');
   await page.waitForFunction(() => /^Batch cancelled/.test(document.getElementById('compare-progress').textContent), null, { timeout: 60000 });

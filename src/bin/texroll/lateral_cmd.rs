@@ -44,9 +44,7 @@ pub fn run(args: LateralArgs) -> Result<(), String> {
                     "neither transverse profiles ({transverse}) nor an area scan ({e})"
                 ))
             })?;
-            let across = (0..s.nx)
-                .map(|ix| (0..s.ny).map(|iy| s.heights_m[iy * s.nx + ix]).collect())
-                .collect();
+            let across = (0..s.nx).map(|ix| s.across(ix)).collect();
             ("an area scan's lines across", s.spacing_y_m, across)
         }
     };
