@@ -9,7 +9,8 @@
 # against RMS over three seeds), lateral (finer lateral grids),
 # pavement (RRC on flexible roads: stiffness and loss factor), anchors (the
 # categories' slopes on RMS and MPD, plate and ring, beside the published
-# anchors).
+# anchors), mechanisms (the same slopes with each loss mechanism alone and
+# together).
 # Needs the CLI built (scripts/test.sh builds target/ci/texroll; or set
 # TEXROLL_BIN). Extra CLI options for every rrc-like call go in
 # TEXROLL_OPTS, e.g. TEXROLL_OPTS="--belt-edges pinned" for the earlier tyre.
@@ -347,11 +348,8 @@ json.dump({'model': {'kind': 'one-mass', 'm1_kg': 0.0145, 'm2_kg': 0.0, 'stiffne
   rrc "$WORK/flat.csv" --road "$WORK/road.json" | row "flat (2.8 m)" soft-rubber 3.2e5 0.3
 }
 
-anchors() {
-  echo "## anchors: RRC_texture of the 18 conventional category profiles against RMS, ISO MPD (α = 3, where valid) and MPD at α = 10, plate and ring (about 2 min)"
-  # The tyres are this section's own: TEXROLL_OPTS is not applied here.
-  category_table anchors
-  local tir=tests/golden/tno_205_60_r15_keys.tir
+# The least-squares fits of anchors and mechanisms, as $WORK/fit.py.
+write_fit_py() {
   cat >"$WORK/fit.py" <<'PY'
 import sys
 # Least squares y = a + b x with the slope's 95 % interval (Student's t of
@@ -387,23 +385,54 @@ for c, rs in cats.items():
     iso = [r[3] for r in rs]
     print(f"    {c}: RRC_texture {mean(1) * 1e3:.3f}e-3, RMS {mean(2):.2f} mm, ISO MPD {' '.join(iso)} on {'/'.join(r[7] for r in rs)} of 28 baselines, MPD at alpha 10 {mean(5):.2f} mm on {'/'.join(r[6] for r in rs)}")
 PY
-  for tyre in "--belt-edges sidewalls" "--belt-edges ring" "--tyre-file $tir"; do
-    : >"$WORK/points.txt"
-    for c in ISO TLA DAC SMA DPAC PAC; do
-      for s in 1 2 3; do
-        f="$WORK/$c-$s.txt"
-        # shellcheck disable=SC2086
-        run=$("$BIN" rrc "$f" $tyre --json | field "['rrc_texture']" "['rms_mm']" "['mpd_mm']" "['rrc_smooth']")
-        mpd10=$("$BIN" metrics "$f" --spike-alpha 10 --json | field "['mpd_mm']" "['valid_segments']")
-        iso=$("$BIN" metrics "$f" --json | field "['valid_segments']")
-        echo "$c $run $mpd10 $iso" | tr -d '|' >>"$WORK/points.txt"
-      done
+}
+
+# The 18 category profiles of `category_table` run with the options "$1":
+# one line each in $WORK/points.txt (category, RRC_texture, RMS, ISO MPD,
+# RRC_smooth, MPD at alpha 10, its valid baselines, ISO's valid baselines).
+category_points() {
+  : >"$WORK/points.txt"
+  for c in ISO TLA DAC SMA DPAC PAC; do
+    for s in 1 2 3; do
+      f="$WORK/$c-$s.txt"
+      # shellcheck disable=SC2086
+      run=$("$BIN" rrc "$f" $1 --json | field "['rrc_texture']" "['rms_mm']" "['mpd_mm']" "['rrc_smooth']")
+      mpd10=$("$BIN" metrics "$f" --spike-alpha 10 --json | field "['mpd_mm']" "['valid_segments']")
+      iso=$("$BIN" metrics "$f" --json | field "['valid_segments']")
+      echo "$c $run $mpd10 $iso" | tr -d '|' >>"$WORK/points.txt"
     done
+  done
+}
+
+anchors() {
+  echo "## anchors: RRC_texture of the 18 conventional category profiles against RMS, ISO MPD (α = 3, where valid) and MPD at α = 10, plate and ring (about 2 min)"
+  # The tyres are this section's own: TEXROLL_OPTS is not applied here.
+  category_table anchors
+  local tir=tests/golden/tno_205_60_r15_keys.tir
+  write_fit_py
+  for tyre in "--belt-edges sidewalls" "--belt-edges ring" "--tyre-file $tir"; do
+    category_points "$tyre"
     printf '| %s | ' "$tyre"
     python3 "$WORK/fit.py" "$WORK/points.txt"
   done
 }
 
+mechanisms() {
+  echo "## mechanisms: the categories' slopes (18 profiles, 2D) with each loss mechanism alone and together, on the plate and the TNO file's ring (about 6 min)"
+  # The tyres and laws are this section's own: TEXROLL_OPTS is not applied here.
+  category_table mechanisms
+  write_fit_py
+  local tir=tests/golden/tno_205_60_r15_keys.tir
+  for tyre in "--belt-edges sidewalls" "--tyre-file $tir"; do
+    for laws in "" "--tread-loss-factor 0.2" "--indentation-loss-factor 0.1" "--indentation-loss-factor 0.2" \
+      "--tread-loss-factor 0.2 --indentation-loss-factor 0.2"; do
+      category_points "$tyre $laws"
+      printf '| %s | %s | ' "$tyre" "${laws:-as the seed: damper, elastic contact}"
+      python3 "$WORK/fit.py" "$WORK/points.txt" | head -1
+    done
+  done
+}
+
 sections=("$@")
-[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha zeta tread mega threed threedtrend lateral pavement anchors)
+[ ${#sections[@]} -eq 0 ] && sections=(footprint surfaces grid margin categories sweep bands alpha zeta tread mega threed threedtrend lateral pavement anchors mechanisms)
 for s in "${sections[@]}"; do "$s"; done

@@ -304,3 +304,47 @@ fn the_pages_table_is_current_and_its_fields_are_the_tables() {
         );
     }
 }
+
+#[test]
+fn the_indentations_loss_law_is_an_optional_field_of_the_tread() {
+    use texroll::contact::IndentationLoss;
+    let from = |json: &str| serde_json::from_str::<RrcRequest>(json);
+    // Left out: the seed's elastic contact spring, and written back without it.
+    let d = from("{}").unwrap();
+    assert_eq!(d.run.tread.indentation, IndentationLoss::Elastic);
+    assert!(at(&serde_json::to_value(&d).unwrap(), "run.tread.indentation_loss_factor").is_none());
+    // Given: the compound's loss factor, round trip through the JSON.
+    let r = from(r#"{"run": {"tread": {"indentation_loss_factor": 0.2}}}"#).unwrap();
+    assert_eq!(
+        r.run.tread.indentation,
+        IndentationLoss::ConstantLoss { loss_factor: 0.2 }
+    );
+    assert_eq!(
+        serde_json::from_value::<RrcRequest>(serde_json::to_value(&r).unwrap()).unwrap(),
+        r
+    );
+    // A null is named; out of the table's range is named with the range.
+    let e = from(r#"{"run": {"tread": {"indentation_loss_factor": null}}}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("run.tread.indentation_loss_factor must be a number, not null"),
+        "{e}"
+    );
+    let e = from(r#"{"run": {"tread": {"indentation_loss_factor": 0.9}}}"#)
+        .unwrap()
+        .validate()
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("run.tread.indentation_loss_factor") && e.contains("0.02"),
+        "{e}"
+    );
+    // The flag reaches the field.
+    let p = texroll::request::by_flag("indentation-loss-factor").unwrap();
+    let r = RrcRequest::default().with_parameters(&[(p, 0.1)]).unwrap();
+    assert_eq!(
+        r.run.tread.indentation,
+        IndentationLoss::ConstantLoss { loss_factor: 0.1 }
+    );
+}

@@ -59,6 +59,7 @@ fn one_node_linear_contact_solves_in_closed_form() {
         e_m: &[e],
         tread_compliance_m_per_n: &[a],
         laws: &[&law],
+        maps: None,
     };
     let sol = solver.solve(&problem, &[0.0]);
     assert!(sol.converged);
@@ -88,6 +89,7 @@ fn a_step_newton_cannot_finish_from_its_start_is_solved_from_the_free_gaps() {
         e_m: &[e],
         tread_compliance_m_per_n: &[5e-6],
         laws: &[&law],
+        maps: None,
     };
     let sol = solver.solve(&problem, &[1e-3]);
     assert!(sol.converged, "residual {}", sol.residual_m);
@@ -460,7 +462,7 @@ fn the_direct_steady_flat_road_reference_is_what_time_stepping_reaches() {
             params.tread = params.tread.with_loss_factor(eta);
         }
         let direct = flat_road_tread_dissipation_w(&t, &params).unwrap();
-        let stepped = stepped_flat_road_tread_dissipation_w(&t, &params).unwrap();
+        let stepped = stepped_flat_road_tread_dissipation_w(&t, &params).unwrap().tread_w;
         assert!(
             ((direct - stepped) / stepped).abs() < 2e-3,
             "n_t = {nt}, η = {loss_factor:?}: {direct} W vs {stepped} W"

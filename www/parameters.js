@@ -704,6 +704,24 @@ export const PARAMETERS = [
     "excludes": "tread-damping-ns-per-m"
   },
   {
+    "field": "run.tread.indentation_loss_factor",
+    "flag": "indentation-loss-factor",
+    "group": "tread",
+    "label": "indentation loss factor η",
+    "unit": "-",
+    "flag_unit": "-",
+    "scale": 1.0,
+    "min": 0.02,
+    "max": 0.5,
+    "integer": false,
+    "even": false,
+    "default": null,
+    "source": "a sensitivity option, the tread's compound in the contact spring by Lee and Radok's correspondence (J. Appl. Mech. 27, 1960); no tan δ curve of a tread compound is cited (docs/model.md, \"The local indentation's loss\")",
+    "help": "The rubber under each tread element, indented by the road's stones, loses energy as a compound of loss factor η (a Kelvin chain over 10 Hz-10 kHz, |j*| = 1 at 316 Hz, in the contact spring's hereditary law). Left out: the seed's elastic contact spring.",
+    "apply": "field",
+    "excludes": ""
+  },
+  {
     "field": "run.tread.shear_modulus_pa",
     "flag": "shear-modulus-pa",
     "group": "tread",

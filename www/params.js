@@ -31,6 +31,7 @@ const FIELDS = {
   tread_stiffness_n_per_m: ['tread-k', 'number'],
   tread_damping_ns_per_m: ['tread-d', 'number'],
   tread_loss_factor: ['tread-eta', 'number'],
+  indentation_loss_factor: ['indent-eta', 'number'],
   shear_modulus_mpa: ['tread-g', 'number'],
   rrc_smooth: ['rrc-smooth', 'number'],
   nt: ['nt', 'number'],

@@ -44,6 +44,7 @@ const MODEL_FIELDS = {
   'tread-k': { flag: 'tread-stiffness-n-per-m', label: 'Element stiffness k_l' },
   'tread-d': { flag: 'tread-damping-ns-per-m', label: 'Element damping d' },
   'tread-eta': { flag: 'tread-loss-factor', label: 'Tread loss factor η', optional: true },
+  'indent-eta': { flag: 'indentation-loss-factor', label: 'Indentation loss factor η', optional: true },
   'tread-g': { flag: 'shear-modulus-pa', perPage: 1e6, label: 'Shear modulus G' },
   'rrc-smooth': { flag: 'rrc-smooth', label: 'Smooth-road RRC' },
   nt: { flag: 'nt', label: 'Elements per step n_t' },
@@ -462,12 +463,16 @@ function renderPlots(r) {
   );
 }
 
-/** The texture power's parts, W: belt, tread beyond its smooth-road share, road. */
+/**
+ * The texture power's parts by mechanism, W: belt, tread elements and local
+ * indentation each beyond their smooth-road share, road.
+ */
 export function energyParts(r) {
   const e = r.energy;
   return [
     ['belt damping', e.belt_damping_w],
-    ['tread dampers beyond the smooth road', e.tread_damping_w - e.tread_smooth_road_w],
+    ['tread elements beyond the smooth road', e.tread_damping_w - e.tread_smooth_road_w],
+    ['local indentation beyond the smooth road', (e.indentation_damping_w ?? 0) - (e.indentation_smooth_road_w ?? 0)],
     ['flexible road', r.road_power_w ?? 0],
   ];
 }

@@ -92,6 +92,12 @@ def test_every_parameter_of_the_table_is_a_keyword_as_the_clis_flag(shared: texr
     assert close(run["rrc_texture"], native["rrc_texture"]), (run["rrc_texture"], native["rrc_texture"])
     with pytest.raises(texroll.TexrollError, match="run.tread.loss_factor"):
         texroll.make_request(tread_loss_factor=0.9)
+    # The local indentation's loss (issue 29): the CLI's --indentation-loss-factor, its energy a part of its own.
+    native = cli_json("rrc", str(SHARED), "--indentation-loss-factor", "0.2")
+    run = texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm, indentation_loss_factor=0.2)
+    assert close(run["rrc_texture"], native["rrc_texture"]), (run["rrc_texture"], native["rrc_texture"])
+    parts = run["energy"]["texture_parts"]
+    assert parts["indentation_w"] > 0 and close(sum(parts["shares"]), 1.0)
     # The tyre's construction is in the table too: radius_mm= is --radius-mm.
     r = texroll.make_request(radius_mm=330, ring_damping_ratio=0.06)
     assert r["tyre"]["tyre"]["radius_m"] == 0.33

@@ -5,6 +5,7 @@
 //! its Newton systems).
 
 pub mod dense;
+pub mod indentation_law;
 pub mod krylov;
 pub mod solver;
 pub mod stiffness;
@@ -12,7 +13,8 @@ pub mod tread;
 pub mod tread_law;
 pub mod viscoelastic;
 
+pub use indentation_law::{ContactMap, IndentationLaw};
 pub use solver::{NewtonFactors, StepProblem, StepSolution, StepSolver};
 pub use stiffness::{ContactLaw, ElementLaw};
-pub use tread::{TreadLoss, TreadParams};
+pub use tread::{IndentationLoss, TreadLoss, TreadParams};
 pub use tread_law::TreadLaw;

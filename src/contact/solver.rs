@@ -27,6 +27,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use super::indentation_law::ContactMap;
 use super::stiffness::ElementLaw;
 
 /// The data of one step for the nodes that carry a tread element (voids
@@ -40,6 +41,10 @@ pub struct StepProblem<'a> {
     pub tread_compliance_m_per_n: &'a [f64],
     /// The contact law of each solid node's road element.
     pub laws: &'a [&'a ElementLaw],
+    /// Per solid node, the step's map of its law's force to the contact
+    /// force, where the indentation has a loss law with memory
+    /// ([`super::indentation_law`]); `None`: the elastic laws as they are.
+    pub maps: Option<&'a [ContactMap]>,
 }
 
 /// The solution of a step.
@@ -381,7 +386,8 @@ impl StepSolver {
     fn residual(&self, p: &StepProblem, delta: &[f64], force: &mut [f64], slope: &mut [f64]) -> Vec<f64> {
         let n = delta.len();
         for r in 0..n {
-            let (f, k) = p.laws[r].force_and_slope(delta[r]);
+            let elastic = p.laws[r].force_and_slope(delta[r]);
+            let (f, k) = p.maps.map_or(elastic, |m| m[r].force_and_slope(elastic));
             force[r] = f;
             slope[r] = k;
         }
@@ -542,6 +548,7 @@ mod tests {
             e_m: &[0.0; 12],
             tread_compliance_m_per_n: &[5e-6; 12],
             laws: &laws,
+            maps: None,
         };
         let slope: Vec<f64> = (0..12).map(|r| 4e5 * (1.0 + 0.1 * r as f64)).collect();
         f(&p, &slope)
@@ -601,6 +608,7 @@ mod tests {
             e_m: e,
             tread_compliance_m_per_n: &compliance,
             laws: &laws,
+            maps: None,
         };
         let near: Vec<f64> = (0..12).map(|r| 1e-4 * (1.2 + (r as f64 * 0.5).sin())).collect();
         let moved: Vec<f64> = near.iter().map(|e| e + 2e-6).collect();

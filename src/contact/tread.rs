@@ -79,6 +79,59 @@ impl TryFrom<LossFields> for TreadLoss {
     }
 }
 
+/// How the rubber under a tread element loses energy where the road
+/// element's stones indent it (issue 29; [`super::indentation_law`]). In the
+/// request JSON it is the optional `indentation_loss_factor`: absent, the
+/// seed's elastic contact spring.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(try_from = "IndentationFields", into = "IndentationFields")]
+pub enum IndentationLoss {
+    /// The seed's contact spring, elastic (MODEL.md 3.2).
+    #[default]
+    Elastic,
+    /// The tread compound's constant loss factor η in the indentation, by
+    /// Lee and Radok's correspondence ([`super::indentation_law::LeeRadok`]):
+    /// the same compound as [`TreadLoss::ConstantLoss`], a sensitivity
+    /// option since no tan δ curve of a tread compound could be cited.
+    ConstantLoss { loss_factor: f64 },
+}
+
+/// [`IndentationLoss`] as the request writes it.
+#[derive(Serialize, Deserialize)]
+struct IndentationFields {
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "present_or_null"
+    )]
+    indentation_loss_factor: Option<Option<f64>>,
+}
+
+impl From<IndentationLoss> for IndentationFields {
+    fn from(loss: IndentationLoss) -> Self {
+        IndentationFields {
+            indentation_loss_factor: match loss {
+                IndentationLoss::Elastic => None,
+                IndentationLoss::ConstantLoss { loss_factor } => Some(Some(loss_factor)),
+            },
+        }
+    }
+}
+
+impl TryFrom<IndentationFields> for IndentationLoss {
+    type Error = String;
+    fn try_from(f: IndentationFields) -> Result<Self, String> {
+        match f.indentation_loss_factor {
+            Some(None) => Err(
+                "run.tread.indentation_loss_factor must be a number, not null (leave it out for the elastic contact spring)"
+                    .into(),
+            ),
+            Some(Some(loss_factor)) => Ok(IndentationLoss::ConstantLoss { loss_factor }),
+            None => Ok(IndentationLoss::Elastic),
+        }
+    }
+}
+
 /// Tread parameters, seed table 3.1 unless stated.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -105,6 +158,9 @@ pub struct TreadParams {
     /// Shear modulus of the tread rubber for the contact law, Pa: 0.6 MPa
     /// (table B.2).
     pub shear_modulus_pa: f64,
+    /// The local indentation's loss law: the seed's elastic spring by default.
+    #[serde(flatten)]
+    pub indentation: IndentationLoss,
     /// Lateral offset of the pattern between neighbouring columns, in
     /// elements (0: grooves straight across the tread).
     pub column_stagger_elements: usize,
@@ -127,6 +183,7 @@ impl Default for TreadParams {
             stiffness_n_per_m: 1.5e5,
             loss: TreadLoss::default(),
             shear_modulus_pa: 0.6e6,
+            indentation: IndentationLoss::Elastic,
             column_stagger_elements: 0,
             rib_columns: 0,
         }
@@ -146,6 +203,9 @@ impl TreadParams {
             TreadLoss::ConstantLoss { loss_factor } => request::check("run.tread.loss_factor", loss_factor)?,
         };
         request::check("run.tread.shear_modulus_pa", self.shear_modulus_pa)?;
+        if let IndentationLoss::ConstantLoss { loss_factor } = self.indentation {
+            request::check("run.tread.indentation_loss_factor", loss_factor)?;
+        }
         request::check("run.tread.column_stagger_elements", self.column_stagger_elements as f64)?;
         // Even (the table's `even`): the rib lies symmetric about the tread's centre line.
         request::check("run.tread.rib_columns", self.rib_columns as f64)?;
@@ -193,6 +253,17 @@ impl TreadParams {
                 damping_ns_per_m,
                 dt_s,
             )),
+        }
+    }
+
+    /// The local indentation's law over steps of `dt_s`
+    /// ([`super::indentation_law`]).
+    pub fn indentation_law(&self, dt_s: f64) -> std::sync::Arc<dyn super::indentation_law::IndentationLaw> {
+        match self.indentation {
+            IndentationLoss::Elastic => std::sync::Arc::new(super::indentation_law::Elastic),
+            IndentationLoss::ConstantLoss { loss_factor } => {
+                std::sync::Arc::new(super::indentation_law::LeeRadok::constant_loss(loss_factor, dt_s))
+            }
         }
     }
 

@@ -15,7 +15,8 @@ use crate::tyre::{tyre_for, TyreModel, TyreSpec};
 /// after the other in wasm, with the caller's progress and cancel), each
 /// with the given smooth-road tread reference (`None`: computed beside it);
 /// see [`crate::rolling::simulate_with_reference`].
-pub type RunOnTyre<'a> = dyn Fn(&[Profile], &TyreModel, Option<f64>) -> Vec<Result<RunResult, Error>> + 'a;
+pub type RunOnTyre<'a> =
+    dyn Fn(&[Profile], &TyreModel, Option<crate::rolling::SmoothRoadLoss>) -> Vec<Result<RunResult, Error>> + 'a;
 
 /// Runs `profiles` on a tyre whose grid clears all their peaks (README,
 /// "Grid margin"). Runs whose texture still met the grid's edge are run
@@ -282,7 +283,7 @@ pub fn run_profile_cached(
 pub fn one_after_another<'a>(
     request: &'a RrcRequest,
     progress: &'a mut dyn FnMut(Progress) -> bool,
-) -> impl Fn(&[Profile], &TyreModel, Option<f64>) -> Vec<Result<RunResult, Error>> + 'a {
+) -> impl Fn(&[Profile], &TyreModel, Option<crate::rolling::SmoothRoadLoss>) -> Vec<Result<RunResult, Error>> + 'a {
     let progress = std::cell::RefCell::new(progress);
     move |profiles, tyre, reference| {
         let mut progress = progress.borrow_mut();

@@ -470,6 +470,14 @@ pub static PARAMETERS: &[Parameter] = &[
         ..row("run.tread.loss_factor", "tread-loss-factor", Group::Tread)
     },
     Parameter {
+        label: "indentation loss factor η",
+        min: 0.02,
+        max: 0.5,
+        source: "a sensitivity option, the tread's compound in the contact spring by Lee and Radok's correspondence (J. Appl. Mech. 27, 1960); no tan δ curve of a tread compound is cited (docs/model.md, \"The local indentation's loss\")",
+        help: "The rubber under each tread element, indented by the road's stones, loses energy as a compound of loss factor η (a Kelvin chain over 10 Hz-10 kHz, |j*| = 1 at 316 Hz, in the contact spring's hereditary law). Left out: the seed's elastic contact spring.",
+        ..row("run.tread.indentation_loss_factor", "indentation-loss-factor", Group::Tread)
+    },
+    Parameter {
         label: "rubber shear modulus G",
         unit: "Pa",
         flag_unit: "Pa",

@@ -42,7 +42,7 @@ use crate::error::Error;
 use crate::profile::Profile;
 use crate::tyre::TyreModel;
 
-use super::assembly::{self, Measurement, WindowPower};
+use super::assembly::{self, Measurement, SmoothRoadLoss, WindowPower};
 use super::control::{self, settle_steps, standard_error, Layout, Phase, Run, Window};
 use super::result::{RoadSegment, RunHistories, RunResult};
 use super::start::QuasiStatic;
@@ -91,7 +91,7 @@ pub fn run_along(
     road: Road,
     tyre: &TyreModel,
     params: &RunParams,
-    smooth_tread_w: Option<f64>,
+    smooth_tread_w: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     let nt = tyre.spec.grid.nt;
@@ -225,13 +225,13 @@ fn assemble(
     mut run: Run,
     windows: Vec<Measured>,
     first: Window,
-    smooth_tread_w: f64,
+    smooth: SmoothRoadLoss,
     segments: usize,
 ) -> RunResult {
     let load = tyre.spec.operating_point.load_n;
     let nt = tyre.spec.grid.nt as f64;
     let dx = road.element_length_m;
-    let rrc_of = |w: &Measured| assembly::rrc_of_power(tyre, w.power.dissipation_w() - smooth_tread_w);
+    let rrc_of = |w: &Measured| assembly::rrc_of_power(tyre, w.power.dissipation_w() - smooth.total_w());
     let all: Vec<&Measured> = windows.iter().collect();
     let mut step_at = 0usize;
     let mut out = Vec::with_capacity(segments);
@@ -271,7 +271,7 @@ fn assemble(
     run.hist = RunHistories::default();
     let measurement = Measurement {
         power: weighted(&all),
-        smooth_tread_w,
+        smooth,
         rrc_texture_windows: all.iter().map(|w| rrc_of(w)).collect(),
         measured_steps: windows.iter().map(|w| w.steps).sum(),
         load_converged: out.iter().all(|s| s.load_error.abs() <= params.load_tolerance),

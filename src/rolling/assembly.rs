@@ -7,8 +7,24 @@
 use crate::tyre::TyreModel;
 
 use super::control::{standard_error, Run};
-use super::result::{EnergyBalance, NodeHistories, RoadBalance, RoadSegment, RunHistories, RunResult};
+use super::result::{EnergyBalance, NodeHistories, RoadBalance, RoadSegment, RunHistories, RunResult, TextureParts};
 use super::{Road, RunParams};
+
+/// The slick tyre's local losses rolling steadily on a flat road, W: the
+/// smooth-road hysteresis of the tread elements and of the local
+/// indentation, part of the smooth-road RRC and so taken off the texture
+/// part ([`super::control::smooth_tread_dissipation_w`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SmoothRoadLoss {
+    pub tread_w: f64,
+    pub indentation_w: f64,
+}
+
+impl SmoothRoadLoss {
+    pub fn total_w(&self) -> f64 {
+        self.tread_w + self.indentation_w
+    }
+}
 
 /// The power flows of one measured window (or a mean of windows), W, and
 /// its mean contact force, N.
@@ -19,6 +35,7 @@ pub(super) struct WindowPower {
     pub(super) belt_input_w: f64,
     pub(super) belt_damping_w: f64,
     pub(super) tread_damping_w: f64,
+    pub(super) indentation_damping_w: f64,
     pub(super) belt_storage_w: f64,
     pub(super) road_input_w: f64,
     pub(super) road_damping_w: f64,
@@ -33,11 +50,12 @@ impl WindowPower {
 
     /// Texture power before the smooth-road tread share: what the belt's
     /// damping dissipates of the vibration the contact forces feed in at
-    /// the fixed nodes, plus the tread dampers and the road. Dissipations,
+    /// the fixed nodes, plus the tread dampers, the local indentation and
+    /// the road. Dissipations,
     /// so a window whose end state differs from its start does not count
     /// stored energy as loss.
     pub(super) fn dissipation_w(&self) -> f64 {
-        self.belt_damping_w + self.tread_damping_w + self.road_dissipation_w()
+        self.belt_damping_w + self.tread_damping_w + self.indentation_damping_w + self.road_dissipation_w()
     }
 
     /// The window as the belt law accounts for it: a law without a damping
@@ -64,6 +82,7 @@ impl WindowPower {
             belt_input_w: mean(|p| p.belt_input_w),
             belt_damping_w: mean(|p| p.belt_damping_w),
             tread_damping_w: mean(|p| p.tread_damping_w),
+            indentation_damping_w: mean(|p| p.indentation_damping_w),
             belt_storage_w: mean(|p| p.belt_storage_w),
             road_input_w: mean(|p| p.road_input_w),
             road_damping_w: mean(|p| p.road_damping_w),
@@ -77,8 +96,8 @@ impl WindowPower {
 pub(super) struct Measurement {
     /// Means over the measured windows.
     pub(super) power: WindowPower,
-    /// Steady tread dissipation of the same tyre on a flat road, W.
-    pub(super) smooth_tread_w: f64,
+    /// Steady local losses of the same tyre on a flat road.
+    pub(super) smooth: SmoothRoadLoss,
     /// RRC_texture of each window.
     pub(super) rrc_texture_windows: Vec<f64>,
     pub(super) measured_steps: usize,
@@ -102,7 +121,7 @@ pub(super) fn rrc_of_power(tyre: &TyreModel, power_w: f64) -> f64 {
 pub(super) fn assemble(run: &Run, road: &Road, params: &RunParams, m: Measurement) -> RunResult {
     let tyre = run.tyre;
     let w = &m.power;
-    let power = w.dissipation_w() - m.smooth_tread_w;
+    let power = w.dissipation_w() - m.smooth.total_w();
     let rrc_texture = rrc_of_power(tyre, power);
     let belt_balance = w.belt_input_w - w.belt_damping_w - w.belt_storage_w;
     let total_steps = run.st.step as f64;
@@ -146,9 +165,17 @@ pub(super) fn assemble(run: &Run, road: &Road, params: &RunParams, m: Measuremen
             belt_storage_change_w: w.belt_storage_w,
             belt_relative_error: belt_balance / w.belt_input_w.abs().max(1e-12),
             tread_damping_w: w.tread_damping_w,
-            tread_smooth_road_w: m.smooth_tread_w,
+            tread_smooth_road_w: m.smooth.tread_w,
+            indentation_damping_w: w.indentation_damping_w,
+            indentation_smooth_road_w: m.smooth.indentation_w,
             belt_damping_from_balance: !tyre.belt.accounts_damping(),
             road: RoadBalance::of(w.road_input_w, w.road_damping_w, w.road_exported_w, w.road_storage_w),
+            texture_parts: TextureParts::of(
+                w.belt_damping_w,
+                w.tread_damping_w - m.smooth.tread_w,
+                w.indentation_damping_w - m.smooth.indentation_w,
+                w.road_dissipation_w(),
+            ),
         },
         footprint: crate::tyre::footprint::footprint(tyre),
         failure: None,

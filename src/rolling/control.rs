@@ -24,11 +24,12 @@ use crate::contact::TreadLaw;
 use crate::error::Error;
 use crate::tyre::TyreModel;
 
-use super::assembly::{self, Measurement, WindowPower};
+use super::assembly::{self, Measurement, SmoothRoadLoss, WindowPower};
 use super::clip::ClipPlan;
 use super::result::{NodeHistories, RunHistories, RunResult};
 use super::stepper::Stepper;
 use super::{Progress, Road, RunParams};
+use crate::contact::IndentationLoss;
 
 /// Where a run is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -231,6 +232,7 @@ pub(super) fn window_ramped(
     });
     run.max_edge_force_n = 0.0;
     let (mut seed, mut belt_in, mut belt, mut tread, mut force_sum) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let mut indentation = 0.0;
     let (mut road_in, mut road_damping, mut road_out) = (0.0, 0.0, 0.0);
     let road_start_j = run.st.road_stored_energy_j();
     let belt_energy = |st: &Stepper| {
@@ -268,6 +270,7 @@ pub(super) fn window_ramped(
             belt_in += st.force_n[i] * (st.belt_m[i] - x2_prev[i]);
         }
         tread += run.last.tread_damping_j;
+        indentation += run.last.indentation_damping_j;
         belt += run.last.belt_damping_j;
         road_in += run.last.road_work_j;
         road_damping += run.last.road_damping_j;
@@ -321,6 +324,7 @@ pub(super) fn window_ramped(
             belt_input_w: belt_in / span,
             belt_damping_w: belt / span,
             tread_damping_w: tread / span,
+            indentation_damping_w: indentation / span,
             belt_storage_w: (belt_energy(&run.st) - e_start) / span,
             road_input_w: road_in / span,
             road_damping_w: road_damping / span,
@@ -332,12 +336,14 @@ pub(super) fn window_ramped(
     })
 }
 
-/// Steady tread-damper dissipation of the slick tyre on a flat road, W: the
-/// smooth-road hysteresis of the tread, part of the smooth-road RRC and so
-/// taken off the texture part. Solved directly as a steady state
-/// ([`super::steady`]); should that solve not converge, the flat road is
-/// stepped to its steady state instead.
-pub fn smooth_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Result<f64, Error> {
+/// The slick tyre's steady local losses on a flat road: the smooth-road
+/// hysteresis of the tread and of its local indentation, part of the
+/// smooth-road RRC and so taken off the texture part. Solved directly as a
+/// steady state ([`super::steady`]); should that solve not converge, or
+/// the indentation have a loss law with memory (its steady state along an
+/// element's path is nonlinear in the forces, which that solve is not
+/// built for), the flat road is stepped to its steady state instead.
+pub fn smooth_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Result<SmoothRoadLoss, Error> {
     smooth_tread_dissipation_with_w(tyre, params, params.tread.law(tyre.dt_s))
 }
 
@@ -348,15 +354,22 @@ pub fn smooth_tread_dissipation_with_w(
     tyre: &TyreModel,
     params: &RunParams,
     law: Arc<dyn TreadLaw>,
-) -> Result<f64, Error> {
+) -> Result<SmoothRoadLoss, Error> {
+    if params.tread.indentation != IndentationLoss::Elastic {
+        return stepped_flat_road_tread_dissipation_with_w(tyre, params, law);
+    }
     super::steady::flat_road_tread_dissipation_with_w(tyre, params, Arc::clone(&law))
+        .map(|tread_w| SmoothRoadLoss {
+            tread_w,
+            indentation_w: 0.0,
+        })
         .or_else(|_| stepped_flat_road_tread_dissipation_with_w(tyre, params, law))
 }
 
 /// The same by stepping the flat road in time until its transients have
 /// died, at two offsets about the load: how it was computed before the
 /// direct steady solve, kept as that solve's check (tests/rolling.rs).
-pub fn stepped_flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Result<f64, Error> {
+pub fn stepped_flat_road_tread_dissipation_w(tyre: &TyreModel, params: &RunParams) -> Result<SmoothRoadLoss, Error> {
     stepped_flat_road_tread_dissipation_with_w(tyre, params, params.tread.law(tyre.dt_s))
 }
 
@@ -364,25 +377,31 @@ fn stepped_flat_road_tread_dissipation_with_w(
     tyre: &TyreModel,
     params: &RunParams,
     law: Arc<dyn TreadLaw>,
-) -> Result<f64, Error> {
+) -> Result<SmoothRoadLoss, Error> {
     let (slick, road) = super::steady::slick_flat_road(params)?;
     let mut st = Stepper::with_tread_law(tyre, &road, &slick, law);
     let load = tyre.spec.operating_point.load_n;
     let settle = tyre.grid.rows() / tyre.spec.grid.nt + belt_memory_steps(tyre) as usize;
-    // The steady state at an offset: (mean force, tread dissipation).
+    // The steady state at an offset: (mean force, local losses).
     let steady = |st: &mut Stepper, offset: f64| {
         st.offset_m = offset;
         for _ in 0..settle {
             st.advance(false);
         }
         let steps = 32;
-        let (mut force, mut loss) = (0.0, 0.0);
+        let (mut force, mut tread, mut indentation) = (0.0, 0.0, 0.0);
         for _ in 0..steps {
             let r = st.advance(false);
             force += r.total_force_n;
-            loss += r.tread_damping_j;
+            tread += r.tread_damping_j;
+            indentation += r.indentation_damping_j;
         }
-        (force / steps as f64, loss / (steps as f64 * tyre.dt_s))
+        let span = steps as f64 * tyre.dt_s;
+        let loss = SmoothRoadLoss {
+            tread_w: tread / span,
+            indentation_w: indentation / span,
+        };
+        (force / steps as f64, loss)
     };
     // Two offsets bracketing the load (a secant step from the first), and the
     // dissipation interpolated to the load: the reference must carry the
@@ -394,7 +413,11 @@ fn stepped_flat_road_tread_dissipation_with_w(
     if (f2 - f1).abs() < 1e-9 * load {
         return Ok(d2);
     }
-    Ok(d1 + (d2 - d1) * (load - f1) / (f2 - f1))
+    let at_load = |a: f64, b: f64| a + (b - a) * (load - f1) / (f2 - f1);
+    Ok(SmoothRoadLoss {
+        tread_w: at_load(d1.tread_w, d2.tread_w),
+        indentation_w: at_load(d1.indentation_w, d2.indentation_w),
+    })
 }
 
 /// The road's mean plane where the smooth-road tips are, lifted by the
@@ -456,7 +479,7 @@ pub fn run(
     tyre: &TyreModel,
     road: &Road,
     params: &RunParams,
-    smooth_tread_w: Option<f64>,
+    smooth_tread_w: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     let steps_per_rev = tyre.revolution_time_s() / tyre.dt_s;
@@ -579,7 +602,7 @@ fn reduce_windows(
     windows: Vec<Window>,
     steps: usize,
     first_load_ok: bool,
-    smooth_tread_w: f64,
+    smooth: SmoothRoadLoss,
 ) -> Measurement {
     let (tyre, params) = (run.tyre, run.params);
     let load = tyre.spec.operating_point.load_n;
@@ -592,7 +615,7 @@ fn reduce_windows(
         .collect();
     let rrc_texture_windows: Vec<f64> = windows
         .iter()
-        .map(|w| assembly::rrc_of_power(tyre, w.power.dissipation_w() - smooth_tread_w))
+        .map(|w| assembly::rrc_of_power(tyre, w.power.dissipation_w() - smooth.total_w()))
         .collect();
     let count = windows.len();
     let w = Window::mean(windows);
@@ -603,7 +626,7 @@ fn reduce_windows(
     histories.offset_m = std::mem::take(&mut run.hist.offset_m);
     Measurement {
         power: w.power,
-        smooth_tread_w,
+        smooth,
         rrc_texture_windows,
         measured_steps: count * steps,
         load_converged: load_ok,

@@ -20,6 +20,7 @@ pub mod steady;
 pub mod stepper;
 pub mod wheel_path;
 
+pub use assembly::SmoothRoadLoss;
 pub use result::{RunHistories, RunResult};
 pub use road::Road;
 
@@ -165,7 +166,7 @@ pub fn simulate_with_reference(
     profile: &Profile,
     tyre: &TyreModel,
     params: &RunParams,
-    smooth_tread_w: Option<f64>,
+    smooth_tread_w: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     params.validate()?;
@@ -193,7 +194,7 @@ pub fn simulate_road(
     road: Road,
     tyre: &TyreModel,
     params: &RunParams,
-    smooth_tread_w: Option<f64>,
+    smooth_tread_w: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     params.validate()?;
@@ -206,7 +207,7 @@ fn run_road(
     road: Road,
     tyre: &TyreModel,
     params: &RunParams,
-    smooth_tread_w: Option<f64>,
+    smooth_tread_w: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     if profile.length_m() > params.segment_length_m {

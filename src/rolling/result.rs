@@ -68,12 +68,54 @@ pub struct EnergyBalance {
     pub belt_relative_error: f64,
     pub tread_damping_w: f64,
     pub tread_smooth_road_w: f64,
+    /// The local indentation's losses on this road and on the flat road
+    /// (zero for the seed's elastic contact spring; issue 29).
+    #[serde(default)]
+    pub indentation_damping_w: f64,
+    #[serde(default)]
+    pub indentation_smooth_road_w: f64,
     /// True when the belt model has no damping law (modal data from a
     /// file): its damping is then input − storage, not an independent sum.
     pub belt_damping_from_balance: bool,
     /// A flexible road's balance (all zero on a rigid road).
     #[serde(default)]
     pub road: RoadBalance,
+    /// The texture power by mechanism (issue 29).
+    #[serde(default)]
+    pub texture_parts: TextureParts,
+}
+
+/// The texture power by the mechanism that dissipates it, W, and each part's
+/// share of it: the belt's damping, the tread elements' and the local
+/// indentation's losses beyond their smooth-road values, and a flexible
+/// road's. The parts add up to `power_w`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+pub struct TextureParts {
+    pub belt_w: f64,
+    pub tread_elements_w: f64,
+    pub indentation_w: f64,
+    pub road_w: f64,
+    /// Each part over their sum, in the order above.
+    pub shares: [f64; 4],
+}
+
+impl TextureParts {
+    pub fn of(belt_w: f64, tread_elements_w: f64, indentation_w: f64, road_w: f64) -> TextureParts {
+        let total = belt_w + tread_elements_w + indentation_w + road_w;
+        let share = |w: f64| if total == 0.0 { 0.0 } else { w / total };
+        TextureParts {
+            belt_w,
+            tread_elements_w,
+            indentation_w,
+            road_w,
+            shares: [
+                share(belt_w),
+                share(tread_elements_w),
+                share(indentation_w),
+                share(road_w),
+            ],
+        }
+    }
 }
 
 /// A flexible road's energy balance over the measured window, W: the

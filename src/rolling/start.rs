@@ -156,6 +156,7 @@ impl QuasiStatic {
             e_m: &e,
             tread_compliance_m_per_n: &compliance,
             laws: &laws,
+            maps: None,
         };
         self.solver.solve_reusing(&problem, &guess, factors)
     }

@@ -93,6 +93,7 @@ pub fn flat_road_tread_dissipation_with_w(
             e_m: &e,
             tread_compliance_m_per_n: &no_compliance,
             laws: &laws,
+            maps: None,
         };
         let start = guess.clone().unwrap_or_else(|| e.clone());
         let sol = solver.solve(&problem, &start);

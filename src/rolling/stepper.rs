@@ -10,7 +10,7 @@
 //! x1 = s + x2 + c with c the tread compression, and the road under the node
 //! at p = offset + top of its element. Contact when δ = p − x1 > 0.
 
-use crate::contact::{ElementLaw, StepProblem, StepSolver, TreadLaw, TreadParams};
+use crate::contact::{ContactMap, ElementLaw, IndentationLaw, StepProblem, StepSolver, TreadLaw, TreadParams};
 use crate::pavement::{RigidRoad, RoadSupport};
 use std::sync::Arc;
 
@@ -31,6 +31,10 @@ pub struct StepReport {
     /// ċ each element's own compression rate; for a viscoelastic tread its
     /// units' dashpots, plus what the elements leaving the grid still hold.
     pub tread_damping_j: f64,
+    /// Energy the local indentation's losses took out during the step, J
+    /// (zero for the seed's elastic contact spring), plus what the elements
+    /// leaving the grid still hold.
+    pub indentation_damping_j: f64,
     /// Contact force on the grid's edge rows, N: the n_t rows that entered
     /// this step and the n_t rows that leave with the next. Nonzero means
     /// elements enter or leave the grid in contact, compressed in one step
@@ -95,6 +99,11 @@ pub struct Stepper<'a> {
     /// moves with the element, n_t rows a step).
     law: Arc<dyn TreadLaw>,
     law_state: Vec<f64>,
+    /// The local indentation's law, and each node's element state for it
+    /// ([`IndentationLaw::state_len`] values a node; the rubber's memory,
+    /// so it moves with the element too).
+    indentation: Arc<dyn IndentationLaw>,
+    indentation_state: Vec<f64>,
 }
 
 impl<'a> Stepper<'a> {
@@ -144,6 +153,8 @@ impl<'a> Stepper<'a> {
             None => Box::new(RigidRoad),
         };
         let units = law.state_len();
+        let indentation = params.tread.indentation_law(tyre.dt_s);
+        let indentation_units = indentation.state_len();
         Stepper {
             tyre,
             road,
@@ -169,6 +180,8 @@ impl<'a> Stepper<'a> {
             support,
             law,
             law_state: vec![0.0; nodes * units],
+            indentation,
+            indentation_state: vec![0.0; nodes * indentation_units],
         }
     }
 
@@ -288,7 +301,7 @@ impl<'a> Stepper<'a> {
     /// load the road, the belt and the tread, and the heights follow.
     pub fn advance(&mut self, energy: bool) -> StepReport {
         let step = self.step + 1;
-        let shifted = self.shift_elements();
+        let mut shifted = self.shift_elements();
         let road_exported_j = self.support.begin_step(shifted.shift);
         let (mut propagated, history) = self.predict_belt();
         let carried = self.carried_by_tread(&shifted);
@@ -296,6 +309,7 @@ impl<'a> Stepper<'a> {
         let (force, indentation, compression) = self.scatter_solution(&solid, &sol, &carried);
         let (road_work_j, road_damping_j) = self.support.end_step(&force, energy);
         let (fb, belt_damping_j) = self.load_belt(&mut propagated, &force, energy);
+        let indentation_damping_j = self.advance_indentation(&mut shifted, step, &force);
         let tread_damping_j = self.advance_tread_law(shifted, step, &compression, &force);
         self.update_heights(&history, &fb, &compression);
         self.belt = propagated;
@@ -310,6 +324,7 @@ impl<'a> Stepper<'a> {
             total_force_n: self.force_n.iter().sum(),
             belt_damping_j,
             tread_damping_j,
+            indentation_damping_j,
             edge_force_n: self.edge_force_n(),
             road_work_j,
             road_damping_j,
@@ -346,13 +361,30 @@ impl<'a> Stepper<'a> {
             .chunks(units.max(1))
             .map(|x| self.law.stored_j(x))
             .sum();
+        let (indentation_state, indentation_leaving_j) = self.shifted_indentation(shift);
         self.previous_compression_m = previous_compression_m;
         Shifted {
             shift,
             guess_m,
             law_state,
             leaving_j,
+            indentation_state,
+            indentation_leaving_j,
         }
+    }
+
+    /// Stage 1 for the indentation's state: it moves with its element, and
+    /// what the leaving elements hold is dissipated behind the tyre.
+    fn shifted_indentation(&self, shift: usize) -> (Vec<f64>, f64) {
+        let units = self.indentation.state_len();
+        let kept = self.nodes.saturating_sub(shift);
+        let mut state = vec![0.0; self.nodes * units];
+        state[shift * units..].copy_from_slice(&self.indentation_state[..kept * units]);
+        let leaving_j = self.indentation_state[kept * units..]
+            .chunks(units.max(1))
+            .map(|x| self.indentation.stored_j(x))
+            .sum();
+        (state, leaving_j)
     }
 
     /// Stage 2: the belt state the past forces leave, and the displacement
@@ -397,11 +429,23 @@ impl<'a> Stepper<'a> {
             .zip(&e)
             .map(|(&u, &gap)| shifted.guess_m[self.solved[u]].unwrap_or(gap))
             .collect();
+        let units = self.indentation.state_len();
+        let maps: Option<Vec<ContactMap>> = (units > 0).then(|| {
+            solid
+                .iter()
+                .map(|&u| {
+                    let i = self.solved[u];
+                    self.indentation
+                        .map(&shifted.indentation_state[i * units..(i + 1) * units])
+                })
+                .collect()
+        });
         let problem = StepProblem {
             nodes: &solid,
             e_m: &e,
             tread_compliance_m_per_n: &compliance,
             laws: &laws,
+            maps: maps.as_deref(),
         };
         let solution = self.solver.solve(&problem, &guess);
         (solid, solution)
@@ -446,6 +490,30 @@ impl<'a> Stepper<'a> {
         };
         self.model.add_held_force(propagated, &modal_force);
         (fb, belt_damping_j)
+    }
+
+    /// Stage 5, the local indentation: each solid element's state moves over
+    /// the step under its force, on its road element's law (a void's stays
+    /// at rest). Returns the indentation's dissipation, J: the step's, plus
+    /// what the leaving elements still held.
+    fn advance_indentation(&mut self, shifted: &mut Shifted, step: i64, force: &[f64]) -> f64 {
+        let units = self.indentation.state_len();
+        let mut state = std::mem::take(&mut shifted.indentation_state);
+        let mut damping_j = shifted.indentation_leaving_j;
+        if units > 0 {
+            for i in 0..self.nodes {
+                let x = &mut state[i * units..(i + 1) * units];
+                if !self.is_solid(i, step) {
+                    x.fill(0.0);
+                    continue;
+                }
+                let element = self.road.element(self.material_index(i / self.columns, step));
+                let law = self.road.law(element, i % self.columns);
+                damping_j += self.indentation.step_j(x, force[i], law);
+            }
+        }
+        self.indentation_state = state;
+        damping_j
     }
 
     /// Stage 5, the tread: each solid element's law state moves over the
@@ -512,6 +580,10 @@ struct Shifted {
     law_state: Vec<f64>,
     /// Energy the elements that left still held, J.
     leaving_j: f64,
+    /// The indentation law's state of each node's element, shifted, and
+    /// what the elements that left still held, J.
+    indentation_state: Vec<f64>,
+    indentation_leaving_j: f64,
 }
 
 /// A nodes × nodes matrix (row-major) restricted to the solved nodes, with

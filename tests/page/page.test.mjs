@@ -917,20 +917,31 @@ test("a campaign: the generated example's lines are the CLI's, and a zip of a ta
   await page.close();
 });
 
-test('where the energy goes: the parts add up to the texture power and are the CLI\'s', async () => {
+test('where the energy goes: the parts by mechanism add up to the texture power and are the CLI\'s, with and without the indentation\'s loss', async () => {
   const { page, problems } = await openPage();
   await rrcOnPage(page);
-  const native = cliJson('rrc', bundledProfile);
   await page.waitForSelector('#energy:not([hidden])');
-  const values = await page.$$eval('#energy-parts td[data-energy]', (tds) => tds.map((td) => Number(td.dataset.value)));
-  assert.equal(values.length, 4);
-  const [belt, tread, road, total] = values;
-  assert.ok(Math.abs(belt + tread + road - total) <= 1e-9 * Math.abs(total), `${belt} + ${tread} + ${road} vs ${total}`);
-  const e = native.energy;
-  assert.ok(Math.abs(belt - e.belt_damping_w) <= 1e-9 * Math.abs(e.belt_damping_w));
-  assert.ok(Math.abs(tread - (e.tread_damping_w - e.tread_smooth_road_w)) <= 1e-9 * Math.abs(total));
-  assert.equal(road, 0);
-  assert.ok(Math.abs(total - native.power_w) <= 1e-9 * Math.abs(native.power_w));
+  const parts = () => page.$$eval('#energy-parts td[data-energy]', (tds) => tds.map((td) => Number(td.dataset.value)));
+  const assertParts = (values, native) => {
+    assert.equal(values.length, 5);
+    const [belt, tread, indentation, road, total] = values;
+    assert.ok(Math.abs(belt + tread + indentation + road - total) <= 1e-9 * Math.abs(total), `${values} vs ${total}`);
+    const e = native.energy;
+    assert.ok(Math.abs(belt - e.belt_damping_w) <= 1e-9 * Math.abs(e.belt_damping_w));
+    assert.ok(Math.abs(tread - (e.tread_damping_w - e.tread_smooth_road_w)) <= 1e-9 * Math.abs(total));
+    assert.ok(Math.abs(indentation - (e.indentation_damping_w - e.indentation_smooth_road_w)) <= 1e-9 * Math.abs(total));
+    assert.equal(road, 0);
+    assert.ok(Math.abs(total - native.power_w) <= 1e-9 * Math.abs(native.power_w));
+    return indentation;
+  };
+  assert.equal(assertParts(await parts(), cliJson('rrc', bundledProfile)), 0);
+  // The tread compound's loss in the local indentation (issue 29): a share of its own.
+  await page.fill('#indent-eta', '0.2');
+  await page.click('#compute');
+  await page.waitForFunction(() => document.body.dataset.rrcState === 'running');
+  const native = cliJson('rrc', bundledProfile, '--indentation-loss-factor', '0.2');
+  assertRrcAsCli(await rrcOnPage(page), native);
+  assert.ok(assertParts(await parts(), native) > 0);
   await page.waitForSelector('#plot-energy .main-svg', { timeout: 30000 });
   await page.waitForSelector('#plot-node-power .main-svg', { timeout: 30000 });
   assert.deepEqual(problems, []);

@@ -64,7 +64,7 @@ pub fn run(args: BandsArgs) -> Result<(), String> {
     let (name, profile, others) = study_profiles(&args)?;
     let fail = |e: texroll::Error| format!("{name}: {e}");
     let started = std::time::Instant::now();
-    let run_on = |profiles: &[Profile], tyre: &TyreModel, reference: Option<f64>| {
+    let run_on = |profiles: &[Profile], tyre: &TyreModel, reference: Option<texroll::rolling::SmoothRoadLoss>| {
         map_on_all_cores(profiles, |p| {
             simulate_with_reference(p, tyre, &request.run, reference, &mut |_| true)
         })

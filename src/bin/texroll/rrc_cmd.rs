@@ -353,14 +353,23 @@ fn print_result(file: &std::path::Path, r: &RunResult, rms_mm: f64, mpd_mm: Opti
         e.tread_damping_w,
         e.tread_smooth_road_w
     );
-    if e.road.input_w != 0.0 {
+    if e.indentation_damping_w != 0.0 {
         println!(
-            "  power parts: belt {:.3} W + tread {:.3} W + road {:.3} W = {:.3} W",
+            "  local indentation: {:.3} W (smooth road {:.3} W)",
+            e.indentation_damping_w, e.indentation_smooth_road_w
+        );
+    }
+    if e.road.input_w != 0.0 || e.indentation_damping_w != 0.0 {
+        println!(
+            "  power parts: belt {:.3} W + tread elements {:.3} W + local indentation {:.3} W + road {:.3} W = {:.3} W",
             e.belt_damping_w,
             e.tread_damping_w - e.tread_smooth_road_w,
+            e.indentation_damping_w - e.indentation_smooth_road_w,
             r.road_power_w,
             r.power_w
         );
+    }
+    if e.road.input_w != 0.0 {
         println!(
             "  road: input {:.3} W = damping {:.3} W + carried out {:.3} W + stored {:.3} W ({:+.2e})",
             e.road.input_w, e.road.damping_w, e.road.exported_w, e.road.storage_change_w, e.road.relative_error
