@@ -257,7 +257,7 @@ fn page_run_on<'a>(
 ) -> impl Fn(
     &[crate::profile::Profile],
     &crate::tyre::TyreModel,
-    Option<f64>,
+    Option<crate::rolling::SmoothRoadLoss>,
 ) -> Vec<Result<crate::rolling::RunResult, crate::Error>>
        + 'a {
     move |profiles, tyre, reference| {
