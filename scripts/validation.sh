@@ -428,7 +428,7 @@ mechanisms() {
       "--tread-loss-factor 0.2 --indentation-loss-factor 0.2"; do
       category_points "$tyre $laws"
       printf '| %s | %s | ' "$tyre" "${laws:-as the seed: damper, elastic contact}"
-      python3 "$WORK/fit.py" "$WORK/points.txt" | head -1
+      python3 "$WORK/fit.py" "$WORK/points.txt" | sed -n 1p
     done
   done
 }

@@ -1,8 +1,8 @@
 //! Stage: the contact subsystem at every potential contact node (seed
 //! section 3.5, figs. 3.5-3.6): the road element's nonlinear contact spring
-//! ([`stiffness`]), the tread spring-damper ([`tread`]) and the equilibrium
-//! of both with the belt in each time step ([`solver`], with [`krylov`] for
-//! its Newton systems).
+//! ([`stiffness`]) and its loss law ([`indentation_law`]), the tread
+//! spring-damper ([`tread`]) and the equilibrium of both with the belt in
+//! each time step ([`solver`], with [`krylov`] for its Newton systems).
 
 pub mod dense;
 pub mod indentation_law;

@@ -57,8 +57,9 @@ pub struct NodeHistories {
 /// The belt's: the power the contact forces feed in at the fixed nodes,
 /// Σ F ẋ2, equals its modal damping plus the change of its stored energy
 /// (an independent integration of the modal states, [`crate::tyre::BeltModes::damping_energy_over_step`]).
-/// The tread's: its dampers' dissipation on this road and, for reference, the
-/// steady smooth-road (slick, flat) value that belongs to the smooth RRC.
+/// The tread's and the local indentation's: their losses on this road and,
+/// for reference, the steady smooth-road (slick, flat) values that belong
+/// to the smooth RRC.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EnergyBalance {
     pub belt_input_w: f64,
@@ -181,13 +182,14 @@ pub struct RunResult {
     /// (`RunParams::smooth_rrc_source`), not the constant.
     #[serde(default)]
     pub rrc_smooth_from_file: bool,
-    /// Texture power, W: the belt input at the contact nodes plus the tread
-    /// dampers' dissipation beyond their smooth-road value (docs/model.md, "Power").
+    /// Texture power, W: the belt's damping of what the contact forces feed
+    /// in, plus the tread elements' and the local indentation's losses
+    /// beyond their smooth-road values, plus a flexible road's
+    /// (`energy.texture_parts`; docs/model.md, "Power").
     pub power_w: f64,
     /// Of it, what a flexible road dissipates, W (0 on a rigid road): its
     /// dampers' share under the grid and the energy its elements carry
-    /// out behind the tyre. The belt's is `energy.belt_damping_w`, the
-    /// tread's `energy.tread_damping_w − energy.tread_smooth_road_w`.
+    /// out behind the tyre. The other parts are in `energy.texture_parts`.
     #[serde(default)]
     pub road_power_w: f64,
     /// On a flexible road: its static deflection under this run's force
