@@ -17,31 +17,51 @@ use texroll::tyre::tyre_for;
 /// seed's rubber) reaching 5 mm.
 const K_N_PER_M: f64 = 2e4;
 
-/// The law driven by a force F₀ + F₁ sin ωt held over steps of `dt_s`, for
-/// `cycles` cycles: per step its force, indentation and accounted loss (J).
-fn drive(law: &LeeRadok, omega: f64, dt_s: f64, cycles: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-    let spring = ElementLaw::linear(K_N_PER_M, 5e-3);
+/// The work `law` books for a force history held over steps (each element's
+/// passage work, [`IndentationLaw::leaving_j`]), step by step, J, on `spring`.
+fn work_per_step(law: &LeeRadok, spring: &ElementLaw, force_n: &[f64]) -> Vec<f64> {
     let mut state = vec![0.0; law.state_len()];
-    let steps = (cycles as f64 * TAU / omega / dt_s).round() as usize;
-    let (mut force, mut indentation, mut loss) = (vec![], vec![], vec![]);
-    for n in 1..=steps {
-        let f = 10.0 + 4.0 * (omega * n as f64 * dt_s).sin();
-        let map = law.map(&state);
-        // The step's contact: F = (k δ − β)/α, so δ = (α F + β)/k.
-        indentation.push(map.elastic_force_n(f) / K_N_PER_M);
-        loss.push(law.step_j(&mut state, f, &spring));
-        force.push(f);
-    }
-    (force, indentation, loss)
+    force_n
+        .iter()
+        .map(|&f| {
+            let before = law.leaving_j(&state);
+            assert_eq!(law.step_j(&mut state, f, spring), 0.0);
+            law.leaving_j(&state) - before
+        })
+        .collect()
+}
+
+/// F₀ + F₁ sin ωt at the ends of `steps` steps of `dt_s`.
+fn harmonic(omega: f64, dt_s: f64, steps: usize) -> Vec<f64> {
+    (1..=steps)
+        .map(|n| 10.0 + 4.0 * (omega * n as f64 * dt_s).sin())
+        .collect()
+}
+
+/// A passage: a half-sine pulse of `peak_n` over 6 ms, then 80 ms unloaded,
+/// at steps of `dt_s`.
+fn passage(peak_n: f64, dt_s: f64) -> Vec<f64> {
+    let (pulse, rest) = (6e-3, 80e-3);
+    let steps = ((pulse + rest) / dt_s).round() as usize;
+    (1..=steps)
+        .map(|n| {
+            let t = n as f64 * dt_s;
+            if t < pulse {
+                peak_n * (PI * t / pulse).sin()
+            } else {
+                0.0
+            }
+        })
+        .collect()
 }
 
 #[test]
-fn the_loss_per_cycle_is_the_linear_solids_closed_form() {
+fn the_work_per_cycle_is_the_linear_solids_loss_in_closed_form() {
     // A force amplitude F₁ at ω on a linear viscoelastic solid of complex
     // compliance J*/k loses π F₁² (−Im J*)/k per cycle (Tschoegl 1989,
-    // ch. 5). The chain's own J* is the normalised chain's, for every η and
-    // across the band.
+    // ch. 5): in the periodic state the work per cycle is that loss.
     let dt = 2e-6;
+    let spring = ElementLaw::linear(K_N_PER_M, 5e-3);
     for eta in [0.1, 0.3] {
         let chain = KelvinChain::constant_loss(1.0, eta);
         let law = LeeRadok::of_chain(&chain, dt);
@@ -50,13 +70,13 @@ fn the_loss_per_cycle_is_the_linear_solids_closed_form() {
             // The last cycle: the units' transients e^{−t/τ} have died
             // (τ ≤ 16 ms, 0.3 s of cycles).
             let cycles = (0.3 * hz) as usize;
-            let (_, _, loss) = drive(&law, omega, dt, cycles);
-            let per_cycle = loss.len() / cycles;
-            let last: f64 = loss[loss.len() - per_cycle..].iter().sum();
+            let per_cycle = (TAU / omega / dt).round() as usize;
+            let work = work_per_step(&law, &spring, &harmonic(omega, dt, cycles * per_cycle));
+            let last: f64 = work[work.len() - per_cycle..].iter().sum();
             let (_, im) = chain.complex_compliance(omega);
             let expected = PI * 4.0f64.powi(2) * (-im) / K_N_PER_M;
             assert!(
-                (last / expected - 1.0).abs() < 2e-3,
+                (last / expected - 1.0).abs() < 2e-4,
                 "η = {eta}, {hz} Hz: {last} J per cycle vs {expected} J"
             );
         }
@@ -64,45 +84,66 @@ fn the_loss_per_cycle_is_the_linear_solids_closed_form() {
 }
 
 #[test]
-fn the_work_done_on_the_indentation_is_its_loss_plus_its_stored_energy() {
-    // Over each step the force is held, so the work is the instantaneous
-    // spring's (the force ramps along it at the step's jump, a trapezoid)
-    // plus F Δxᵢ on each unit; on a linear law that is the accounted loss
-    // plus the change of Σ xᵢ²/(2 jᵢ k) and of the spring's F² j₀/(2k),
-    // to round-off, over a whole transient from rest.
+fn on_a_linear_law_a_passages_work_is_the_chains_dashpot_dissipation() {
+    // The booked loss is the net work over the passage; on a linear law the
+    // chain's dashpots dissipate (xᵢ − jᵢF)²(1 − eᵢ²)/(2jᵢ) a step in closed
+    // form, independently of any work: the two agree, with what the units
+    // still hold at the end (the instantaneous spring is unloaded).
     let dt = 1e-5;
     let chain = KelvinChain::constant_loss(1.0, 0.2);
     let law = LeeRadok::of_chain(&chain, dt);
-    let (force, indentation, loss) = drive(&law, TAU * 300.0, dt, 5);
-    let j0 = chain.instant_compliance_m_per_n;
-    let (mut work, mut before_f, mut before_d) = (0.0, 0.0, 0.0);
-    for (&f, &d) in force.iter().zip(&indentation) {
-        // The jump along the instantaneous spring, then the units' creep
-        // under the held force.
-        let jump = j0 * (f - before_f) / K_N_PER_M;
-        work += 0.5 * (f + before_f) * jump + f * (d - before_d - jump);
-        before_f = f;
-        before_d = d;
+    let forces = passage(12.0, dt);
+    let work: f64 = work_per_step(&law, &ElementLaw::linear(K_N_PER_M, 5e-3), &forces)
+        .iter()
+        .sum();
+    let step = chain.step(dt);
+    let mut creep = vec![0.0; step.units()];
+    let mut dissipated = 0.0;
+    for &f in &forces {
+        dissipated += step.dissipation_j(&creep, f) / K_N_PER_M;
+        step.advance(&mut creep, f);
     }
-    // What is stored at the end: the instantaneous spring's and the units'.
-    let f_end = *force.last().unwrap();
-    let creep_total_n = indentation.last().unwrap() * K_N_PER_M - j0 * f_end;
-    assert!(creep_total_n > 0.0);
-    let accounted: f64 = loss.iter().sum();
-    // stored_j prices the units by the compliance of the last step (1/k here).
-    let mut state = vec![0.0; law.state_len()];
-    for &f in &force {
-        law.step_j(&mut state, f, &ElementLaw::linear(K_N_PER_M, 5e-3));
-    }
-    let stored = law.stored_j(&state) + j0 * f_end * f_end / (2.0 * K_N_PER_M);
+    let held = step.stored_j(&creep) / K_N_PER_M;
     assert!(
-        ((work - accounted - stored) / work).abs() < 1e-10,
-        "work {work} J, loss {accounted} J, stored {stored} J"
+        ((work - dissipated - held) / work).abs() < 1e-10,
+        "work {work} J, dissipated {dissipated} J, held {held} J"
     );
     assert!(
-        accounted > 0.05 * work,
-        "a loss factor of 0.2 loses {accounted} J of {work} J"
+        held < 0.05 * work,
+        "the passage ends nearly at rest: {held} J of {work} J"
     );
+}
+
+#[test]
+fn on_the_chip_seals_own_laws_a_passages_loss_is_positive_and_converges_with_the_step() {
+    // The tabulated laws are nonlinear (their bearing area grows with the
+    // indentation): no closed form, but a passage from rest to rest must
+    // lose energy, and the held-force work must converge as δt shrinks.
+    let profile = texroll::profile::read_profile(
+        include_bytes!("../www/samples/captif_chipseal_station1.dat"),
+        &Default::default(),
+    )
+    .unwrap();
+    let tread = TreadParams::default();
+    let road = texroll::rolling::Road::from_profile(&profile, &tread, Default::default()).unwrap();
+    let loss = |law: &ElementLaw, dt: f64| -> f64 {
+        work_per_step(&LeeRadok::constant_loss(0.2, dt), law, &passage(10.0, dt))
+            .iter()
+            .sum()
+    };
+    for element in (0..road.elements()).step_by(road.elements() / 12) {
+        let law = road.law(element, 0);
+        let (coarse, fine, finer) = (loss(law, 1e-4), loss(law, 5e-5), loss(law, 2.5e-5));
+        assert!(finer > 0.0, "element {element}: a passage gained {finer} J");
+        assert!(
+            (finer - fine).abs() < 0.6 * (fine - coarse).abs() + 1e-6 * finer,
+            "element {element}: {coarse}, {fine}, {finer} J"
+        );
+        assert!(
+            (fine - finer).abs() < 0.02 * finer,
+            "element {element}: {fine} vs {finer} J"
+        );
+    }
 }
 
 #[test]
@@ -123,7 +164,10 @@ fn a_released_dent_recovers_by_creep_and_a_stone_touches_it_only_beyond_its_dept
     let below = map.force_and_slope(spring.force_and_slope(0.9 * dent_m));
     let beyond = map.force_and_slope(spring.force_and_slope(1.1 * dent_m));
     assert_eq!(below, (0.0, 0.0));
+    let elastic = spring.force_and_slope(1.1 * dent_m);
     assert!(beyond.0 > 0.0 && beyond.1 > 0.0);
+    assert!((beyond.0 - (elastic.0 - map.offset_n) * map.gain).abs() < 1e-12 * beyond.0);
+    assert_eq!(beyond.1, elastic.1 * map.gain);
     // Unloaded, the dent shrinks step by step.
     let mut depth = dent_m;
     for _ in 0..50 {
@@ -161,15 +205,15 @@ fn on_a_flat_road_the_indentation_loss_is_the_smooth_roads_and_costs_no_texture_
     let r = run_on(&flat, &slick(IndentationLoss::ConstantLoss { loss_factor: 0.2 }));
     let e = &r.energy;
     assert!(e.indentation_smooth_road_w > 10.0, "{e:?}");
+    // The run meets its load to load control's tolerance, the reference
+    // exactly: the loss goes about as the load's 1.5th power.
+    let load_error = ((r.mean_contact_force_n - r.load_n) / r.load_n).abs();
+    let bound = (2.0 * load_error + 1e-3) * e.indentation_smooth_road_w;
     assert!(
-        ((e.indentation_damping_w - e.indentation_smooth_road_w) / e.indentation_smooth_road_w).abs() < 2e-3,
+        (e.indentation_damping_w - e.indentation_smooth_road_w).abs() < bound,
         "{e:?}"
     );
-    assert!(
-        r.power_w.abs() < 2e-3 * e.indentation_smooth_road_w,
-        "texture power {} W",
-        r.power_w
-    );
+    assert!(r.power_w.abs() < bound, "texture power {} W", r.power_w);
     // The belt is fed next to nothing in steady rolling: its balance, in W.
     let rest = e.belt_input_w - e.belt_damping_w - e.belt_storage_change_w;
     assert!(rest.abs() < 1e-9 * e.indentation_damping_w, "{e:?}");
@@ -192,6 +236,7 @@ fn texture_costs_more_through_a_lossier_indentation_and_the_belt_balance_still_c
     let elastic = run_on(&profile, &params(IndentationLoss::Elastic));
     assert_eq!(elastic.energy.indentation_damping_w, 0.0);
     let mut last = 0.0;
+    let mut smooth = vec![];
     for eta in [0.05, 0.1, 0.2] {
         let r = run_on(&profile, &params(IndentationLoss::ConstantLoss { loss_factor: eta }));
         let e = &r.energy;
@@ -203,10 +248,14 @@ fn texture_costs_more_through_a_lossier_indentation_and_the_belt_balance_still_c
             "η = {eta}: {}",
             e.belt_relative_error
         );
-        let parts = e.belt_damping_w + e.tread_damping_w - e.tread_smooth_road_w + share + r.road_power_w;
-        assert!((parts - r.power_w).abs() < 1e-9 * r.power_w.abs());
+        assert_eq!(e.texture_parts.indentation_w, share);
+        smooth.push(e.indentation_smooth_road_w);
     }
-    // The elastic belt and tread shares stay of the same size: the new loss
-    // is a share of its own, not a change of the others.
+    // A constant loss factor loses about in proportion to η while η is
+    // small (−Im J* ≈ η |J*|): on the flat road, 0.05 → 0.1 → 0.2.
+    for pair in smooth.windows(2) {
+        let ratio = pair[1] / pair[0];
+        assert!((1.7..2.1).contains(&ratio), "{smooth:?}");
+    }
     assert!(last > 0.1 * elastic.power_w, "{last} W against {} W", elastic.power_w);
 }

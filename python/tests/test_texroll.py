@@ -96,8 +96,7 @@ def test_every_parameter_of_the_table_is_a_keyword_as_the_clis_flag(shared: texr
     native = cli_json("rrc", str(SHARED), "--indentation-loss-factor", "0.2")
     run = texroll.rrc(shared.heights_mm, shared.spacing_mm, start_mm=shared.start_mm, indentation_loss_factor=0.2)
     assert close(run["rrc_texture"], native["rrc_texture"]), (run["rrc_texture"], native["rrc_texture"])
-    parts = run["energy"]["texture_parts"]
-    assert parts["indentation_w"] > 0 and close(sum(parts["shares"]), 1.0)
+    assert run["energy"]["texture_parts"]["indentation_w"] > 0
     # The tyre's construction is in the table too: radius_mm= is --radius-mm.
     r = texroll.make_request(radius_mm=330, ring_damping_ratio=0.06)
     assert r["tyre"]["tyre"]["radius_m"] == 0.33

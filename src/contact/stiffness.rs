@@ -139,14 +139,6 @@ impl ElementLaw {
         (self.force_n[i] + slope * (d_m - i as f64 * self.step_m), slope)
     }
 
-    /// dδ/dF where the law carries `force_n` (> 0), m/N: the local
-    /// compliance that prices a viscoelastic indentation's losses
-    /// ([`super::indentation_law::LeeRadok`]).
-    pub fn compliance_at_force_m_per_n(&self, force_n: f64) -> f64 {
-        let (_, slope) = self.force_and_slope(self.indentation_for(force_n));
-        1.0 / slope
-    }
-
     /// A linear law F = k d up to `depth_m` (its table's reach): the
     /// closed-form case of the loss laws' tests.
     pub fn linear(stiffness_n_per_m: f64, depth_m: f64) -> Self {

@@ -187,6 +187,11 @@ impl ChainStep {
         self.decay.len()
     }
 
+    /// J₀: the compliance of a force change at once, m/N.
+    pub fn instant_compliance(&self) -> f64 {
+        self.compliance_m_per_n - self.gain.iter().sum::<f64>()
+    }
+
     /// b = Σ eᵢ xᵢ: the compression the units' past creep leaves at the
     /// step's end with no force, m.
     pub fn carried_m(&self, creep_m: &[f64]) -> f64 {

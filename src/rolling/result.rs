@@ -96,7 +96,9 @@ pub struct TextureParts {
     pub tread_elements_w: f64,
     pub indentation_w: f64,
     pub road_w: f64,
-    /// Each part over their sum, in the order above.
+    /// Each part over their sum, in the order above (the tread elements'
+    /// part can be negative, so near a zero sum, a flat road's, the shares
+    /// say little).
     pub shares: [f64; 4],
 }
 

@@ -31,9 +31,10 @@ pub struct StepReport {
     /// ċ each element's own compression rate; for a viscoelastic tread its
     /// units' dashpots, plus what the elements leaving the grid still hold.
     pub tread_damping_j: f64,
-    /// Energy the local indentation's losses took out during the step, J
-    /// (zero for the seed's elastic contact spring), plus what the elements
-    /// leaving the grid still hold.
+    /// Energy the local indentation's losses took out, J (zero for the
+    /// seed's elastic contact spring): what the elements that left the grid
+    /// with this step lost over their passage, booked as they leave
+    /// ([`crate::contact::indentation_law`]).
     pub indentation_damping_j: f64,
     /// Contact force on the grid's edge rows, N: the n_t rows that entered
     /// this step and the n_t rows that leave with the next. Nonzero means
@@ -374,7 +375,7 @@ impl<'a> Stepper<'a> {
     }
 
     /// Stage 1 for the indentation's state: it moves with its element, and
-    /// what the leaving elements hold is dissipated behind the tyre.
+    /// what the leaving elements lost over their passage is booked.
     fn shifted_indentation(&self, shift: usize) -> (Vec<f64>, f64) {
         let units = self.indentation.state_len();
         let kept = self.nodes.saturating_sub(shift);
@@ -382,7 +383,7 @@ impl<'a> Stepper<'a> {
         state[shift * units..].copy_from_slice(&self.indentation_state[..kept * units]);
         let leaving_j = self.indentation_state[kept * units..]
             .chunks(units.max(1))
-            .map(|x| self.indentation.stored_j(x))
+            .map(|x| self.indentation.leaving_j(x))
             .sum();
         (state, leaving_j)
     }
@@ -494,8 +495,8 @@ impl<'a> Stepper<'a> {
 
     /// Stage 5, the local indentation: each solid element's state moves over
     /// the step under its force, on its road element's law (a void's stays
-    /// at rest). Returns the indentation's dissipation, J: the step's, plus
-    /// what the leaving elements still held.
+    /// at rest). Returns the indentation's losses booked, J: the step's, plus
+    /// the leaving elements'.
     fn advance_indentation(&mut self, shifted: &mut Shifted, step: i64, force: &[f64]) -> f64 {
         let units = self.indentation.state_len();
         let mut state = std::mem::take(&mut shifted.indentation_state);

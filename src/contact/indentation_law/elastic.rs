@@ -20,7 +20,7 @@ impl IndentationLaw for Elastic {
         0.0
     }
 
-    fn stored_j(&self, _state: &[f64]) -> f64 {
+    fn leaving_j(&self, _state: &[f64]) -> f64 {
         0.0
     }
 }

@@ -30,17 +30,22 @@
 //! zero below ([`super::ContactMap`]): a stone that meets a dent the rubber
 //! has not yet recovered touches it only beyond the dent's depth f⁻¹(β).
 //!
-//! Its energy: the chain's dashpots dissipate Σ (τᵢ/jᵢ)∫ẋᵢ² dt in ψ's units
-//! ([`crate::contact::viscoelastic::ChainStep::dissipation_j`]), and a change
-//! dψ moves the indentation by dψ/f′, so the loss in joules is that times
-//! f′⁻¹ at the step's end. This is exact for a linear law; on a tabulated
-//! one it leaves out the change of f′ within one step.
+//! Its energy: there is no exact split of a nonlinear law's work into what
+//! its units store and what they lose, but every element enters the grid at
+//! rest and, unloaded behind the tyre, creeps back to rest without work. So
+//! by the first law the net work the contact force does on its indentation
+//! over the passage is what its rubber lost, and that is booked when it
+//! leaves the grid ([`IndentationLaw::leaving_j`]). Within a step the force
+//! is held: the creep's work F Δδ is exact, and the instantaneous spring's
+//! jump at the step's start, from F_prev to F at the units' creep, is taken
+//! along the law by the trapezoid (exact on a linear law, where the passage's
+//! work equals the chain's dashpot dissipation in closed form).
 //!
 //! What is assumed: Lee and Radok's solution holds while the contact area
 //! grows. Where it shrinks (Ting, J. Appl. Mech. 33, 1966, 845-854) the
 //! same hereditary law is kept, an approximation of this option. The
-//! memory is the rubber's, so it travels with the tread element, and a
-//! dent made by one road element is met by the next one's stones.
+//! memory is the rubber's, so it travels with the tread element (over the
+//! same road element for the whole passage: there is no slip).
 
 use super::{ContactMap, IndentationLaw};
 use crate::contact::stiffness::ElementLaw;
@@ -71,10 +76,10 @@ impl LeeRadok {
 }
 
 impl IndentationLaw for LeeRadok {
-    /// Each unit's creep xᵢ (N of pseudo-force), then f′⁻¹ at the last
-    /// step's end (m/N), which prices what a leaving element holds.
+    /// Each unit's creep xᵢ (N of pseudo-force), then the passage's work so
+    /// far (J) and the force of the last step (N).
     fn state_len(&self) -> usize {
-        self.units() + 1
+        self.units() + 2
     }
 
     fn map(&self, state: &[f64]) -> ContactMap {
@@ -84,23 +89,27 @@ impl IndentationLaw for LeeRadok {
         }
     }
 
+    /// Books nothing: the step's work joins the passage's (module docs).
     fn step_j(&self, state: &mut [f64], force_n: f64, law: &ElementLaw) -> f64 {
-        let (creep, last) = state.split_at_mut(self.units());
-        let pseudo_n = self.step.compliance_m_per_n * force_n + self.step.carried_m(creep);
-        if pseudo_n <= 0.0 {
-            // No force now nor held: the units are at rest.
-            return 0.0;
-        }
-        let compliance = law.compliance_at_force_m_per_n(pseudo_n);
-        let energy = compliance * self.step.dissipation_j(creep, force_n);
+        let (creep, rest) = state.split_at_mut(self.units());
+        let previous_force_n = rest[1];
+        let held_n: f64 = creep.iter().sum();
+        // The indentation the pseudo-force ψ gives, m (none for ψ ≤ 0).
+        let dent = |pseudo_n: f64| law.indentation_for(pseudo_n);
+        let instant = self.step.instant_compliance();
+        let before_m = dent(instant * previous_force_n + held_n);
+        let jumped_m = dent(instant * force_n + held_n);
+        let end_m = dent(self.step.compliance_m_per_n * force_n + self.step.carried_m(creep));
+        rest[0] += 0.5 * (previous_force_n + force_n) * (jumped_m - before_m) + force_n * (end_m - jumped_m);
+        rest[1] = force_n;
         self.step.advance(creep, force_n);
-        last[0] = compliance;
-        energy
+        0.0
     }
 
-    fn stored_j(&self, state: &[f64]) -> f64 {
-        let (creep, last) = state.split_at(self.units());
-        last[0] * self.step.stored_j(creep)
+    /// The passage's net work: unloaded behind the tyre the element comes to
+    /// rest without work, so all of it was lost.
+    fn leaving_j(&self, state: &[f64]) -> f64 {
+        state[self.units()]
     }
 }
 

@@ -58,11 +58,12 @@ pub trait IndentationLaw: std::fmt::Debug + Send + Sync {
     fn state_len(&self) -> usize;
     /// The step's contact map of an element whose state is `state`.
     fn map(&self, state: &[f64]) -> ContactMap;
-    /// A loaded element's step under the held `force_n` on the road
-    /// element's `law`: the energy its losses take over the step, J; its
-    /// state advanced to the step's end.
+    /// A solid element's step under the held `force_n` (zero out of
+    /// contact) on its road element's `law`: the losses it books over the
+    /// step, J; its state advanced to the step's end.
     fn step_j(&self, state: &mut [f64], force_n: f64, law: &ElementLaw) -> f64;
-    /// The energy an element leaving the grid still holds, J: unloaded
-    /// behind the tyre, it is dissipated there.
-    fn stored_j(&self, state: &[f64]) -> f64;
+    /// The losses an element leaving the grid adds, J: what it lost over its
+    /// passage and not yet booked, and what it still holds (unloaded behind
+    /// the tyre, it is dissipated there).
+    fn leaving_j(&self, state: &[f64]) -> f64;
 }
