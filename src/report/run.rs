@@ -13,7 +13,7 @@ use crate::tyre::{tyre_for, TyreModel, TyreSpec};
 
 /// Runs of a set of profiles on one tyre model (all cores natively, one
 /// after the other in wasm, with the caller's progress and cancel), each
-/// with the given smooth-road tread reference (`None`: computed beside it);
+/// with the given smooth-road reference (`None`: computed beside it);
 /// see [`crate::rolling::simulate_with_reference`].
 pub type RunOnTyre<'a> =
     dyn Fn(&[Profile], &TyreModel, Option<crate::rolling::SmoothRoadLoss>) -> Vec<Result<RunResult, Error>> + 'a;
@@ -24,7 +24,7 @@ pub type RunOnTyre<'a> =
 /// a run that fails that too keeps `grid_clear = false`. Grid-clear results
 /// do not depend on the margin, so runs on the two grids compare.
 ///
-/// Several profiles on one tyre share its smooth-road tread reference,
+/// Several profiles on one tyre share its smooth-road reference,
 /// which depends on the tyre and the tread only: computed once here, not
 /// beside each run. A single run keeps computing it beside itself (on the
 /// second core natively).

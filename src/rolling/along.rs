@@ -85,13 +85,13 @@ fn positions(start: usize, len: usize) -> Vec<i64> {
 }
 
 /// Rolls a profile longer than a segment along once (module docs). `road`
-/// is the profile's road as built; `smooth_tread_w` as in [`control::run`].
+/// is the profile's road as built; `smooth_reference` as in [`control::run`].
 pub fn run_along(
     profile: &Profile,
     road: Road,
     tyre: &TyreModel,
     params: &RunParams,
-    smooth_tread_w: Option<SmoothRoadLoss>,
+    smooth_reference: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     let nt = tyre.spec.grid.nt;
@@ -170,11 +170,11 @@ pub fn run_along(
         }
         Ok((windows, first))
     };
-    let (smooth, measured_windows) = match smooth_tread_w {
+    let (smooth, measured_windows) = match smooth_reference {
         Some(w) => (Ok(w), textured()),
         None => control::beside(|| control::smooth_tread_dissipation_with_w(tyre, params, law), textured),
     };
-    let smooth_tread_w = smooth?;
+    let smooth_reference = smooth?;
     let (windows, first) = measured_windows?;
     let first = first.ok_or_else(|| Error::Analysis("the road held no control window".into()))?;
     Ok(assemble(
@@ -185,7 +185,7 @@ pub fn run_along(
         run,
         windows,
         first,
-        smooth_tread_w,
+        smooth_reference,
         segments,
     ))
 }

@@ -467,10 +467,10 @@ pub(super) fn beside<A, B>(side: impl FnOnce() -> A, main: impl FnOnce() -> B) -
 
 /// One run on a periodic road, as named stages: the measuring window's
 /// length, the quasi-static start, load control then the measured windows
-/// (beside the smooth-road tread reference), and the one assembly of the
+/// (beside the smooth-road reference), and the one assembly of the
 /// result ([`assembly::assemble`]).
 ///
-/// `smooth_tread_w` is the smooth-road tread reference
+/// `smooth_reference` is the smooth-road reference
 /// ([`smooth_tread_dissipation_w`]) when the caller has it already (it
 /// depends on the tyre and the tread only, so a study of many profiles on
 /// one tyre needs it once); `None` computes it beside the run.
@@ -479,7 +479,7 @@ pub fn run(
     tyre: &TyreModel,
     road: &Road,
     params: &RunParams,
-    smooth_tread_w: Option<SmoothRoadLoss>,
+    smooth_reference: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     let steps_per_rev = tyre.revolution_time_s() / tyre.dt_s;
@@ -491,13 +491,13 @@ pub fn run(
     // The smooth-road reference of the tread runs beside the textured run:
     // on the second core natively, before it in wasm (no threads there).
     let mut textured = || control_and_measure(&mut run, road, steps, start.stiffness_n_per_m, progress);
-    let (smooth, measured) = match smooth_tread_w {
+    let (smooth, measured) = match smooth_reference {
         Some(w) => (Ok(w), textured()),
         None => beside(|| smooth_tread_dissipation_with_w(tyre, params, law), textured),
     };
-    let smooth_tread_w = smooth?;
+    let smooth_reference = smooth?;
     let (windows, first_load_ok) = measured?;
-    let measurement = reduce_windows(&mut run, windows, steps, first_load_ok, smooth_tread_w);
+    let measurement = reduce_windows(&mut run, windows, steps, first_load_ok, smooth_reference);
     Ok(assembly::assemble(&run, road, params, measurement))
 }
 

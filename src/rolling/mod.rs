@@ -159,14 +159,14 @@ pub fn simulate(
     simulate_with_reference(profile, tyre, params, None, progress)
 }
 
-/// [`simulate`] with the smooth-road tread reference already computed
+/// [`simulate`] with the smooth-road reference already computed
 /// ([`control::smooth_tread_dissipation_w`] of the same tyre and params),
 /// for many profiles on one tyre; `None` computes it.
 pub fn simulate_with_reference(
     profile: &Profile,
     tyre: &TyreModel,
     params: &RunParams,
-    smooth_tread_w: Option<SmoothRoadLoss>,
+    smooth_reference: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     params.validate()?;
@@ -183,7 +183,7 @@ pub fn simulate_with_reference(
         ));
     }
     let road = Road::from_profile(profile, &params.tread, params.contact_law)?;
-    run_road(profile, road, tyre, params, smooth_tread_w, progress)
+    run_road(profile, road, tyre, params, smooth_reference, progress)
 }
 
 /// The run of a road already built (from a profile, or from an area scan's
@@ -194,11 +194,11 @@ pub fn simulate_road(
     road: Road,
     tyre: &TyreModel,
     params: &RunParams,
-    smooth_tread_w: Option<SmoothRoadLoss>,
+    smooth_reference: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     params.validate()?;
-    run_road(profile, road, tyre, params, smooth_tread_w, progress)
+    run_road(profile, road, tyre, params, smooth_reference, progress)
 }
 
 /// [`simulate_road`] with `params` validated once, by the caller.
@@ -207,12 +207,12 @@ fn run_road(
     road: Road,
     tyre: &TyreModel,
     params: &RunParams,
-    smooth_tread_w: Option<SmoothRoadLoss>,
+    smooth_reference: Option<SmoothRoadLoss>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RunResult, Error> {
     if profile.length_m() > params.segment_length_m {
-        return along::run_along(profile, road, tyre, params, smooth_tread_w, progress);
+        return along::run_along(profile, road, tyre, params, smooth_reference, progress);
     }
     let stepper = stepper::Stepper::new(tyre, &road, params);
-    control::run(stepper, tyre, &road, params, smooth_tread_w, progress)
+    control::run(stepper, tyre, &road, params, smooth_reference, progress)
 }
