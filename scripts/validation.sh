@@ -418,14 +418,14 @@ anchors() {
 }
 
 mechanisms() {
-  echo "## mechanisms: the categories' slopes (18 profiles, 2D) with each loss mechanism alone and together, on the plate and the TNO file's ring (about 6 min)"
+  echo "## mechanisms: the categories' slopes (18 profiles, 2D) with each loss mechanism alone and together, on the plate and the TNO file's ring (about 8 min)"
   # The tyres and laws are this section's own: TEXROLL_OPTS is not applied here.
   category_table mechanisms
   write_fit_py
   local tir=tests/golden/tno_205_60_r15_keys.tir
   for tyre in "--belt-edges sidewalls" "--tyre-file $tir"; do
     for laws in "" "--tread-loss-factor 0.2" "--indentation-loss-factor 0.1" "--indentation-loss-factor 0.2" \
-      "--tread-loss-factor 0.2 --indentation-loss-factor 0.2"; do
+      "--tread-loss-factor 0.2 --indentation-loss-factor 0.2" "--indentation-loss-factor 0.2 --shear-modulus-pa 1.2e6"; do
       category_points "$tyre $laws"
       printf '| %s | %s | ' "$tyre" "${laws:-as the seed: damper, elastic contact}"
       python3 "$WORK/fit.py" "$WORK/points.txt" | sed -n 1p
