@@ -487,7 +487,8 @@ function renderEnergy(r) {
   const rows = [...parts, ['texture power (total)', r.power_w]];
   $('energy-parts').tBodies[0].replaceChildren(...rows.map(([name, w], k) => {
     const tr = document.createElement('tr');
-    tr.innerHTML = `<th scope="row">${name}</th><td data-energy="${k}" data-value="${w}">${fmt(w, 2)}</td><td>${(w / nv).toExponential(3)}</td>`;
+    const share = r.power_w ? `${fmt(100 * w / r.power_w, 1)}` : '—';
+    tr.innerHTML = `<th scope="row">${name}</th><td data-energy="${k}" data-value="${w}">${fmt(w, 2)}</td><td data-share="${k}">${share}</td><td>${(w / nv).toExponential(3)}</td>`;
     return tr;
   }));
   if (!window.Plotly) return;

@@ -8,29 +8,33 @@
 # RRC_texture, its ratio to the mean 2D run (l = inf), each seed's ratio, the
 # lateral statistics of the first seed's area across (src/texture/lateral.rs:
 # apparent correlation length, RMS across, spread of the tops), and the first
-# seed's belt loss and the tread's loss above the smooth road's (W).
+# seed's belt loss, the tread elements' and the local indentation's losses
+# above the smooth road's (W; the indentation's is zero unless OPTS give it
+# a loss law).
 #
 # With ALIKE_MM, waves longer than it stay alike in every line and only the
 # shorter ones are mixed (50: the mega texture and the unevenness alike,
-# ISO 13473-1's macrotexture mixed).
+# ISO 13473-1's macrotexture mixed). OPTS go to every run, e.g.
+# "--indentation-loss-factor 0.2".
 #
-#   bash docs/studies/lateral_correlation.sh [TEXROLL] [SEEDS] [ALIKE_MM]
+#   bash docs/studies/lateral_correlation.sh [TEXROLL] [SEEDS] [ALIKE_MM] [OPTS]
 set -euo pipefail
 bin=${1:-target/release/texroll}
 seeds=${2:-1 2 3 4}
 alike=()
 [ -n "${3:-}" ] && alike=(--alike-above-mm "$3")
+read -r -a opts <<<"${4:-}"
 profile=www/samples/captif_chipseal_station1.dat
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 json() { python3 -c "import json,sys; print(json.load(sys.stdin)$1)"; }
-echo "l_mm mean_rrc_texture_3d ratio_to_2d per_seed apparent_l_mm rms_across_mm tops_spread_mm belt_w tread_w"
+echo "l_mm mean_rrc_texture_3d ratio_to_2d per_seed apparent_l_mm rms_across_mm tops_spread_mm belt_w tread_w indentation_w"
 for l in inf 50 25 20 10 5 2; do
   runs=()
   for seed in $seeds; do
     "$bin" synth --surrogate-of "$profile" --grid-mm 0.5 --width-mm 200 --line-spacing-mm 2 \
       --lateral-correlation-mm "$l" "${alike[@]}" --seed "$seed" --out "$dir/area-$seed.txt"
-    TEXROLL_THREADS=1 "$bin" rrc "$dir/area-$seed.txt" --json > "$dir/run-$seed.json"
+    TEXROLL_THREADS=1 "$bin" rrc "$dir/area-$seed.txt" "${opts[@]}" --json > "$dir/run-$seed.json"
     runs+=("$(json "['rrc_texture']" < "$dir/run-$seed.json")")
   done
   first=${seeds%% *}
@@ -47,6 +51,7 @@ ratio = mean / (sum(two_d) / len(two_d))
 fmt = lambda v: "-" if v is None else f"{v:.2f}"
 print(l, f"{mean:.3e}", f"{ratio:.3f}", " ".join(f"{r / d:.2f}" for r, d in zip(runs, two_d)),
       fmt(stats.get("correlation_length_mm")), fmt(stats.get("rms_mm")), fmt(stats.get("tops_spread_mm")),
-      f"{energy['belt_damping_w']:.1f}", f"{energy['tread_damping_w'] - energy['tread_smooth_road_w']:.2f}")
+      f"{energy['belt_damping_w']:.1f}", f"{energy['tread_damping_w'] - energy['tread_smooth_road_w']:.2f}",
+      f"{energy['indentation_damping_w'] - energy['indentation_smooth_road_w']:.1f}")
 PY
 done

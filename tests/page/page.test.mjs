@@ -942,6 +942,9 @@ test('where the energy goes: the parts by mechanism add up to the texture power 
   const native = cliJson('rrc', bundledProfile, '--indentation-loss-factor', '0.2');
   assertRrcAsCli(await rrcOnPage(page), native);
   assert.ok(assertParts(await parts(), native) > 0);
+  // Each part's share of the texture power, as the JSON's texture_parts.shares.
+  const shares = await page.$$eval('#energy-parts td[data-share]', (tds) => tds.map((td) => Number(td.textContent)));
+  native.energy.texture_parts.shares.forEach((f, k) => assert.ok(Math.abs(shares[k] - 100 * f) <= 0.051, `part ${k}: ${shares[k]} % vs ${100 * f}`));
   await page.waitForSelector('#plot-energy .main-svg', { timeout: 30000 });
   await page.waitForSelector('#plot-node-power .main-svg', { timeout: 30000 });
   assert.deepEqual(problems, []);
