@@ -69,3 +69,41 @@ fn the_3d_run_is_the_2d_run_when_the_lines_are_alike_and_falls_as_they_decorrela
     assert!(narrow < wide && wide < alike, "{narrow} < {wide} < {alike}");
     assert!(narrow / alike < 0.5, "{}", narrow / alike);
 }
+
+#[test]
+fn the_real_data_area_is_built_around_the_measured_line_and_its_alike_limit_is_the_lines_2d_run() {
+    use texroll::texture::correlated_area::around_measured_line;
+    // The measured chip seal itself as the centre line (issue 29's
+    // real-data area), resampled as `synth --grid-mm 0.5` reads it.
+    let line = read_profile(
+        include_bytes!("../www/samples/captif_chipseal_station1.dat"),
+        &texroll::profile::ReadOptions {
+            grid: texroll::profile::GridChoice::SpacingMm(0.5),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let request = RrcRequest::default();
+    let area = around_measured_line(&line, f64::INFINITY, 0.2, 2e-3, 1, f64::INFINITY).unwrap();
+    let (alike, _) = run_surface(&area, &request, &mut |_| true).unwrap();
+    let two_d = run_profile(&line, &request, &mut |_| true).unwrap();
+    assert!(
+        ((alike.rrc_texture - two_d.rrc_texture) / two_d.rrc_texture).abs() < 1e-12,
+        "{} vs {}",
+        alike.rrc_texture,
+        two_d.rrc_texture
+    );
+    // At the real road's apparent length across (ℓ ≈ 24 mm,
+    // docs/validation.md), the lines differ and the area loses less.
+    let real = around_measured_line(&line, 24e-3, 0.2, 2e-3, 1, f64::INFINITY).unwrap();
+    let centre = real.line(real.ny / 2);
+    assert!(centre.iter().zip(&line.heights_m).all(|(a, b)| (a - b).abs() < 1e-15));
+    let (r, _) = run_surface(&real, &request, &mut |_| true).unwrap();
+    assert!(r.converged, "{:?}", r.failure);
+    assert!(
+        r.rrc_texture < two_d.rrc_texture,
+        "{} vs {}",
+        r.rrc_texture,
+        two_d.rrc_texture
+    );
+}

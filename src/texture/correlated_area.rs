@@ -41,32 +41,9 @@ pub fn laterally_correlated(
     seed: u64,
     alike_above_m: f64,
 ) -> Result<Surface, Error> {
-    if alike_above_m.is_nan() || alike_above_m <= 0.0 {
-        return Err(Error::parameter(
-            "alike_above_mm",
-            alike_above_m * 1e3,
-            "must be above 0 (inf: every wavelength mixed across)",
-        ));
-    }
-    if correlation_m.is_nan() || correlation_m <= 0.0 {
-        return Err(Error::parameter(
-            "lateral_correlation_mm",
-            correlation_m * 1e3,
-            "must be above 0 (inf: every line alike, the 2D run's extrusion)",
-        ));
-    }
-    check_range("width_mm", width_m * 1e3, 10.0, 1000.0)?;
-    check_range("line_spacing_mm", line_spacing_m * 1e3, 0.01, 50.0)?;
-    let ny = (width_m / line_spacing_m).round() as usize + 1;
+    let ny = area_lines(profile, correlation_m, width_m, line_spacing_m, alike_above_m)?;
     let mut line = surrogate(profile, seed).heights_m;
     let nx = line.len();
-    if nx * ny > crate::profile::MAX_SAMPLES {
-        return Err(Error::parameter(
-            "width_mm",
-            width_m * 1e3,
-            format!("{nx} × {ny} points: more than {}", crate::profile::MAX_SAMPLES),
-        ));
-    }
     let rho = (-line_spacing_m / correlation_m).exp();
     let fresh = (1.0 - rho * rho).max(0.0).sqrt();
     if fresh == 0.0 {
@@ -98,6 +75,97 @@ pub fn laterally_correlated(
         }
     }
     Ok(s)
+}
+
+/// The same area built around the measured line itself (issue 29's
+/// real-data area): `profile` is the centre line, to round-off, and its
+/// neighbours follow from it by the same recursion outward both ways,
+///
+/// ```text
+/// h_c = z,   h_{c±j} = ρ h_{c±(j−1)} + √(1 − ρ²) s_{c±j},
+/// ```
+///
+/// which gives the same exp(−|Δy|/ℓ) across, since a stationary AR(1) read
+/// backwards is the same AR(1) (Box, Jenkins & Reinsel, §3.2.4). The
+/// profile's mean, and with `alike_above_m` its long waves, are in every
+/// line. Unlike the surrogates, the measured line is not periodic over its
+/// length: its run wraps it at its own seam, as a 2D run of it does.
+pub fn around_measured_line(
+    profile: &Profile,
+    correlation_m: f64,
+    width_m: f64,
+    line_spacing_m: f64,
+    seed: u64,
+    alike_above_m: f64,
+) -> Result<Surface, Error> {
+    let ny = area_lines(profile, correlation_m, width_m, line_spacing_m, alike_above_m)?;
+    let nx = profile.heights_m.len();
+    let mut s = Surface::extruded(profile.spacing_m, &vec![0.0; nx], ny, line_spacing_m);
+    let centre = ny / 2;
+    let rho = (-line_spacing_m / correlation_m).exp();
+    let fresh = (1.0 - rho * rho).max(0.0).sqrt();
+    let (common, short) = split_at(&profile.heights_m, profile.spacing_m, alike_above_m);
+    let mut write = |j: usize, line: &[f64]| {
+        for ((out, h), c) in s.heights_m[j * nx..(j + 1) * nx].iter_mut().zip(line).zip(&common) {
+            *out = h + c;
+        }
+    };
+    write(centre, &short);
+    for side in [1i64, -1] {
+        let mut line = short.clone();
+        let mut j = centre as i64 + side;
+        while (0..ny as i64).contains(&j) {
+            let (_, new) = split_at(
+                &surrogate(profile, line_seed(seed, j as usize)).heights_m,
+                profile.spacing_m,
+                alike_above_m,
+            );
+            for (h, n) in line.iter_mut().zip(&new) {
+                *h = rho * *h + fresh * n;
+            }
+            write(j as usize, &line);
+            j += side;
+        }
+    }
+    s.report.format = "measured centre line, synthesized neighbours".into();
+    Ok(s)
+}
+
+/// The lines of an area `width_m` wide at `line_spacing_m`, once its
+/// parameters are checked (each named in its error).
+fn area_lines(
+    profile: &Profile,
+    correlation_m: f64,
+    width_m: f64,
+    line_spacing_m: f64,
+    alike_above_m: f64,
+) -> Result<usize, Error> {
+    if alike_above_m.is_nan() || alike_above_m <= 0.0 {
+        return Err(Error::parameter(
+            "alike_above_mm",
+            alike_above_m * 1e3,
+            "must be above 0 (inf: every wavelength mixed across)",
+        ));
+    }
+    if correlation_m.is_nan() || correlation_m <= 0.0 {
+        return Err(Error::parameter(
+            "lateral_correlation_mm",
+            correlation_m * 1e3,
+            "must be above 0 (inf: every line alike, the 2D run's extrusion)",
+        ));
+    }
+    check_range("width_mm", width_m * 1e3, 10.0, 1000.0)?;
+    check_range("line_spacing_mm", line_spacing_m * 1e3, 0.01, 50.0)?;
+    let ny = (width_m / line_spacing_m).round() as usize + 1;
+    let nx = profile.heights_m.len();
+    if nx * ny > crate::profile::MAX_SAMPLES {
+        return Err(Error::parameter(
+            "width_mm",
+            width_m * 1e3,
+            format!("{nx} × {ny} points: more than {}", crate::profile::MAX_SAMPLES),
+        ));
+    }
+    Ok(ny)
 }
 
 /// `z` as (its mean and the waves longer than `cutoff_m`, the shorter
@@ -198,6 +266,35 @@ mod tests {
             assert!(short.iter().zip(lines[0]).any(|(s, z)| (s - z).abs() > 1e-6));
         }
         assert!(laterally_correlated(&p, 1e-3, 0.05, 1e-3, 5, 0.0).is_err());
+    }
+
+    #[test]
+    fn the_measured_line_is_the_centre_and_its_neighbours_are_correlated_by_the_length_asked() {
+        let p = profile();
+        let a = around_measured_line(&p, 4e-3, 0.4, 0.5e-3, 7, f64::INFINITY).unwrap();
+        let centre = &a.heights_m[(a.ny / 2) * a.nx..(a.ny / 2 + 1) * a.nx];
+        let gap = centre
+            .iter()
+            .zip(&p.heights_m)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(gap < 1e-15, "{gap}");
+        let across: Vec<Vec<f64>> = (0..a.nx).step_by(10).map(|ix| a.across(ix)).collect();
+        let l = lateral_stats(&across, 0.5e-3, 5e-3)
+            .unwrap()
+            .correlation_length_mm
+            .unwrap();
+        assert!((l - 4.0).abs() < 0.4, "{l}");
+        // ℓ = ∞: every line the measured one.
+        let x = around_measured_line(&p, f64::INFINITY, 0.1, 5e-3, 3, f64::INFINITY).unwrap();
+        for line in x.heights_m.chunks(x.nx) {
+            let gap = line
+                .iter()
+                .zip(&p.heights_m)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(gap < 1e-15, "{gap}");
+        }
     }
 
     #[test]

@@ -46,6 +46,11 @@ pub struct SynthArgs {
     /// mixed). Default: every wavelength mixed.
     #[arg(long, requires = "lateral_correlation_mm")]
     alike_above_mm: Option<f64>,
+    /// With --lateral-correlation-mm: the measured profile itself is the
+    /// area's centre line, and only its neighbours are surrogates, correlated
+    /// with it across (a real-data area; src/texture/correlated_area.rs).
+    #[arg(long, requires = "lateral_correlation_mm")]
+    measured_centre_line: bool,
     /// Line spacing across of an area scan, mm.
     #[arg(long, default_value_t = 2.0)]
     line_spacing_mm: f64,
@@ -118,7 +123,12 @@ fn write_correlated_area(args: &SynthArgs, path: &PathBuf, width_mm: f64) -> Res
         .ok_or("--surrogate-of with --width-mm needs --lateral-correlation-mm (a length in mm, or inf)")?;
     let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let p = texroll::profile::read_profile(&bytes, &args.reading()).map_err(|e| format!("{}: {e}", path.display()))?;
-    let s = texroll::texture::correlated_area::laterally_correlated(
+    let build = if args.measured_centre_line {
+        texroll::texture::correlated_area::around_measured_line
+    } else {
+        texroll::texture::correlated_area::laterally_correlated
+    };
+    let s = build(
         &p,
         correlation_mm / 1e3,
         width_mm / 1e3,
@@ -130,8 +140,13 @@ fn write_correlated_area(args: &SynthArgs, path: &PathBuf, width_mm: f64) -> Res
     let alike = args
         .alike_above_mm
         .map_or(String::new(), |mm| format!(", waves above {mm} mm alike in every line"));
+    let centre = if args.measured_centre_line {
+        format!("{} itself as the centre line, its neighbours ", path.display())
+    } else {
+        String::new()
+    };
     let origin = format!(
-        "random-phase surrogates of {} correlated across by exp(-|dy|/{correlation_mm} mm){alike}, seed {}",
+        "{centre}random-phase surrogates of {} correlated across by exp(-|dy|/{correlation_mm} mm){alike}, seed {}",
         path.display(),
         args.seed
     );
