@@ -93,17 +93,34 @@ fn the_real_data_area_is_built_around_the_measured_line_and_its_alike_limit_is_t
         alike.rrc_texture,
         two_d.rrc_texture
     );
-    // At the real road's apparent length across (ℓ ≈ 24 mm,
-    // docs/validation.md), the lines differ and the area loses less.
+    // The same with the indentation's loss law, whose memory the extrusion
+    // must carry as the 2D run does.
+    let lossy = RrcRequest {
+        run: texroll::rolling::RunParams {
+            tread: texroll::contact::TreadParams {
+                indentation: texroll::contact::IndentationLoss::ConstantLoss { loss_factor: 0.2 },
+                ..Default::default()
+            },
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let (alike, _) = run_surface(&area, &lossy, &mut |_| true).unwrap();
+    let two_d_lossy = run_profile(&line, &lossy, &mut |_| true).unwrap();
+    assert!(
+        ((alike.rrc_texture - two_d_lossy.rrc_texture) / two_d_lossy.rrc_texture).abs() < 1e-12,
+        "{} vs {}",
+        alike.rrc_texture,
+        two_d_lossy.rrc_texture
+    );
+    // At ℓ = 24 mm, the length that reads as the real transverse profiles'
+    // apparent 11.15 mm (docs/validation.md), the lines differ and the
+    // belt's loss falls: seed 1 keeps 0.60 of the line's 2D run.
     let real = around_measured_line(&line, 24e-3, 0.2, 2e-3, 1, f64::INFINITY).unwrap();
     let centre = real.line(real.ny / 2);
     assert!(centre.iter().zip(&line.heights_m).all(|(a, b)| (a - b).abs() < 1e-15));
     let (r, _) = run_surface(&real, &request, &mut |_| true).unwrap();
     assert!(r.converged, "{:?}", r.failure);
-    assert!(
-        r.rrc_texture < two_d.rrc_texture,
-        "{} vs {}",
-        r.rrc_texture,
-        two_d.rrc_texture
-    );
+    let kept = r.rrc_texture / two_d.rrc_texture;
+    assert!((0.45..0.8).contains(&kept), "{kept}");
 }

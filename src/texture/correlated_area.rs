@@ -85,8 +85,10 @@ pub fn laterally_correlated(
 /// h_c = z,   h_{c±j} = ρ h_{c±(j−1)} + √(1 − ρ²) s_{c±j},
 /// ```
 ///
-/// which gives the same exp(−|Δy|/ℓ) across, since a stationary AR(1) read
-/// backwards is the same AR(1) (Box, Jenkins & Reinsel, §3.2.4). The
+/// which gives the same exp(−|Δy|/ℓ) across: a stationary AR(1) read
+/// backwards is the same AR(1) (Box, Jenkins & Reinsel, §3.2.4), and the
+/// two sides' innovations are independent given the centre, so lines on
+/// either side correlate by ρ^a ρ^b = ρ^(a+b). The
 /// profile's mean, and with `alike_above_m` its long waves, are in every
 /// line. Unlike the surrogates, the measured line is not periodic over its
 /// length: its run wraps it at its own seam, as a 2D run of it does.
@@ -194,7 +196,8 @@ fn split_at(z: &[f64], spacing_m: f64, cutoff_m: f64) -> (Vec<f64>, Vec<f64>) {
     (back(long), back(spectrum))
 }
 
-/// The seed of line j > 0 of the area of `seed`: SplitMix64 of both
+/// The seed of line j of the area of `seed` (j > 0 in a surrogate area,
+/// any j but the centre around a measured line): SplitMix64 of both
 /// (Steele, Lea & Flood, OOPSLA 2014), so that two areas' lines never share
 /// a surrogate (seed + j would make the area of seed 2 that of seed 1
 /// shifted by a line).
@@ -285,6 +288,28 @@ mod tests {
             .correlation_length_mm
             .unwrap();
         assert!((l - 4.0).abs() < 0.4, "{l}");
+        // Across the centre: lines c − 1 and c + 1 correlate by ρ², as lines
+        // two apart on one side do; over 40 areas, since one pair's sample
+        // correlation of this few-harmonic line is noisy. (Two sides drawing
+        // the same surrogates would give about 1.)
+        let rho = (-0.5e-3f64 / 4e-3).exp();
+        let corr = |u: &[f64], v: &[f64]| {
+            let n = u.len() as f64;
+            let (mu, mv) = (u.iter().sum::<f64>() / n, v.iter().sum::<f64>() / n);
+            let cov: f64 = u.iter().zip(v).map(|(a, b)| (a - mu) * (b - mv)).sum();
+            let su: f64 = u.iter().map(|a| (a - mu).powi(2)).sum();
+            let sv: f64 = v.iter().map(|b| (b - mv).powi(2)).sum();
+            cov / (su * sv).sqrt()
+        };
+        let (mut across, mut one_side) = (0.0, 0.0);
+        for seed in 1..=40 {
+            let b = around_measured_line(&p, 4e-3, 10e-3, 0.5e-3, seed, f64::INFINITY).unwrap();
+            let c = b.ny / 2;
+            across += corr(b.line(c - 1), b.line(c + 1)) / 40.0;
+            one_side += corr(b.line(c), b.line(c + 2)) / 40.0;
+        }
+        assert!((across - rho * rho).abs() < 0.05, "{across} vs {}", rho * rho);
+        assert!((one_side - rho * rho).abs() < 0.05, "{one_side} vs {}", rho * rho);
         // ℓ = ∞: every line the measured one.
         let x = around_measured_line(&p, f64::INFINITY, 0.1, 5e-3, 3, f64::INFINITY).unwrap();
         for line in x.heights_m.chunks(x.nx) {
