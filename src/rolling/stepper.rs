@@ -352,17 +352,16 @@ impl<'a> Stepper<'a> {
                 _ => None,
             })
             .collect();
-        let units = self.law.state_len();
-        let mut law_state = vec![0.0; self.nodes * units];
-        law_state[shift * units..].copy_from_slice(&self.law_state[..kept * units]);
         // What the elements leaving the grid still hold is dissipated behind
         // the tyre (a chain's units creep back unloaded), as a flexible
-        // road's leaving elements' is.
-        let leaving_j = self.law_state[kept * units..]
-            .chunks(units.max(1))
-            .map(|x| self.law.stored_j(x))
-            .sum();
-        let (indentation_state, indentation_leaving_j) = self.shifted_indentation(shift);
+        // road's leaving elements' is; what they lost in their indentation
+        // over their passage is booked as they leave.
+        let (law_state, leaving_j) =
+            shifted_state(&self.law_state, self.law.state_len(), shift, |x| self.law.stored_j(x));
+        let (indentation_state, indentation_leaving_j) =
+            shifted_state(&self.indentation_state, self.indentation.state_len(), shift, |x| {
+                self.indentation.leaving_j(x)
+            });
         self.previous_compression_m = previous_compression_m;
         Shifted {
             shift,
@@ -372,20 +371,6 @@ impl<'a> Stepper<'a> {
             indentation_state,
             indentation_leaving_j,
         }
-    }
-
-    /// Stage 1 for the indentation's state: it moves with its element, and
-    /// what the leaving elements lost over their passage is booked.
-    fn shifted_indentation(&self, shift: usize) -> (Vec<f64>, f64) {
-        let units = self.indentation.state_len();
-        let kept = self.nodes.saturating_sub(shift);
-        let mut state = vec![0.0; self.nodes * units];
-        state[shift * units..].copy_from_slice(&self.indentation_state[..kept * units]);
-        let leaving_j = self.indentation_state[kept * units..]
-            .chunks(units.max(1))
-            .map(|x| self.indentation.leaving_j(x))
-            .sum();
-        (state, leaving_j)
     }
 
     /// Stage 2: the belt state the past forces leave, and the displacement
@@ -585,6 +570,18 @@ struct Shifted {
     /// what the elements that left still held, J.
     indentation_state: Vec<f64>,
     indentation_leaving_j: f64,
+}
+
+/// Per-node element state of `units` values a node, moved on by `shift`
+/// nodes (new elements enter at rest), and what `leaving` says of each
+/// element that left the grid, summed.
+fn shifted_state(state: &[f64], units: usize, shift: usize, leaving: impl Fn(&[f64]) -> f64) -> (Vec<f64>, f64) {
+    let nodes = state.len() / units.max(1);
+    let kept = nodes.saturating_sub(shift);
+    let mut moved = vec![0.0; state.len()];
+    moved[shift * units..].copy_from_slice(&state[..kept * units]);
+    let left = state[kept * units..].chunks(units.max(1)).map(leaving).sum();
+    (moved, left)
 }
 
 /// A nodes × nodes matrix (row-major) restricted to the solved nodes, with

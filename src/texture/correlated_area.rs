@@ -61,18 +61,9 @@ pub fn laterally_correlated(
     s.report.format = "synthesized".into();
     for j in 0..ny {
         if j > 0 {
-            let (_, new) = split_at(
-                &surrogate(profile, line_seed(seed, j)).heights_m,
-                profile.spacing_m,
-                alike_above_m,
-            );
-            for (h, n) in line.iter_mut().zip(&new) {
-                *h = rho * *h + fresh * n;
-            }
+            step_across(&mut line, profile, line_seed(seed, j), rho, alike_above_m);
         }
-        for ((out, h), c) in s.heights_m[j * nx..(j + 1) * nx].iter_mut().zip(&line).zip(&common) {
-            *out = h + c;
-        }
+        set_line(&mut s, j, &line, &common);
     }
     Ok(s)
 }
@@ -105,32 +96,46 @@ pub fn around_measured_line(
     let mut s = Surface::extruded(profile.spacing_m, &vec![0.0; nx], ny, line_spacing_m);
     let centre = ny / 2;
     let rho = (-line_spacing_m / correlation_m).exp();
-    let fresh = (1.0 - rho * rho).max(0.0).sqrt();
     let (common, short) = split_at(&profile.heights_m, profile.spacing_m, alike_above_m);
-    let mut write = |j: usize, line: &[f64]| {
-        for ((out, h), c) in s.heights_m[j * nx..(j + 1) * nx].iter_mut().zip(line).zip(&common) {
-            *out = h + c;
-        }
-    };
-    write(centre, &short);
+    set_line(&mut s, centre, &short, &common);
     for side in [1i64, -1] {
         let mut line = short.clone();
         let mut j = centre as i64 + side;
         while (0..ny as i64).contains(&j) {
-            let (_, new) = split_at(
-                &surrogate(profile, line_seed(seed, j as usize)).heights_m,
-                profile.spacing_m,
-                alike_above_m,
-            );
-            for (h, n) in line.iter_mut().zip(&new) {
-                *h = rho * *h + fresh * n;
-            }
-            write(j as usize, &line);
+            step_across(&mut line, profile, line_seed(seed, j as usize), rho, alike_above_m);
+            set_line(&mut s, j as usize, &line, &common);
             j += side;
         }
     }
     s.report.format = "measured centre line, synthesized neighbours".into();
     Ok(s)
+}
+
+/// One step of the recursion across (module docs): `line`'s short waves
+/// become ρ of themselves plus √(1 − ρ²) of a fresh surrogate's, the
+/// surrogate of `line_seed`. At ρ = 1 (ℓ = ∞) the line stays as it is and
+/// no surrogate is drawn.
+fn step_across(line: &mut [f64], profile: &Profile, line_seed: u64, rho: f64, alike_above_m: f64) {
+    let fresh = (1.0 - rho * rho).max(0.0).sqrt();
+    if fresh == 0.0 {
+        return;
+    }
+    let (_, new) = split_at(
+        &surrogate(profile, line_seed).heights_m,
+        profile.spacing_m,
+        alike_above_m,
+    );
+    for (h, n) in line.iter_mut().zip(&new) {
+        *h = rho * *h + fresh * n;
+    }
+}
+
+/// Line `j` of `s`: `short` plus the waves every line shares.
+fn set_line(s: &mut Surface, j: usize, short: &[f64], common: &[f64]) {
+    let nx = s.nx;
+    for ((out, h), c) in s.heights_m[j * nx..(j + 1) * nx].iter_mut().zip(short).zip(common) {
+        *out = h + c;
+    }
 }
 
 /// The lines of an area `width_m` wide at `line_spacing_m`, once its
@@ -294,12 +299,8 @@ mod tests {
         // the same surrogates would give about 1.)
         let rho = (-0.5e-3f64 / 4e-3).exp();
         let corr = |u: &[f64], v: &[f64]| {
-            let n = u.len() as f64;
-            let (mu, mv) = (u.iter().sum::<f64>() / n, v.iter().sum::<f64>() / n);
-            let cov: f64 = u.iter().zip(v).map(|(a, b)| (a - mu) * (b - mv)).sum();
-            let su: f64 = u.iter().map(|a| (a - mu).powi(2)).sum();
-            let sv: f64 = v.iter().map(|b| (b - mv).powi(2)).sum();
-            cov / (su * sv).sqrt()
+            let some = |z: &[f64]| z.iter().map(|&x| Some(x)).collect::<Vec<_>>();
+            crate::stats::correlation::pearson(&some(u), &some(v)).0.unwrap()
         };
         let (mut across, mut one_side) = (0.0, 0.0);
         for seed in 1..=40 {
