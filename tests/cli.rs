@@ -1145,6 +1145,23 @@ fn lateral_statistics_of_transverse_profiles_and_of_a_correlated_area() {
         (v["correlation_length_mm"].as_f64().unwrap() - 11.15).abs() < 0.01,
         "{v}"
     );
+    // Below 50 mm across: the band's length, and what was taken out.
+    let out = texroll(&["lateral", real, "--cutoff-mm", "50", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(
+        (v["correlation_length_mm"].as_f64().unwrap() - 1.53).abs() < 0.01,
+        "{v}"
+    );
+    assert_eq!(v["long_waves"]["cutoff_mm"], 50.0);
+    assert!(
+        (v["long_waves"]["variance_share"].as_f64().unwrap() - 0.53).abs() < 0.01,
+        "{v}"
+    );
+    let text = String::from_utf8_lossy(&texroll(&["lateral", real, "--cutoff-mm", "50"]).stdout).into_owned();
+    assert!(text.contains("the waves longer than 50 mm across"), "{text}");
+    let refused = texroll(&["lateral", real, "--cutoff-mm", "0"]);
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--cutoff-mm 0: must lie within 1-1000 mm"));
     let dir = scratch_dir("lateral");
     let sample = concat!(
         env!("CARGO_MANIFEST_DIR"),

@@ -8,8 +8,11 @@
 use texroll::profile::transverse::read_transverse;
 use texroll::profile::{read_profile, Profile};
 use texroll::report::{run_profile, run_surface};
+use texroll::texture::category::Category;
+use texroll::texture::category_area::synthesize_area;
+use texroll::texture::chip_tilt::TiltLaw;
 use texroll::texture::correlated_area::laterally_correlated;
-use texroll::texture::lateral::lateral_stats;
+use texroll::texture::lateral::{lateral_stats, lateral_stats_below, LateralStats};
 use texroll::texture::synth::surrogate;
 use texroll::RrcRequest;
 
@@ -37,6 +40,57 @@ fn the_real_transverse_profiles_have_their_stated_rms_and_tops_off_one_plane() {
     // Stone tops of a real road do not lie in one plane: their spread is of
     // the order of the texture's own RMS.
     assert!(all.tops_spread_mm > 0.5 * all.rms_mm, "{all:?}");
+}
+
+fn real_transverse_lines() -> (Vec<Vec<f64>>, f64) {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/data/captif_transverse_cpx_demo.csv"
+    );
+    let t = read_transverse(&std::fs::read_to_string(path).unwrap()).unwrap();
+    (t.lines, t.spacing_m)
+}
+
+/// Half the real lines' variance across is waves longer than 50 mm, and most
+/// of that is one shape on all nine lines, whose macrotexture (below 50 mm)
+/// is independent from line to line (docs/studies/lateral_band.sh). Below 50 mm the lines decorrelate
+/// across within 1.53 mm, where the long waves in gave 11.15 mm, and their
+/// tops spread half as much. The values docs/validation.md reports
+/// (`texroll lateral --cutoff-mm 50` of the file).
+#[test]
+fn the_real_lines_long_waves_are_one_shape_across_and_their_macrotexture_decorrelates_fast() {
+    let (lines, spacing_m) = real_transverse_lines();
+    let (band, long) = lateral_stats_below(&lines, spacing_m, 10e-3, 50e-3).unwrap();
+    assert!((band.correlation_length_mm.unwrap() - 1.53).abs() < 0.01, "{band:?}");
+    assert!((band.tops_spread_mm - 0.125).abs() < 0.001, "{band:?}");
+    assert!((long.variance_share - 0.53).abs() < 0.01, "{long:?}");
+    assert!(long.common_shape_share.unwrap() > 0.8, "{long:?}");
+    // Nine independent lines' mean carries about a ninth of their power.
+    assert!(long.kept_common_shape_share.unwrap() < 0.2, "{long:?}");
+    let all = lateral_stats(&lines, spacing_m, 10e-3).unwrap();
+    assert!(band.correlation_length_mm.unwrap() < 0.2 * all.correlation_length_mm.unwrap());
+    assert!(band.tops_spread_mm < 0.5 * all.tops_spread_mm, "{band:?} {all:?}");
+}
+
+/// Below 50 mm, where the real road's long waves are out, every synthesized
+/// category's area decorrelates across at 0.5-1.25 times the real road's
+/// length, at level chips and at the measured tilt: the areas' lateral
+/// length is the real one's order, and their 3D runs are not made short of
+/// it by the synthesis (docs/validation.md, "The long waves across").
+#[test]
+fn the_synthesized_areas_decorrelate_across_as_the_real_road_below_50_mm() {
+    let (lines, spacing_m) = real_transverse_lines();
+    let (real, _) = lateral_stats_below(&lines, spacing_m, 10e-3, 50e-3).unwrap();
+    let real_mm = real.correlation_length_mm.unwrap();
+    for category in [Category::Iso, Category::Sma, Category::Pac] {
+        for law in [TiltLaw::LEVEL, TiltLaw::MEASURED] {
+            let (area, _) = synthesize_area(&category.recipe(), law, 1, 0.3, 0.2, 0.5e-3, 0.5e-3).unwrap();
+            let across: Vec<Vec<f64>> = (0..area.nx).step_by(40).map(|ix| area.across(ix)).collect();
+            let (band, _): (LateralStats, _) = lateral_stats_below(&across, 0.5e-3, 10e-3, 50e-3).unwrap();
+            let ratio = band.correlation_length_mm.unwrap() / real_mm;
+            assert!((0.5..1.25).contains(&ratio), "{category:?} {law:?}: {band:?}");
+        }
+    }
 }
 
 fn sample() -> Profile {

@@ -2,19 +2,22 @@
 # The real-data area (issue 29; docs/validation.md, "The real-data area"):
 # the measured chip seal itself as the centre line of a 200 mm area, its
 # neighbours random-phase surrogates correlated with it across by
-# exp(-|dy|/l) at l = 24 mm (the length that reads as the nine real
-# transverse profiles' apparent 11.15 mm, docs/validation.md, "Texture
-# across the tread"). For each loss law and each way of mixing (every
+# exp(-|dy|/l), by default at l = 2.5 mm: the length whose macrotexture
+# band (waves below 50 mm across) reads as the nine real transverse
+# profiles' 1.53 mm (`texroll lateral --cutoff-mm 50`; docs/validation.md,
+# "The long waves across"). l = 24 mm reads as their apparent 11.15 mm with
+# the long waves in, the earlier choice. For each loss law and each way of mixing (every
 # wavelength, or only those below 50 mm): the 2D run of the measured line,
 # the mean 2D run of the surrogates the neighbours are made of (seeds as
 # the areas'), the mean 3D run over the seeds, the 3D run over each 2D, and
 # the texture power by mechanism (W) of the measured line's 2D run and of
 # the first seed's 3D run.
 #
-#   bash docs/studies/real_data_area.sh [TEXROLL] [SEEDS]
+#   bash docs/studies/real_data_area.sh [TEXROLL] [SEEDS] [L_MM]
 set -euo pipefail
 bin=${1:-target/release/texroll}
 seeds=(${2:-1 2 3 4})
+ell_mm=${3:-2.5}
 profile=www/samples/captif_chipseal_station1.dat
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -52,7 +55,7 @@ for entry in "|the seed's" "--indentation-loss-factor 0.2|indentation η = 0.2";
       extra=()
       [ -n "$alike" ] && extra=(--alike-above-mm "$alike")
       "$bin" synth --surrogate-of "$profile" --grid-mm 0.5 --width-mm 200 --line-spacing-mm 2 \
-        --lateral-correlation-mm 24 --measured-centre-line "${extra[@]}" --seed "$seed" --out "$dir/area.txt" >/dev/null
+        --lateral-correlation-mm "$ell_mm" --measured-centre-line "${extra[@]}" --seed "$seed" --out "$dir/area.txt" >/dev/null
       # shellcheck disable=SC2086
       TEXROLL_THREADS=1 "$bin" rrc "$dir/area.txt" $laws --json > "$dir/run-$seed.json"
       runs+=("$(json "['rrc_texture']" < "$dir/run-$seed.json")")

@@ -19,6 +19,15 @@
 //!
 //! Our definitions, stated so that a synthesized area and a measured one are
 //! measured alike; none is a standard's metric.
+//!
+//! [`lateral_stats_below`] takes the waves longer than a cut-off out of each
+//! line first (the zero-phase Butterworth high-pass of
+//! [`super::unevenness`]), so that the statistics are those of one band:
+//! with 50 mm, ISO 13473-1's macrotexture (wavelengths 0.5-50 mm). It
+//! reports what it took out ([`LongWaves`]): a real line laser's 200 mm
+//! lines carry a shape across the wheel path (a rut, a crown, or the
+//! instrument's own bow) that the 1/e length reads as correlation, and that
+//! a tyre rolling along meets as a constant, not as excitation.
 
 use serde::{Deserialize, Serialize};
 
@@ -37,6 +46,26 @@ pub struct LateralStats {
     /// Standard deviation of the tops' heights, mm, and how many tops.
     pub tops_spread_mm: f64,
     pub tops: usize,
+}
+
+/// What [`lateral_stats_below`] took out of the lines: their waves longer
+/// than the cut-off.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LongWaves {
+    /// The cut-off wavelength λc, mm (half the amplitude taken out there).
+    pub cutoff_mm: f64,
+    /// RMS of the long waves, pooled over the lines, mm.
+    pub rms_mm: f64,
+    /// Their share of the detrended lines' variance.
+    pub variance_share: f64,
+    /// The share of their variance that is one shape common to every line
+    /// (the lines' mean long wave, where the lines are of equal length;
+    /// `None` otherwise or for one line): near 1 for a transverse shape of
+    /// the road or the instrument, near 1/lines for independent waves.
+    pub common_shape_share: Option<f64>,
+    /// The same share of the waves kept: the control, near 1/lines where
+    /// the lines' texture is independent.
+    pub kept_common_shape_share: Option<f64>,
 }
 
 /// The statistics of `lines` (each a transverse line of heights in metres,
@@ -67,6 +96,49 @@ pub fn lateral_stats(lines: &[Vec<f64>], spacing_m: f64, top_window_m: f64) -> O
         tops_spread_mm: tops_var.sqrt() * 1e3,
         tops: tops.len(),
     })
+}
+
+/// [`lateral_stats`] of the lines' waves shorter than `cutoff_m` (module
+/// docs), and the longer waves taken out. Each line is detrended, then split
+/// by [`super::unevenness::split_unevenness`] at `cutoff_m`.
+pub fn lateral_stats_below(
+    lines: &[Vec<f64>],
+    spacing_m: f64,
+    top_window_m: f64,
+    cutoff_m: f64,
+) -> Option<(LateralStats, LongWaves)> {
+    let (kept, long): (Vec<Vec<f64>>, Vec<Vec<f64>>) = lines
+        .iter()
+        .filter(|l| l.len() >= 3)
+        .map(|l| super::unevenness::split_unevenness(&remove_line(l), spacing_m, cutoff_m))
+        .unzip();
+    let stats = lateral_stats(&kept, spacing_m, top_window_m)?;
+    let power = |ls: &[Vec<f64>]| ls.iter().flatten().map(|v| v * v).sum::<f64>();
+    let n = long.iter().map(Vec::len).sum::<usize>() as f64;
+    let long_power = power(&long);
+    let detrended: Vec<Vec<f64>> = lines.iter().filter(|l| l.len() >= 3).map(|l| remove_line(l)).collect();
+    let waves = LongWaves {
+        cutoff_mm: cutoff_m * 1e3,
+        rms_mm: (long_power / n).sqrt() * 1e3,
+        variance_share: long_power / power(&detrended),
+        common_shape_share: common_shape_share(&long),
+        kept_common_shape_share: common_shape_share(&kept),
+    };
+    Some((stats, waves))
+}
+
+/// The power of the lines' mean over their mean power ([`LongWaves`]).
+fn common_shape_share(lines: &[Vec<f64>]) -> Option<f64> {
+    let len = lines.first()?.len();
+    if lines.len() < 2 || lines.iter().any(|l| l.len() != len) {
+        return None;
+    }
+    let count = lines.len() as f64;
+    let mean: Vec<f64> = (0..len)
+        .map(|i| lines.iter().map(|l| l[i]).sum::<f64>() / count)
+        .collect();
+    let total = lines.iter().flatten().map(|v| v * v).sum::<f64>() / count;
+    (total > 0.0).then(|| mean.iter().map(|v| v * v).sum::<f64>() / total)
 }
 
 /// Heights of the points that are the highest within ± `half` samples,
@@ -169,6 +241,57 @@ mod tests {
         assert!(stats.tops_spread_mm < 1e-6, "{stats:?}");
         assert_eq!(stats.tops, 19, "{stats:?}");
         assert!((stats.rms_mm - 1.0 / 2f64.sqrt()).abs() < 1e-3);
+    }
+
+    /// A bow across (a parabola of 1 mm sagitta over the line) on AR(1)
+    /// texture of ℓ = 1 mm: the bow makes the 1/e length long; below a
+    /// 50 mm cut-off the length is the texture's again, and the bow is what
+    /// was taken out, one shape on every line. Independent long waves (a
+    /// 150 mm sine at each line's own phase) are no common shape.
+    #[test]
+    fn a_bow_across_is_taken_out_below_the_cutoff() {
+        let (n, dy) = (801, 0.25e-3);
+        let rho = (-0.25f64).exp();
+        let bow = |i: usize| {
+            let u = 2.0 * i as f64 / (n - 1) as f64 - 1.0;
+            1e-3 * (1.0 - u * u)
+        };
+        let bowed: Vec<Vec<f64>> = (0..40)
+            .map(|s| {
+                ar1(n, rho, s)
+                    .iter()
+                    .enumerate()
+                    .map(|(i, z)| 0.3 * z + bow(i))
+                    .collect()
+            })
+            .collect();
+        let plain = lateral_stats(&bowed, dy, 5e-3).unwrap();
+        assert!(plain.correlation_length_mm.unwrap() > 5.0, "{plain:?}");
+        let (band, long) = lateral_stats_below(&bowed, dy, 5e-3, 50e-3).unwrap();
+        let l = band.correlation_length_mm.unwrap();
+        // The high-pass takes a little of the texture's own longest waves.
+        assert!((0.8..1.05).contains(&l), "{band:?}");
+        // Detrended, the parabola 1 − u² is (1/3 − u²): RMS 2/√45 mm; the
+        // texture's 0.3 mm RMS adds its share.
+        let bow_rms = 2.0 / 45f64.sqrt();
+        assert!((long.rms_mm - bow_rms).abs() < 0.03, "{long:?}");
+        let share = bow_rms * bow_rms / (bow_rms * bow_rms + 0.09);
+        assert!((long.variance_share - share).abs() < 0.05, "{long:?}");
+        assert!(long.common_shape_share.unwrap() > 0.9, "{long:?}");
+        // Forty independent AR(1) lines: their mean has about 1/40 of the power.
+        assert!(long.kept_common_shape_share.unwrap() < 0.06, "{long:?}");
+        let waves: Vec<Vec<f64>> = (0..40)
+            .map(|s| {
+                let phase = s as f64 * 2.4;
+                ar1(n, rho, s)
+                    .iter()
+                    .enumerate()
+                    .map(|(i, z)| 0.3 * z + 1e-3 * (std::f64::consts::TAU * i as f64 * dy / 0.15 + phase).sin())
+                    .collect()
+            })
+            .collect();
+        let (_, independent) = lateral_stats_below(&waves, dy, 5e-3, 50e-3).unwrap();
+        assert!(independent.common_shape_share.unwrap() < 0.2, "{independent:?}");
     }
 
     #[test]

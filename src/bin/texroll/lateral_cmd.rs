@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use texroll::profile::transverse::read_transverse;
-use texroll::texture::lateral::lateral_stats;
+use texroll::texture::lateral::{lateral_stats, lateral_stats_below, LongWaves};
 
 use crate::read_args::ReadArgs;
 
@@ -21,6 +21,11 @@ pub struct LateralArgs {
     /// stone's size finds one top per stone.
     #[arg(long, default_value_t = 10.0)]
     top_window_mm: f64,
+    /// Take the waves longer than this across, mm, out of each line first
+    /// (the zero-phase Butterworth of the unevenness filter): 50 keeps ISO
+    /// 13473-1's macrotexture. 1-1000 mm; none by default.
+    #[arg(long)]
+    cutoff_mm: Option<f64>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
     json: bool,
@@ -48,12 +53,27 @@ pub fn run(args: LateralArgs) -> Result<(), String> {
             ("an area scan's lines across", s.spacing_y_m, across)
         }
     };
-    let stats = lateral_stats(&lines, spacing_m, args.top_window_mm / 1e3)
-        .ok_or_else(|| named("no line of 3 points or more with texture".into()))?;
+    if let Some(c) = args.cutoff_mm {
+        if !(1.0..=1000.0).contains(&c) {
+            return Err(format!("--cutoff-mm {c}: must lie within 1-1000 mm"));
+        }
+    }
+    let window_m = args.top_window_mm / 1e3;
+    let (stats, long_waves) = match args.cutoff_mm {
+        None => (lateral_stats(&lines, spacing_m, window_m), None),
+        Some(c) => match lateral_stats_below(&lines, spacing_m, window_m, c / 1e3) {
+            Some((s, w)) => (Some(s), Some(w)),
+            None => (None, None),
+        },
+    };
+    let stats = stats.ok_or_else(|| named("no line of 3 points or more with texture".into()))?;
     if args.json {
         let mut v = serde_json::to_value(stats).map_err(|e| e.to_string())?;
         v["spacing_mm"] = (spacing_m * 1e3).into();
         v["of"] = what.into();
+        if let Some(w) = long_waves {
+            v["long_waves"] = serde_json::to_value(w).map_err(|e| e.to_string())?;
+        }
         println!("{v}");
         return Ok(());
     }
@@ -75,5 +95,24 @@ pub fn run(args: LateralArgs) -> Result<(), String> {
         "tops ({} mm windows): {}, their heights' spread {:.3} mm",
         args.top_window_mm, stats.tops, stats.tops_spread_mm
     );
+    if let Some(w) = long_waves {
+        print_long_waves(&w);
+    }
     Ok(())
+}
+
+fn print_long_waves(w: &LongWaves) {
+    println!(
+        "taken out first: the waves longer than {} mm across, RMS {:.3} mm, {:.0} % of the variance",
+        w.cutoff_mm,
+        w.rms_mm,
+        100.0 * w.variance_share
+    );
+    if let (Some(common), Some(kept)) = (w.common_shape_share, w.kept_common_shape_share) {
+        println!(
+            "  of which one shape common to every line: {:.0} % (of the waves kept: {:.0} %)",
+            100.0 * common,
+            100.0 * kept
+        );
+    }
 }
