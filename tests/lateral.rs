@@ -12,7 +12,7 @@ use texroll::texture::category::Category;
 use texroll::texture::category_area::synthesize_area;
 use texroll::texture::chip_tilt::TiltLaw;
 use texroll::texture::correlated_area::laterally_correlated;
-use texroll::texture::lateral::{lateral_stats, lateral_stats_below, LateralStats};
+use texroll::texture::lateral::{lateral_stats, lateral_stats_below};
 use texroll::texture::synth::surrogate;
 use texroll::RrcRequest;
 
@@ -64,19 +64,20 @@ fn the_real_lines_long_waves_are_one_shape_across_and_their_macrotexture_decorre
     assert!((band.correlation_length_mm.unwrap() - 1.53).abs() < 0.01, "{band:?}");
     assert!((band.tops_spread_mm - 0.125).abs() < 0.001, "{band:?}");
     assert!((long.variance_share - 0.53).abs() < 0.01, "{long:?}");
-    assert!(long.common_shape_share.unwrap() > 0.8, "{long:?}");
-    // Nine independent lines' mean carries about a ninth of their power.
-    assert!(long.kept_common_shape_share.unwrap() < 0.2, "{long:?}");
+    assert!((long.common_shape_share.unwrap() - 0.80).abs() < 0.01, "{long:?}");
+    // The band's lines are independent: no shape common to them.
+    assert!(long.kept_common_shape_share.unwrap().abs() < 0.05, "{long:?}");
     let all = lateral_stats(&lines, spacing_m, 10e-3).unwrap();
     assert!(band.correlation_length_mm.unwrap() < 0.2 * all.correlation_length_mm.unwrap());
     assert!(band.tops_spread_mm < 0.5 * all.tops_spread_mm, "{band:?} {all:?}");
 }
 
-/// Below 50 mm, where the real road's long waves are out, every synthesized
-/// category's area decorrelates across at 0.5-1.25 times the real road's
-/// length, at level chips and at the measured tilt: the areas' lateral
-/// length is the real one's order, and their 3D runs are not made short of
-/// it by the synthesis (docs/validation.md, "The long waves across").
+/// Below 50 mm, where the real road's long waves are out, the synthesized
+/// categories' areas decorrelate across at 0.55-1.1 times the real road's
+/// length, at level chips and at the measured tilt (ISO 0.62, SMA 0.95-0.97,
+/// PAC 0.99-1.02; the docs' areas: 0.5 m × 200 mm at 0.5 mm, seed 1, every
+/// line across): the areas' lateral length is the real one's order
+/// (docs/validation.md, "The long waves across").
 #[test]
 fn the_synthesized_areas_decorrelate_across_as_the_real_road_below_50_mm() {
     let (lines, spacing_m) = real_transverse_lines();
@@ -84,11 +85,11 @@ fn the_synthesized_areas_decorrelate_across_as_the_real_road_below_50_mm() {
     let real_mm = real.correlation_length_mm.unwrap();
     for category in [Category::Iso, Category::Sma, Category::Pac] {
         for law in [TiltLaw::LEVEL, TiltLaw::MEASURED] {
-            let (area, _) = synthesize_area(&category.recipe(), law, 1, 0.3, 0.2, 0.5e-3, 0.5e-3).unwrap();
-            let across: Vec<Vec<f64>> = (0..area.nx).step_by(40).map(|ix| area.across(ix)).collect();
-            let (band, _): (LateralStats, _) = lateral_stats_below(&across, 0.5e-3, 10e-3, 50e-3).unwrap();
+            let (area, _) = synthesize_area(&category.recipe(), law, 1, 0.5, 0.2, 0.5e-3, 0.5e-3).unwrap();
+            let across: Vec<Vec<f64>> = (0..area.nx).map(|ix| area.across(ix)).collect();
+            let (band, _) = lateral_stats_below(&across, 0.5e-3, 10e-3, 50e-3).unwrap();
             let ratio = band.correlation_length_mm.unwrap() / real_mm;
-            assert!((0.5..1.25).contains(&ratio), "{category:?} {law:?}: {band:?}");
+            assert!((0.55..1.1).contains(&ratio), "{category:?} {law:?}: {band:?}");
         }
     }
 }

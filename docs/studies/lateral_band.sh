@@ -11,7 +11,7 @@
 #     length l (AR(1) across, src/texture/correlated_area.rs), their apparent
 #     length with the long waves in and below 50 mm, seeds 1 and 2: which l
 #     reads as the real road's band.
-# About a minute.
+# About 15 s.
 #
 #   bash docs/studies/lateral_band.sh [TEXROLL]
 set -euo pipefail

@@ -56,15 +56,17 @@ pub struct LongWaves {
     pub cutoff_mm: f64,
     /// RMS of the long waves, pooled over the lines, mm.
     pub rms_mm: f64,
-    /// Their share of the detrended lines' variance.
+    /// Their power over the detrended lines' power. The filter's gain is
+    /// soft, so this share and the kept waves' need not add to 1 (their
+    /// cross term).
     pub variance_share: f64,
-    /// The share of their variance that is one shape common to every line
-    /// (the lines' mean long wave, where the lines are of equal length;
-    /// `None` otherwise or for one line): near 1 for a transverse shape of
-    /// the road or the instrument, near 1/lines for independent waves.
+    /// The share of their variance that is one shape common to every line,
+    /// where the lines are of equal length (`None` otherwise or for one
+    /// line): 1 for a transverse shape of the road or the instrument, near 0
+    /// for independent waves ([`common_shape_share`]).
     pub common_shape_share: Option<f64>,
-    /// The same share of the waves kept: the control, near 1/lines where
-    /// the lines' texture is independent.
+    /// The same share of the waves kept: the control, near 0 where the
+    /// lines' texture is independent.
     pub kept_common_shape_share: Option<f64>,
 }
 
@@ -107,16 +109,15 @@ pub fn lateral_stats_below(
     top_window_m: f64,
     cutoff_m: f64,
 ) -> Option<(LateralStats, LongWaves)> {
-    let (kept, long): (Vec<Vec<f64>>, Vec<Vec<f64>>) = lines
+    let detrended: Vec<Vec<f64>> = lines.iter().filter(|l| l.len() >= 3).map(|l| remove_line(l)).collect();
+    let (kept, long): (Vec<Vec<f64>>, Vec<Vec<f64>>) = detrended
         .iter()
-        .filter(|l| l.len() >= 3)
-        .map(|l| super::unevenness::split_unevenness(&remove_line(l), spacing_m, cutoff_m))
+        .map(|l| super::unevenness::split_unevenness(l, spacing_m, cutoff_m))
         .unzip();
     let stats = lateral_stats(&kept, spacing_m, top_window_m)?;
     let power = |ls: &[Vec<f64>]| ls.iter().flatten().map(|v| v * v).sum::<f64>();
     let n = long.iter().map(Vec::len).sum::<usize>() as f64;
     let long_power = power(&long);
-    let detrended: Vec<Vec<f64>> = lines.iter().filter(|l| l.len() >= 3).map(|l| remove_line(l)).collect();
     let waves = LongWaves {
         cutoff_mm: cutoff_m * 1e3,
         rms_mm: (long_power / n).sqrt() * 1e3,
@@ -127,8 +128,11 @@ pub fn lateral_stats_below(
     Some((stats, waves))
 }
 
-/// The power of the lines' mean over their mean power ([`LongWaves`]).
-fn common_shape_share(lines: &[Vec<f64>]) -> Option<f64> {
+/// The share of N lines' mean power that is one shape s common to all, for
+/// lines s + e_k whose other parts e_k are independent and of equal power:
+/// the mean line's power over the lines' mean power is r = c + (1 − c)/N,
+/// so c = (N r − 1)/(N − 1), unbiased for independent e_k.
+pub fn common_shape_share(lines: &[Vec<f64>]) -> Option<f64> {
     let len = lines.first()?.len();
     if lines.len() < 2 || lines.iter().any(|l| l.len() != len) {
         return None;
@@ -138,7 +142,10 @@ fn common_shape_share(lines: &[Vec<f64>]) -> Option<f64> {
         .map(|i| lines.iter().map(|l| l[i]).sum::<f64>() / count)
         .collect();
     let total = lines.iter().flatten().map(|v| v * v).sum::<f64>() / count;
-    (total > 0.0).then(|| mean.iter().map(|v| v * v).sum::<f64>() / total)
+    (total > 0.0).then(|| {
+        let r = mean.iter().map(|v| v * v).sum::<f64>() / total;
+        (count * r - 1.0) / (count - 1.0)
+    })
 }
 
 /// Heights of the points that are the highest within ± `half` samples,
@@ -278,8 +285,8 @@ mod tests {
         let share = bow_rms * bow_rms / (bow_rms * bow_rms + 0.09);
         assert!((long.variance_share - share).abs() < 0.05, "{long:?}");
         assert!(long.common_shape_share.unwrap() > 0.9, "{long:?}");
-        // Forty independent AR(1) lines: their mean has about 1/40 of the power.
-        assert!(long.kept_common_shape_share.unwrap() < 0.06, "{long:?}");
+        // Forty independent AR(1) lines: no common shape.
+        assert!(long.kept_common_shape_share.unwrap().abs() < 0.03, "{long:?}");
         let waves: Vec<Vec<f64>> = (0..40)
             .map(|s| {
                 let phase = s as f64 * 2.4;
@@ -291,7 +298,10 @@ mod tests {
             })
             .collect();
         let (_, independent) = lateral_stats_below(&waves, dy, 5e-3, 50e-3).unwrap();
-        assert!(independent.common_shape_share.unwrap() < 0.2, "{independent:?}");
+        assert!(independent.common_shape_share.unwrap().abs() < 0.05, "{independent:?}");
+        // One shape on every line, nothing else: all of it common.
+        let same = vec![(0..n).map(bow).collect::<Vec<f64>>(); 5];
+        assert!((common_shape_share(&same).unwrap() - 1.0).abs() < 1e-12);
     }
 
     #[test]
