@@ -176,6 +176,60 @@ fn a_category_area_takes_its_chip_tilt() {
     assert!(err.contains("chip_tilt_sd_deg") && err.contains("50"), "{err}");
 }
 
+/// `synth --category --width-mm --alike-above-mm`: the area's centre line is
+/// the one synthesized without it, its header says what was done, and an
+/// out-of-range cut-off is refused by name (src/texture/alike_across.rs).
+#[test]
+fn a_category_area_takes_its_centre_line_s_long_waves() {
+    let dir = scratch_dir("alike");
+    let area = |extra: &[&str], name: &str| {
+        let path = dir.join(name);
+        let mut args = vec![
+            "synth",
+            "--category",
+            "SMA",
+            "--length-m",
+            "1",
+            "--width-mm",
+            "40",
+            "--spacing-mm",
+            "0.5",
+            "--line-spacing-mm",
+            "2",
+            "--out",
+        ];
+        args.push(path.to_str().unwrap());
+        args.extend_from_slice(extra);
+        let out = texroll(&args);
+        (out, std::fs::read_to_string(&path).unwrap_or_default())
+    };
+    let rows = |text: &str| -> Vec<Vec<f64>> {
+        text.lines()
+            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+            .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
+            .collect()
+    };
+    let (out, plain) = area(&[], "plain.txt");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (out, alike) = area(&["--alike-above-mm", "50"], "alike.txt");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(alike.contains("the centre line's waves above 50 mm along in every line"));
+    let (p, a) = (rows(&plain), rows(&alike));
+    let c = p.len() / 2;
+    // The file's five decimals of a millimetre.
+    assert!(
+        p[c].iter().zip(&a[c]).all(|(x, y)| (x - y).abs() <= 1e-5),
+        "the centre line moved"
+    );
+    assert!(
+        p[0].iter().zip(&a[0]).any(|(x, y)| (x - y).abs() > 1e-3),
+        "the edge line did not change"
+    );
+    let (out, _) = area(&["--alike-above-mm", "0.5"], "refused.txt");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("alike_above_mm 0.5: must lie within 1-1000 mm"));
+}
+
 const RANDOM: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/www/samples/generated_random_macrotexture.txt"

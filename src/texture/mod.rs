@@ -2,6 +2,7 @@
 //! report ch. 3). One metric family a file: `mpd`, `amplitude`, `spectrum`;
 //! `envelope` is the optional pre-processing of von Meier et al.
 
+pub mod alike_across;
 mod amplitude;
 pub mod areal;
 pub mod category;

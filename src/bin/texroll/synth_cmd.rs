@@ -43,8 +43,10 @@ pub struct SynthArgs {
     /// With --lateral-correlation-mm: waves longer than this, mm, are alike
     /// in every line and only the shorter ones decorrelate (50: the mega
     /// texture and the unevenness alike, ISO 13473-1's macrotexture
-    /// mixed). Default: every wavelength mixed.
-    #[arg(long, requires = "lateral_correlation_mm")]
+    /// mixed). With --category and --width-mm (1-1000 mm): every line takes
+    /// the centre line's waves longer than this along
+    /// (src/texture/alike_across.rs). Default: every wavelength mixed.
+    #[arg(long, requires = "width_mm")]
     alike_above_mm: Option<f64>,
     /// With --lateral-correlation-mm: the measured profile itself is the
     /// area's centre line, and only its neighbours are surrogates, correlated
@@ -113,6 +115,18 @@ fn write_area(args: &SynthArgs, name: &str, width_mm: f64) -> Result<(), String>
         args.line_spacing_mm / 1e3,
     )
     .map_err(|e| e.to_string())?;
+    let (s, alike) = match args.alike_above_mm {
+        None => (s, String::new()),
+        Some(mm) if (1.0..=1000.0).contains(&mm) => (
+            texroll::texture::alike_across::long_waves_alike_across(&s, mm / 1e3),
+            format!(", the centre line's waves above {mm} mm along in every line"),
+        ),
+        Some(mm) => {
+            return Err(format!(
+                "alike_above_mm {mm}: must lie within 1-1000 mm for a category's area"
+            ))
+        }
+    };
     // Level chips keep the header they had before the tilt, so their files
     // are the same to the byte.
     let tilted = if tilt == texroll::texture::chip_tilt::TiltLaw::LEVEL {
@@ -124,7 +138,7 @@ fn write_area(args: &SynthArgs, name: &str, width_mm: f64) -> Result<(), String>
         )
     };
     let origin = format!(
-        "category {} in 3D, chips {}/{} mm as stones, seed {}, chip cover {:.3}{tilted} ({})",
+        "category {} in 3D, chips {}/{} mm as stones, seed {}, chip cover {:.3}{tilted}{alike} ({})",
         category.name(),
         recipe.chip_min_mm,
         recipe.chip_max_mm,
