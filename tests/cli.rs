@@ -227,7 +227,41 @@ fn a_category_area_takes_its_centre_line_s_long_waves() {
     );
     let (out, _) = area(&["--alike-above-mm", "0.5"], "refused.txt");
     assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("alike_above_mm 0.5: must lie within 1-1000 mm"));
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(
+        err.contains("alike_above_mm") && err.contains("between 1 and 1000"),
+        "{err}"
+    );
+    // Without an area there are no lines to make alike; surrogates need their length across.
+    let line = dir.join("line.csv");
+    let out = texroll(&[
+        "synth",
+        "--category",
+        "SMA",
+        "--alike-above-mm",
+        "50",
+        "--out",
+        line.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--width-mm"));
+    let sample = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/www/samples/generated_random_macrotexture.txt"
+    );
+    let out = texroll(&[
+        "synth",
+        "--surrogate-of",
+        sample,
+        "--width-mm",
+        "40",
+        "--alike-above-mm",
+        "50",
+        "--out",
+        line.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("needs --lateral-correlation-mm"));
 }
 
 const RANDOM: &str = concat!(

@@ -3,37 +3,46 @@
 //!
 //! A synthesized category's area lays its stones at random, so its waves
 //! longer than about 50 mm along the road (the random thickening and
-//! thinning of the chip layer) are independent from line to line beyond a
-//! chip's width. On a road the long waves of a layer laid on its base
-//! course by one paver and roller pass are shared across a tyre's width;
-//! ISO 13473-1 puts the megatexture at 50-500 mm. How much of them is shared
-//! was not found measured, so this is the other bound of the synthesis: the
-//! areas as synthesized have none alike, this makes all of them alike. The
-//! split is the unevenness filter's zero-phase Butterworth
-//! ([`super::unevenness::split_unevenness`]): each line keeps its waves
-//! below the cut-off and takes the centre line's above it, so the centre
-//! line is unchanged (its two parts add up to it) and a run of it in 2D is
-//! the same run. The filter's edge is soft: a line keeps a share
-//! (λc/λ)⁴/(1 + (λc/λ)⁴) of its own long waves, 6 % of the amplitude at
-//! twice the cut-off, 0.4 % at four times.
+//! thinning of the chip layer) are its lines' own, independent beyond a
+//! chip's width. On a road, the megatexture of one layer laid on its base
+//! is likely shared across a tyre's width (ISO 13473-1 puts megatexture at
+//! 50-500 mm), but how much of it is shared was not found measured. So this
+//! is the synthesis's other bound: as synthesized, none of the long waves
+//! is alike across; here all of them are.
+//!
+//! The split is by the discrete Fourier transform over the line's own
+//! length ([`super::correlated_area::split_at`]): the rolling run wraps the
+//! road round (src/rolling/along.rs), so a line is one period of the road
+//! it rolls. Each line keeps its harmonics shorter than the cut-off and
+//! takes the centre line's mean and longer harmonics: the split is exact,
+//! every line's long waves are the centre line's, its short waves its own,
+//! and the centre line is unchanged (its two parts add up to it, to
+//! rounding), so a 2D run of it is the same run.
 
+use crate::error::{check_range, Error};
 use crate::profile::Surface;
 
-/// `surface` with its waves along x longer than about `cutoff_m` replaced by
-/// those of its centre line (line `ny / 2`, the line the 2D comparisons
-/// take), in every line.
-pub fn long_waves_alike_across(surface: &Surface, cutoff_m: f64) -> Surface {
-    let split = |line: &[f64]| super::unevenness::split_unevenness(line, surface.spacing_x_m, cutoff_m);
-    let (_, centre_long) = split(surface.line(surface.ny / 2));
+/// Refuses a cut-off outside 1-1000 mm (README, "Limits"), by name.
+pub fn check_cutoff_mm(cutoff_mm: f64) -> Result<(), Error> {
+    check_range("alike_above_mm", cutoff_mm, 1.0, 1000.0).map(|_| ())
+}
+
+/// `surface` with its waves along x longer than `cutoff_m` (and its mean)
+/// replaced by those of its centre line (line `ny / 2`, the line the 2D
+/// comparisons take), in every line ([`check_cutoff_mm`]).
+pub fn long_waves_alike_across(surface: &Surface, cutoff_m: f64) -> Result<Surface, Error> {
+    check_cutoff_mm(cutoff_m * 1e3)?;
+    let split = |line: &[f64]| super::correlated_area::split_at(line, surface.spacing_x_m, cutoff_m);
+    let (centre_long, _) = split(surface.line(surface.ny / 2));
     let mut out = surface.clone();
     for iy in 0..surface.ny {
-        let (kept, _) = split(surface.line(iy));
+        let (_, short) = split(surface.line(iy));
         let row = &mut out.heights_m[iy * surface.nx..(iy + 1) * surface.nx];
-        for ((z, k), l) in row.iter_mut().zip(&kept).zip(&centre_long) {
-            *z = k + l;
+        for ((z, s), l) in row.iter_mut().zip(&short).zip(&centre_long) {
+            *z = s + l;
         }
     }
-    out
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -42,6 +51,7 @@ mod tests {
     use crate::texture::category::Category;
     use crate::texture::category_area::synthesize_area;
     use crate::texture::chip_tilt::TiltLaw;
+    use crate::texture::correlated_area::split_at;
 
     fn correlation(a: &[f64], b: &[f64]) -> f64 {
         let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
@@ -51,30 +61,38 @@ mod tests {
         cov / (var(a, ma) * var(b, mb)).sqrt()
     }
 
-    /// On an SMA area the long waves of lines 40 mm apart are independent as
-    /// synthesized and nearly one wave once made alike (what the filter's
-    /// soft edge leaves of each line's own, module docs); the short waves
-    /// stay each line's own, and the centre line is the one synthesized, to
-    /// rounding.
+    /// On an SMA area, the long waves of lines 40 mm and more apart are far
+    /// from alike as synthesized (mean correlation over 20 pairs), and are
+    /// the centre line's once made alike; each line's short waves stay its
+    /// own, and the centre line is the one synthesized, to rounding.
     #[test]
     fn the_long_waves_become_the_centre_line_s_and_the_short_ones_stay() {
-        let (area, _) = synthesize_area(&Category::Sma.recipe(), TiltLaw::MEASURED, 1, 1.0, 0.1, 0.5e-3, 2e-3).unwrap();
-        let alike = long_waves_alike_across(&area, 50e-3);
+        let (area, _) = synthesize_area(&Category::Sma.recipe(), TiltLaw::MEASURED, 1, 1.0, 0.2, 0.5e-3, 2e-3).unwrap();
+        let alike = long_waves_alike_across(&area, 50e-3).unwrap();
         let c = area.ny / 2;
-        let centre_error = area
-            .line(c)
-            .iter()
-            .zip(alike.line(c))
-            .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()));
-        assert!(centre_error < 1e-15, "{centre_error}");
-        let parts =
-            |s: &Surface, iy: usize| super::super::unevenness::split_unevenness(s.line(iy), s.spacing_x_m, 50e-3);
-        let (far, near) = (c - 20, c);
-        let before = correlation(&parts(&area, far).1, &parts(&area, near).1);
-        let after = correlation(&parts(&alike, far).1, &parts(&alike, near).1);
-        assert!(before.abs() < 0.3, "long waves 40 mm apart as synthesized: {before}");
-        assert!(after > 0.95, "long waves 40 mm apart made alike: {after}");
-        let short_before = correlation(&parts(&area, far).0, &parts(&alike, far).0);
-        assert!(short_before > 0.99, "a line's short waves are its own: {short_before}");
+        let parts = |s: &Surface, iy: usize| split_at(s.line(iy), s.spacing_x_m, 50e-3);
+        let max_diff = |a: &[f64], b: &[f64]| a.iter().zip(b).fold(0.0f64, |e, (x, y)| e.max((x - y).abs()));
+        assert!(max_diff(area.line(c), alike.line(c)) < 1e-15);
+        let pairs: Vec<(usize, usize)> = (0..20).map(|k| (k, k + 20 + (k % 3) * 10)).collect();
+        let mean_correlation = |s: &Surface| {
+            pairs
+                .iter()
+                .map(|&(a, b)| correlation(&parts(s, a).0, &parts(s, b).0))
+                .sum::<f64>()
+                / pairs.len() as f64
+        };
+        let before = mean_correlation(&area);
+        assert!(
+            before.abs() < 0.15,
+            "long waves 40-80 mm apart as synthesized: {before}"
+        );
+        for iy in [0, c - 7, area.ny - 1] {
+            // The split is exact: the new line's long waves are the centre's,
+            // its short waves its own (both to rounding of 1e-3 m heights).
+            assert!(max_diff(&parts(&alike, iy).0, &parts(&area, c).0) < 1e-15, "line {iy}");
+            assert!(max_diff(&parts(&alike, iy).1, &parts(&area, iy).1) < 1e-15, "line {iy}");
+        }
+        assert!(long_waves_alike_across(&area, 0.0).is_err());
+        assert!(long_waves_alike_across(&area, f64::NAN).is_err());
     }
 }

@@ -178,7 +178,7 @@ fn area_lines(
 /// `z` as (its mean and the waves longer than `cutoff_m`, the shorter
 /// waves), split by its discrete Fourier transform over its own length, over
 /// which a surrogate is periodic; `f64::INFINITY` keeps only the mean.
-fn split_at(z: &[f64], spacing_m: f64, cutoff_m: f64) -> (Vec<f64>, Vec<f64>) {
+pub(crate) fn split_at(z: &[f64], spacing_m: f64, cutoff_m: f64) -> (Vec<f64>, Vec<f64>) {
     use rustfft::num_complex::Complex;
     let n = z.len();
     let mut spectrum: Vec<Complex<f64>> = z.iter().map(|&v| Complex::new(v, 0.0)).collect();

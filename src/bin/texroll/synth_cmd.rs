@@ -43,8 +43,8 @@ pub struct SynthArgs {
     /// With --lateral-correlation-mm: waves longer than this, mm, are alike
     /// in every line and only the shorter ones decorrelate (50: the mega
     /// texture and the unevenness alike, ISO 13473-1's macrotexture
-    /// mixed). With --category and --width-mm (1-1000 mm): every line takes
-    /// the centre line's waves longer than this along
+    /// mixed). With --category and --width-mm: every line takes the centre
+    /// line's waves longer than this along, 1-1000 mm
     /// (src/texture/alike_across.rs). Default: every wavelength mixed.
     #[arg(long, requires = "width_mm")]
     alike_above_mm: Option<f64>,
@@ -105,6 +105,9 @@ fn write_area(args: &SynthArgs, name: &str, width_mm: f64) -> Result<(), String>
     let category = Category::parse(name).map_err(|e| e.to_string())?;
     let recipe = category.recipe();
     let tilt = texroll::texture::chip_tilt::TiltLaw::with_sd_deg(args.chip_tilt_sd_deg);
+    if let Some(mm) = args.alike_above_mm {
+        texroll::texture::alike_across::check_cutoff_mm(mm).map_err(|e| e.to_string())?;
+    }
     let (s, cover) = texroll::texture::category_area::synthesize_area(
         &recipe,
         tilt,
@@ -117,15 +120,10 @@ fn write_area(args: &SynthArgs, name: &str, width_mm: f64) -> Result<(), String>
     .map_err(|e| e.to_string())?;
     let (s, alike) = match args.alike_above_mm {
         None => (s, String::new()),
-        Some(mm) if (1.0..=1000.0).contains(&mm) => (
-            texroll::texture::alike_across::long_waves_alike_across(&s, mm / 1e3),
+        Some(mm) => (
+            texroll::texture::alike_across::long_waves_alike_across(&s, mm / 1e3).map_err(|e| e.to_string())?,
             format!(", the centre line's waves above {mm} mm along in every line"),
         ),
-        Some(mm) => {
-            return Err(format!(
-                "alike_above_mm {mm}: must lie within 1-1000 mm for a category's area"
-            ))
-        }
     };
     // Level chips keep the header they had before the tilt, so their files
     // are the same to the byte.
