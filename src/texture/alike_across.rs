@@ -6,9 +6,15 @@
 //! thinning of the chip layer) are its lines' own, independent beyond a
 //! chip's width. On a road, the megatexture of one layer laid on its base
 //! is likely shared across a tyre's width (ISO 13473-1 puts megatexture at
-//! 50-500 mm), but how much of it is shared was not found measured. So this
-//! is the synthesis's other bound: as synthesized, none of the long waves
-//! is alike across; here all of them are.
+//! 50-500 mm), but how much of it is shared was not found measured. Here all
+//! of an area's long waves are made alike. On chip areas this is no clean
+//! bound of that: their long waves are mostly the mean height's rise and
+//! fall with the stones' density, while their tops lie in the roller's
+//! plane, so the centre line's long waves lift and lower the other lines'
+//! tops, which its own tops do not do (with level chips the 3D run then
+//! exceeds the 2D one; docs/validation.md, "Long waves alike across the
+//! tread"). A common base shape added to every line, the centre line
+//! included, is the test this does not make.
 //!
 //! The split is by the discrete Fourier transform over the line's own
 //! length ([`super::correlated_area::split_at`]): the rolling run wraps the
