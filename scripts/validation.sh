@@ -20,6 +20,8 @@
 # in docs/ were run on). ALIKE_ABOVE_MM (unset by default) gives threed's and
 # threedtrend's areas their centre line's waves longer than it along, in
 # every line (src/texture/alike_across.rs; 50 for ISO 13473-1's megatexture).
+# MEGA_LIKE=FILE lays FILE's mega texture on their centre line and the same
+# on every line (one base shape across the width; src/texture/mega.rs).
 # Prints markdown table rows; slow sections say how long they take.
 # ALPHA_CATEGORIES lists the α of the alpha section's category slopes
 # (default 100 1/s); ZETA_CATEGORIES the ζ of the zeta section's (default
@@ -230,8 +232,13 @@ threed() {
   echo "| category | chip cover | Sq [mm] | RMS line [mm] | RRC_texture 2D (one line) | RRC_texture 3D (area) | 3D / 2D |"
   echo "| --- | --- | --- | --- | --- | --- | --- |"
   for c in ISO TLA DAC SMA DPAC PAC DRESSING; do
-    "$BIN" synth --category "$c" --seed 1 --length-m 2.8 --spacing-mm 0.5 --width-mm 200 --line-spacing-mm 1 \
-      --chip-tilt-sd-deg "${CHIP_TILT_SD_DEG:-26}" ${ALIKE_ABOVE_MM:+--alike-above-mm "$ALIKE_ABOVE_MM"} --out "$WORK/$c-3d.txt" >/dev/null
+    # A mega texture the laying refuses (a band it cannot reach) is a row that says so.
+    if ! "$BIN" synth --category "$c" --seed 1 --length-m 2.8 --spacing-mm 0.5 --width-mm 200 --line-spacing-mm 1 \
+      --chip-tilt-sd-deg "${CHIP_TILT_SD_DEG:-26}" ${ALIKE_ABOVE_MM:+--alike-above-mm "$ALIKE_ABOVE_MM"} ${MEGA_LIKE:+--mega-like "$MEGA_LIKE"} \
+      --out "$WORK/$c-3d.txt" >/dev/null 2>"$WORK/synth.err"; then
+      echo "| $c | refused: $(sed 's/^texroll: //' "$WORK/synth.err") | | | | | |"
+      continue
+    fi
     python3 - "$WORK/$c-3d.txt" "$WORK/$c-line.csv" <<'PY'
 import sys
 rows = [l.split() for l in open(sys.argv[1]) if l[:1] not in "#" and l.strip()]
@@ -259,7 +266,7 @@ threedtrend() {
   for c in ISO TLA DAC SMA DPAC PAC; do
     for s in 1 2 3; do
       "$BIN" synth --category "$c" --seed "$s" --length-m 2.8 --spacing-mm 0.5 --width-mm 200 --line-spacing-mm 1 \
-        --chip-tilt-sd-deg "$tilt" ${ALIKE_ABOVE_MM:+--alike-above-mm "$ALIKE_ABOVE_MM"} --out "$WORK/$c-$s-3d.txt" >/dev/null
+        --chip-tilt-sd-deg "$tilt" ${ALIKE_ABOVE_MM:+--alike-above-mm "$ALIKE_ABOVE_MM"} ${MEGA_LIKE:+--mega-like "$MEGA_LIKE"} --out "$WORK/$c-$s-3d.txt" >/dev/null
       python3 - "$WORK/$c-$s-3d.txt" "$WORK/$c-$s-line.csv" <<'PY'
 import sys
 rows = [l.split() for l in open(sys.argv[1]) if l[:1] not in "#" and l.strip()]

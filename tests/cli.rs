@@ -176,6 +176,63 @@ fn a_category_area_takes_its_chip_tilt() {
     assert!(err.contains("chip_tilt_sd_deg") && err.contains("50"), "{err}");
 }
 
+/// `synth --category --width-mm --mega-like FILE`: the measured road's mega
+/// texture laid on the area's centre line is one shape on every line, so the
+/// differences between lines are those of the area without it
+/// (src/texture/alike_across.rs, `with_common_shape`).
+#[test]
+fn a_category_area_takes_a_mega_texture_common_to_every_line() {
+    let dir = scratch_dir("mega-area");
+    let chip = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples/captif_chipseal_station1.dat");
+    let area = |extra: &[&str], name: &str| {
+        let path = dir.join(name);
+        let mut args = vec![
+            "synth",
+            "--category",
+            "ISO",
+            "--seed",
+            "1",
+            "--length-m",
+            "2.8",
+            "--width-mm",
+            "20",
+            "--spacing-mm",
+            "0.5",
+            "--line-spacing-mm",
+            "1",
+            "--out",
+        ];
+        args.push(path.to_str().unwrap());
+        args.extend_from_slice(extra);
+        let out = texroll(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        std::fs::read_to_string(&path).unwrap()
+    };
+    let rows = |text: &str| -> Vec<Vec<f64>> {
+        text.lines()
+            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+            .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
+            .collect()
+    };
+    let plain = rows(&area(&[], "plain.txt"));
+    let text = area(&["--mega-like", chip], "mega.txt");
+    assert!(
+        text.contains("laid on the centre line and on every line alike"),
+        "{}",
+        text.lines().next().unwrap()
+    );
+    let mega = rows(&text);
+    let c = plain.len() / 2;
+    let moved: Vec<f64> = mega[c].iter().zip(&plain[c]).map(|(a, b)| a - b).collect();
+    assert!(moved.iter().any(|m| m.abs() > 0.05), "no mega texture laid");
+    for (p, m) in plain.iter().zip(&mega) {
+        for ((a, b), s) in m.iter().zip(p).zip(&moved) {
+            // Five decimals of a millimetre in each file.
+            assert!((a - b - s).abs() <= 2e-5, "{a} {b} {s}");
+        }
+    }
+}
+
 /// `synth --category --width-mm --alike-above-mm`: the area's centre line is
 /// the one synthesized without it, its header says what was done, and an
 /// out-of-range cut-off is refused by name (src/texture/alike_across.rs).

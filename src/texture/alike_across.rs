@@ -51,6 +51,25 @@ pub fn long_waves_alike_across(surface: &Surface, cutoff_m: f64) -> Result<Surfa
     Ok(out)
 }
 
+/// `surface` with `shape_m` (one height per point along x) added to every
+/// line, the centre line included: a base shape common to the whole width,
+/// which the 2D run of the centre line meets as the 3D run does (the test
+/// [`long_waves_alike_across`] does not make on chip areas).
+pub fn with_common_shape(surface: &Surface, shape_m: &[f64]) -> Result<Surface, Error> {
+    if shape_m.len() != surface.nx {
+        return Err(Error::Analysis(format!(
+            "a common shape of {} points for lines of {}",
+            shape_m.len(),
+            surface.nx
+        )));
+    }
+    let mut out = surface.clone();
+    for row in out.heights_m.chunks_exact_mut(surface.nx) {
+        row.iter_mut().zip(shape_m).for_each(|(z, s)| *z += s);
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -100,5 +119,22 @@ mod tests {
         }
         assert!(long_waves_alike_across(&area, 0.0).is_err());
         assert!(long_waves_alike_across(&area, f64::NAN).is_err());
+    }
+
+    /// A common shape moves every line by itself, the differences between
+    /// lines not at all; a shape of the wrong length is refused.
+    #[test]
+    fn a_common_shape_is_on_every_line() {
+        let (area, _) =
+            synthesize_area(&Category::Iso.recipe(), TiltLaw::MEASURED, 2, 0.3, 0.05, 0.5e-3, 1e-3).unwrap();
+        let shape: Vec<f64> = (0..area.nx).map(|i| 1e-4 * (i as f64 * 0.01).sin()).collect();
+        let laid = with_common_shape(&area, &shape).unwrap();
+        for iy in 0..area.ny {
+            for (ix, s) in shape.iter().enumerate() {
+                let moved = laid.line(iy)[ix] - area.line(iy)[ix];
+                assert!((moved - s).abs() < 1e-18, "line {iy} point {ix}");
+            }
+        }
+        assert!(with_common_shape(&area, &shape[1..]).is_err());
     }
 }

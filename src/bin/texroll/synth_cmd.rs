@@ -70,8 +70,10 @@ pub struct SynthArgs {
     /// Lay the mega texture (63-500 mm) of this measured profile on the
     /// synthesized one, shifted by the difference of their macro levels
     /// (docs/validation.md, "The missing mega texture"). Unevenness
-    /// (--unevenness-class) is added after it.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["width_mm", "road_frf"])]
+    /// (--unevenness-class) is added after it. With --category and
+    /// --width-mm: laid on the area's centre line, and what it added is
+    /// added to every line, one base shape across the whole width.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["lateral_correlation_mm", "road_frf"])]
     mega_like: Option<PathBuf>,
     /// Write the bundled example road FRF instead (generated: the report's
     /// two-mass model with 5 % noise; www/samples/generated_rubberised_frf.csv).
@@ -100,6 +102,31 @@ impl SynthArgs {
     }
 }
 
+/// The mega texture of `path`'s profile laid on the area's centre line
+/// (`lay_mega_texture`), and what it added to that line added to every line:
+/// the area and its header's words.
+fn common_mega_texture(
+    s: &texroll::profile::Surface,
+    path: &PathBuf,
+) -> Result<(texroll::profile::Surface, String), String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let reference =
+        texroll::profile::read_profile(&bytes, &Default::default()).map_err(|e| format!("{}: {e}", path.display()))?;
+    let centre = s.line(s.ny / 2).to_vec();
+    let line = texroll::profile::Profile::from_heights(s.spacing_x_m, centre.clone(), "the area's centre line");
+    let laid = texroll::texture::mega::lay_mega_texture(&line, &reference)
+        .map_err(|e| format!("--mega-like {}: {e}", path.display()))?;
+    let shape: Vec<f64> = laid.profile.heights_m.iter().zip(&centre).map(|(a, b)| a - b).collect();
+    let area = texroll::texture::alike_across::with_common_shape(s, &shape).map_err(|e| e.to_string())?;
+    let words = format!(
+        ", the mega texture (63-500 mm) of {}'s laid on the centre line and on every line alike, Lme {:.1} -> {:.1} dB",
+        path.display(),
+        laid.lme_before_db,
+        laid.lme_after_db
+    );
+    Ok((area, words))
+}
+
 /// A synthesized category as a height matrix (one row per line across).
 fn write_area(args: &SynthArgs, name: &str, width_mm: f64) -> Result<(), String> {
     let category = Category::parse(name).map_err(|e| e.to_string())?;
@@ -125,6 +152,10 @@ fn write_area(args: &SynthArgs, name: &str, width_mm: f64) -> Result<(), String>
             format!(", the centre line's waves above {mm} mm along in every line"),
         ),
     };
+    let (s, mega) = match &args.mega_like {
+        None => (s, String::new()),
+        Some(path) => common_mega_texture(&s, path)?,
+    };
     // Level chips keep the header they had before the tilt, so their files
     // are the same to the byte.
     let tilted = if tilt == texroll::texture::chip_tilt::TiltLaw::LEVEL {
@@ -136,7 +167,7 @@ fn write_area(args: &SynthArgs, name: &str, width_mm: f64) -> Result<(), String>
         )
     };
     let origin = format!(
-        "category {} in 3D, chips {}/{} mm as stones, seed {}, chip cover {:.3}{tilted}{alike} ({})",
+        "category {} in 3D, chips {}/{} mm as stones, seed {}, chip cover {:.3}{tilted}{alike}{mega} ({})",
         category.name(),
         recipe.chip_min_mm,
         recipe.chip_max_mm,
