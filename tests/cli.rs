@@ -176,6 +176,25 @@ fn a_category_area_takes_its_chip_tilt() {
     assert!(err.contains("chip_tilt_sd_deg") && err.contains("50"), "{err}");
 }
 
+/// `texroll synth` of an area into `dir/name`, `args` then `extra`: its
+/// output and the file's text (empty if none was written).
+fn synth_area(dir: &std::path::Path, name: &str, args: &[&str], extra: &[&str]) -> (std::process::Output, String) {
+    let path = dir.join(name);
+    let mut all = vec!["synth", "--out", path.to_str().unwrap()];
+    all.extend_from_slice(args);
+    all.extend_from_slice(extra);
+    let out = texroll(&all);
+    (out, std::fs::read_to_string(&path).unwrap_or_default())
+}
+
+/// The rows of a height matrix's text, one per line across, mm.
+fn matrix_rows(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
+        .collect()
+}
+
 /// `synth --category --width-mm --mega-like FILE`: the measured road's mega
 /// texture laid on the area's centre line is one shape on every line, so the
 /// differences between lines are those of the area without it
@@ -184,44 +203,33 @@ fn a_category_area_takes_its_chip_tilt() {
 fn a_category_area_takes_a_mega_texture_common_to_every_line() {
     let dir = scratch_dir("mega-area");
     let chip = concat!(env!("CARGO_MANIFEST_DIR"), "/www/samples/captif_chipseal_station1.dat");
+    let base = [
+        "--category",
+        "ISO",
+        "--seed",
+        "1",
+        "--length-m",
+        "2.8",
+        "--width-mm",
+        "20",
+        "--spacing-mm",
+        "0.5",
+        "--line-spacing-mm",
+        "1",
+    ];
     let area = |extra: &[&str], name: &str| {
-        let path = dir.join(name);
-        let mut args = vec![
-            "synth",
-            "--category",
-            "ISO",
-            "--seed",
-            "1",
-            "--length-m",
-            "2.8",
-            "--width-mm",
-            "20",
-            "--spacing-mm",
-            "0.5",
-            "--line-spacing-mm",
-            "1",
-            "--out",
-        ];
-        args.push(path.to_str().unwrap());
-        args.extend_from_slice(extra);
-        let out = texroll(&args);
+        let (out, text) = synth_area(&dir, name, &base, extra);
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        std::fs::read_to_string(&path).unwrap()
+        text
     };
-    let rows = |text: &str| -> Vec<Vec<f64>> {
-        text.lines()
-            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-            .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
-            .collect()
-    };
-    let plain = rows(&area(&[], "plain.txt"));
+    let plain = matrix_rows(&area(&[], "plain.txt"));
     let text = area(&["--mega-like", chip], "mega.txt");
     assert!(
         text.contains("laid on the centre line and on every line alike"),
         "{}",
         text.lines().next().unwrap()
     );
-    let mega = rows(&text);
+    let mega = matrix_rows(&text);
     let c = plain.len() / 2;
     let moved: Vec<f64> = mega[c].iter().zip(&plain[c]).map(|(a, b)| a - b).collect();
     assert!(moved.iter().any(|m| m.abs() > 0.05), "no mega texture laid");
@@ -239,39 +247,25 @@ fn a_category_area_takes_a_mega_texture_common_to_every_line() {
 #[test]
 fn a_category_area_takes_its_centre_line_s_long_waves() {
     let dir = scratch_dir("alike");
-    let area = |extra: &[&str], name: &str| {
-        let path = dir.join(name);
-        let mut args = vec![
-            "synth",
-            "--category",
-            "SMA",
-            "--length-m",
-            "1",
-            "--width-mm",
-            "40",
-            "--spacing-mm",
-            "0.5",
-            "--line-spacing-mm",
-            "2",
-            "--out",
-        ];
-        args.push(path.to_str().unwrap());
-        args.extend_from_slice(extra);
-        let out = texroll(&args);
-        (out, std::fs::read_to_string(&path).unwrap_or_default())
-    };
-    let rows = |text: &str| -> Vec<Vec<f64>> {
-        text.lines()
-            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-            .map(|l| l.split_whitespace().map(|v| v.parse().unwrap()).collect())
-            .collect()
-    };
+    let base = [
+        "--category",
+        "SMA",
+        "--length-m",
+        "1",
+        "--width-mm",
+        "40",
+        "--spacing-mm",
+        "0.5",
+        "--line-spacing-mm",
+        "2",
+    ];
+    let area = |extra: &[&str], name: &str| synth_area(&dir, name, &base, extra);
     let (out, plain) = area(&[], "plain.txt");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let (out, alike) = area(&["--alike-above-mm", "50"], "alike.txt");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(alike.contains("the centre line's waves above 50 mm along in every line"));
-    let (p, a) = (rows(&plain), rows(&alike));
+    let (p, a) = (matrix_rows(&plain), matrix_rows(&alike));
     let c = p.len() / 2;
     // The file's five decimals of a millimetre.
     assert!(
