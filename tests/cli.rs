@@ -284,35 +284,22 @@ fn a_category_area_takes_its_centre_line_s_long_waves() {
         "{err}"
     );
     // Without an area there are no lines to make alike; surrogates need their length across.
-    let line = dir.join("line.csv");
-    let out = texroll(&[
-        "synth",
-        "--category",
-        "SMA",
-        "--alike-above-mm",
-        "50",
-        "--out",
-        line.to_str().unwrap(),
-    ]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--width-mm"));
     let sample = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/www/samples/generated_random_macrotexture.txt"
     );
-    let out = texroll(&[
-        "synth",
-        "--surrogate-of",
-        sample,
-        "--width-mm",
-        "40",
-        "--alike-above-mm",
-        "50",
-        "--out",
-        line.to_str().unwrap(),
-    ]);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("needs --lateral-correlation-mm"));
+    let refusals: [(&[&str], &str); 2] = [
+        (&["--category", "SMA"], "--width-mm"),
+        (
+            &["--surrogate-of", sample, "--width-mm", "40"],
+            "needs --lateral-correlation-mm",
+        ),
+    ];
+    for (args, why) in refusals {
+        let (out, _) = synth_area(&dir, "line.csv", args, &["--alike-above-mm", "50"]);
+        assert!(!out.status.success(), "{args:?}");
+        assert!(String::from_utf8_lossy(&out.stderr).contains(why), "{args:?}");
+    }
 }
 
 const RANDOM: &str = concat!(
