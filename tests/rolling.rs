@@ -434,6 +434,40 @@ fn on_a_flat_road_the_quasi_static_start_is_the_steady_rolling_state() {
 }
 
 #[test]
+fn on_every_column_the_quasi_static_start_is_the_steady_rolling_state() {
+    // The check above on the whole grid (staggered columns are not mirror
+    // symmetric, so every column is solved, as in an area run): there the
+    // start's static systems couple every column, and its column blocks
+    // take a coarse level (src/rolling/start.rs) in place of factors.
+    use texroll::rolling::{start::quasi_static_start, stepper::Stepper, Road};
+    let flat = Profile::flat(2e-4, 1.0);
+    let tyre = tyre(&flat, 1);
+    let params = RunParams {
+        tread: TreadParams {
+            void_elements: 0,
+            column_stagger_elements: 3,
+            loss: TreadLoss::Damper { damping_ns_per_m: 0.0 },
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let road = Road::from_profile(&flat, &params.tread, params.contact_law).unwrap();
+    let mut st = Stepper::new(&tyre, &road, &params);
+    assert_eq!(st.solved_columns(), tyre.grid.columns());
+    let start = quasi_static_start(&st, &road, tyre.deflection_m + 1e-3).unwrap();
+    assert_eq!(start.unconverged_solves, 0);
+    st.offset_m = start.offset_m;
+    let load = tyre.spec.operating_point.load_n;
+    let steps =
+        tyre.grid.rows() + (2.0 * 1e6f64.ln() / tyre.spec.tyre.rayleigh_alpha_per_s().unwrap() / tyre.dt_s) as usize;
+    let mut force = 0.0;
+    for _ in 0..steps {
+        force = st.advance(false).total_force_n;
+    }
+    assert!(((force - load) / load).abs() < 1e-4, "{force} N rolling vs {load} N");
+}
+
+#[test]
 fn load_control_meets_the_load_in_its_first_window_on_the_samples() {
     // The quasi-static start (src/rolling/start.rs) puts the first window
     // within the load tolerance: the road offset never changes in the run.

@@ -19,8 +19,9 @@
 //! D = diag(f′), Δ_A = D_A⁻¹ y, and for the others Δ_I = −R_I − M_IA y;
 //! with a backtracking line search on |R|². The rolling stepper solves the
 //! Newton systems by GMRES preconditioned by their column blocks
-//! ([`StepSolver::with_column_blocks`]); a system that takes more products
-//! than a factorisation would cost is factored. A step that does not reach
+//! ([`StepSolver::with_column_blocks`]), the quasi-static start's with a
+//! coarse level besides ([`StepSolver::with_coarse_rows`]); a system that
+//! takes more products than a factorisation would cost is factored. A step that does not reach
 //! the tolerance from its warm start is solved again from the free gaps
 //! (no contact force); one that fails both is reported, never passed
 //! silently.
@@ -260,6 +261,132 @@ struct ColumnBlocks {
     /// Per column in contact: its positions in the active set, and the
     /// factors of B's block on them.
     blocks: Vec<(Vec<usize>, nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>)>,
+    /// The coarse level, when the solver has one ([`StepSolver::with_coarse_rows`]).
+    coarse: Option<Coarse>,
+}
+
+/// A coarse level for the column blocks (two-level additive Schwarz;
+/// Toselli and Widlund 2005, §2.3; Saad 2003, §14.5): per column in
+/// contact, the polynomials of degree below K in the row position over its
+/// active nodes, orthonormal, as the columns of Z; E = Zᵀ B Z factored.
+/// The blocks leave out how the columns pull on one another through the
+/// belt, and that coupling is smooth along the rows (it is each column's
+/// load carried by the belt's long waves), so Z E⁻¹ Zᵀ gives it back.
+struct Coarse {
+    /// Per column in contact, Z's block: K vectors over its active nodes
+    /// (the same positions as the column's block), [k][node].
+    shapes: Vec<Vec<Vec<f64>>>,
+    lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
+}
+
+impl Coarse {
+    /// Over the columns `columns` (positions in `active`, as the blocks')
+    /// of a grid of `row_nodes` nodes a row.
+    fn new(
+        solver: &StepSolver,
+        p: &StepProblem,
+        (active, slope): (&[usize], &[f64]),
+        columns: &[Vec<usize>],
+        row_nodes: usize,
+    ) -> Option<Self> {
+        let shapes: Vec<Vec<Vec<f64>>> = columns
+            .iter()
+            .map(|c| {
+                let rows: Vec<f64> = c.iter().map(|&u| (p.nodes[active[u]] / row_nodes) as f64).collect();
+                orthonormal_polynomials(&rows, solver.coarse_order)
+            })
+            .collect();
+        // Coarse index of each (column, k).
+        let mut first = Vec::with_capacity(columns.len());
+        let mut size = 0;
+        for z in &shapes {
+            first.push(size);
+            size += z.len();
+        }
+        if size == 0 {
+            return None;
+        }
+        // W = B Z, row by row of B (m × size), then E = Zᵀ W: m² entries
+        // read once, against m³/3 for factoring B.
+        let m = active.len();
+        let mut w = vec![0.0; m * size];
+        let mut b_row = vec![0.0; m];
+        for u in 0..m {
+            for (v, b) in b_row.iter_mut().enumerate() {
+                *b = solver.newton_entry(p, slope, active[u], active[v]);
+            }
+            let w_row = &mut w[u * size..(u + 1) * size];
+            for ((c, z), &f) in columns.iter().zip(&shapes).zip(&first) {
+                for (k, zk) in z.iter().enumerate() {
+                    w_row[f + k] = c.iter().zip(zk).map(|(&v, z)| b_row[v] * z).sum();
+                }
+            }
+        }
+        let mut e = DMatrix::zeros(size, size);
+        for ((c, z), &f) in columns.iter().zip(&shapes).zip(&first) {
+            for (k, zk) in z.iter().enumerate() {
+                for j in 0..size {
+                    e[(f + k, j)] = c.iter().zip(zk).map(|(&u, z)| z * w[u * size + j]).sum();
+                }
+            }
+        }
+        Some(Coarse { shapes, lu: e.lu() })
+    }
+
+    /// Adds Z E⁻¹ Zᵀ v to `out`, for the columns' positions `columns`
+    /// (those it was built on).
+    fn add_correction<'a>(
+        &self,
+        columns: impl Iterator<Item = &'a Vec<usize>> + Clone,
+        v: &[f64],
+        out: &mut [f64],
+    ) -> Option<()> {
+        let zt_v: Vec<f64> = columns
+            .clone()
+            .zip(&self.shapes)
+            .flat_map(|(c, z)| {
+                z.iter()
+                    .map(move |zk| c.iter().zip(zk).map(|(&u, z)| z * v[u]).sum::<f64>())
+            })
+            .collect();
+        let y = self.lu.solve(&DVector::from_vec(zt_v))?;
+        let mut k0 = 0;
+        for (c, z) in columns.zip(&self.shapes) {
+            for (k, zk) in z.iter().enumerate() {
+                let yk = y[k0 + k];
+                c.iter().zip(zk).for_each(|(&u, z)| out[u] += z * yk);
+            }
+            k0 += z.len();
+        }
+        Some(())
+    }
+}
+
+/// Orthonormal polynomials of degree below `order` on the points `x`
+/// (modified Gram-Schmidt of 1, x, x², …, scaled), fewer where the points
+/// cannot carry that many.
+fn orthonormal_polynomials(x: &[f64], order: usize) -> Vec<Vec<f64>> {
+    let n = x.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let half = x.iter().fold(0.0f64, |a, v| a.max((v - mean).abs())).max(1.0);
+    let t: Vec<f64> = x.iter().map(|v| (v - mean) / half).collect();
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for k in 0..order.min(n) {
+        let mut v: Vec<f64> = t.iter().map(|t| t.powi(k as i32)).collect();
+        for b in &basis {
+            let d: f64 = v.iter().zip(b).map(|(a, b)| a * b).sum();
+            v.iter_mut().zip(b).for_each(|(a, b)| *a -= d * b);
+        }
+        let norm = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+        if norm > 1e-8 * (n as f64).sqrt() {
+            v.iter_mut().for_each(|a| *a /= norm);
+            basis.push(v);
+        }
+    }
+    basis
 }
 
 impl ColumnBlocks {
@@ -268,9 +395,12 @@ impl ColumnBlocks {
         for (u, &r) in active.iter().enumerate() {
             columns[p.nodes[r] % row_nodes].push(u);
         }
+        columns.retain(|c| !c.is_empty());
+        let coarse = (solver.coarse_order > 0)
+            .then(|| Coarse::new(solver, p, (active, slope), &columns, row_nodes))
+            .flatten();
         let blocks = columns
             .into_iter()
-            .filter(|c| !c.is_empty())
             .map(|c| {
                 let block = DMatrix::from_fn(c.len(), c.len(), |x, y| {
                     solver.newton_entry(p, slope, active[c[x]], active[c[y]])
@@ -281,15 +411,19 @@ impl ColumnBlocks {
         ColumnBlocks {
             active: active.to_vec(),
             blocks,
+            coarse,
         }
     }
 
-    /// P⁻¹ v, block by block.
+    /// P⁻¹ v, block by block (and the coarse level's correction).
     fn precondition(&self, v: &[f64]) -> Option<Vec<f64>> {
         let mut out = vec![0.0; v.len()];
         for (c, lu) in &self.blocks {
             let x = lu.solve(&DVector::from_iterator(c.len(), c.iter().map(|&u| v[u])))?;
             c.iter().zip(x.iter()).for_each(|(&u, &x)| out[u] = x);
+        }
+        if let Some(coarse) = &self.coarse {
+            coarse.add_correction(self.blocks.iter().map(|(c, _)| c), v, &mut out)?;
         }
         Some(out)
     }
@@ -309,6 +443,8 @@ pub struct StepSolver {
     /// The same G1 as a separable operator, for the products where it is
     /// the cheaper ([`StepSolver::with_separable`]).
     separable: Option<SeparableCompliance>,
+    /// Polynomials per column of the column blocks' coarse level (0: none).
+    coarse_order: usize,
 }
 
 impl StepSolver {
@@ -321,6 +457,7 @@ impl StepSolver {
             max_iterations: 60,
             row_nodes: None,
             separable: None,
+            coarse_order: 0,
         }
     }
 
@@ -417,6 +554,13 @@ impl StepSolver {
     /// active nodes, where a factorisation costs m³/3.
     pub fn with_column_blocks(mut self, row_nodes: usize) -> Self {
         self.row_nodes = (row_nodes > 0 && self.nodes % row_nodes == 0).then_some(row_nodes);
+        self
+    }
+
+    /// Adds to the column blocks a coarse level of `order` polynomials
+    /// along the rows per column ([`Coarse`]).
+    pub fn with_coarse_rows(mut self, order: usize) -> Self {
+        self.coarse_order = order;
         self
     }
 
@@ -877,5 +1021,104 @@ mod tests {
                 assert!((a - b).abs() < 1e-12, "{a} vs {b}");
             }
         });
+    }
+
+    /// The polynomials are orthonormal on their points and span the low
+    /// degrees: x² on irregular rows is its own projection on three of them.
+    #[test]
+    fn coarse_shapes_are_orthonormal_polynomials() {
+        let x = [3.0, 4.0, 5.0, 7.0, 8.0, 11.0, 12.0];
+        let z = orthonormal_polynomials(&x, 3);
+        assert_eq!(z.len(), 3);
+        for (a, za) in z.iter().enumerate() {
+            for (b, zb) in z.iter().enumerate() {
+                let d: f64 = za.iter().zip(zb).map(|(p, q)| p * q).sum();
+                assert!((d - f64::from(u8::from(a == b))).abs() < 1e-12, "{a} {b}: {d}");
+            }
+        }
+        let square: Vec<f64> = x.iter().map(|v| v * v).collect();
+        let mut rest = square.clone();
+        for zk in &z {
+            let d: f64 = zk.iter().zip(&square).map(|(p, q)| p * q).sum();
+            rest.iter_mut().zip(zk).for_each(|(r, z)| *r -= d * z);
+        }
+        assert!(rest.iter().all(|r| r.abs() < 1e-9), "{rest:?}");
+        // One point carries the constant only.
+        assert_eq!(orthonormal_polynomials(&[5.0], 3), vec![vec![1.0]]);
+    }
+
+    /// Columns coupled by a smooth wave along the rows much stronger than
+    /// their own compliance, as the steady compliance couples them (the
+    /// belt's deflection under the whole load): with the coarse level the
+    /// column blocks solve the system as the factors do. (On the real
+    /// steady compliance of an area run the blocks alone fail where the
+    /// two levels succeed: docs/performance.md, and tests/rolling.rs for
+    /// the start it serves.)
+    #[test]
+    fn a_coarse_level_solves_strongly_coupled_columns() {
+        let (rows, cols): (usize, usize) = (30, 8);
+        let n = rows * cols;
+        let g1: Vec<f64> = (0..n * n)
+            .map(|ij| {
+                let (i, j) = (ij / n, ij % n);
+                let offset = (i / cols).abs_diff(j / cols) as f64;
+                let local = if i % cols == j % cols {
+                    1e-6 / (1.0 + offset)
+                } else {
+                    0.0
+                };
+                local + 3e-6 * (-offset / 10.0).exp()
+            })
+            .collect();
+        let law = ElementLaw::from_texture(&[0.0; 8], 2e-3, 0.02, 0.006, 0.6e6, ContactLaw::Tabulated);
+        let nodes: Vec<usize> = (0..n).collect();
+        let laws = vec![&law; n];
+        let (e, a) = (vec![0.0; n], vec![5e-6; n]);
+        let p = StepProblem {
+            nodes: &nodes,
+            e_m: &e,
+            tread_compliance_m_per_n: &a,
+            laws: &laws,
+            maps: None,
+        };
+        let slope: Vec<f64> = (0..n).map(|r| 4e5 * (1.0 + 0.5 * ((r * 7) % 11) as f64)).collect();
+        let active: Vec<usize> = (0..n).filter(|r| r % 13 != 5).collect();
+        let b: Vec<f64> = active.iter().map(|&r| 1e-5 * (1.0 + (r as f64 * 0.3).cos())).collect();
+        let blocks_only = StepSolver::new(g1.clone(), n, 1e-12).with_column_blocks(cols);
+        assert!(ColumnBlocks::new(&blocks_only, &p, &active, &slope, cols)
+            .coarse
+            .is_none());
+        let two_level = StepSolver::new(g1, n, 1e-12)
+            .with_column_blocks(cols)
+            .with_coarse_rows(2);
+        let coarse = ColumnBlocks::new(&two_level, &p, &active, &slope, cols);
+        let solved = two_level
+            .solve_by_columns(&p, &active, &b, &slope, &coarse)
+            .expect("the coarse level leaves few products");
+        let fresh = Factored::new(&two_level, &p, &active, &slope).solve(&b).unwrap();
+        let scale = fresh.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (x, f) in solved.iter().zip(&fresh) {
+            assert!((x - f).abs() < 1e-8 * scale, "{x} vs {f}");
+        }
+        // On its own space the coarse level inverts B: Z E⁻¹ Zᵀ B y = y for
+        // y = Z e_j (here the pitch of the third column).
+        let level = coarse.coarse.as_ref().unwrap();
+        let mut y = vec![0.0; active.len()];
+        let (third, _) = &coarse.blocks[2];
+        third.iter().zip(&level.shapes[2][1]).for_each(|(&u, z)| y[u] = *z);
+        let by: Vec<f64> = (0..active.len())
+            .map(|u| {
+                (0..active.len())
+                    .map(|v| two_level.newton_entry(&p, &slope, active[u], active[v]) * y[v])
+                    .sum()
+            })
+            .collect();
+        let mut back = vec![0.0; active.len()];
+        level
+            .add_correction(coarse.blocks.iter().map(|(c, _)| c), &by, &mut back)
+            .unwrap();
+        for (a, y) in back.iter().zip(&y) {
+            assert!((a - y).abs() < 1e-9, "{a} vs {y}");
+        }
     }
 }

@@ -33,6 +33,15 @@ const POSITIONS: usize = 16;
 /// Relative error of the quasi-static mean force the secant stops at.
 const TOLERANCE: f64 = 1e-3;
 const MAX_SECANT_STEPS: usize = 8;
+/// The coarse level of the static Newton systems' column blocks: each
+/// column's load and its pitch along the rows
+/// ([`StepSolver::with_coarse_rows`]). The steady compliance couples the
+/// columns far more than a step's G1 does (the belt's whole deflection
+/// under the load), and the blocks alone leave that to GMRES: on the
+/// default area every system took more products than a factorisation
+/// (docs/performance.md, "The quasi-static start without
+/// factorisations"). With this level none needs one.
+const COARSE_ROW_POLYNOMIALS: usize = 2;
 
 /// The start of load control.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,7 +77,10 @@ impl QuasiStatic {
         let n = st.solved_nodes().len();
         let belt_base_m = st.steady_belt_base_m(&c);
         QuasiStatic {
-            solver: StepSolver::new(c, n, 1e-10).with_separable(st.solved_static_separable()),
+            solver: StepSolver::new(c, n, 1e-10)
+                .with_column_blocks(st.solved_columns())
+                .with_coarse_rows(COARSE_ROW_POLYNOMIALS)
+                .with_separable(st.solved_static_separable()),
             belt_base_m,
             warm: Vec::new(),
             factors: Vec::new(),

@@ -222,6 +222,15 @@ impl<'a> Stepper<'a> {
     pub fn shared_tread_law(&self) -> Arc<dyn TreadLaw> {
         Arc::clone(&self.law)
     }
+    /// Columns of the grid the equilibrium is solved on: all of them, or
+    /// the first half when the solved half mirrors the other.
+    pub fn solved_columns(&self) -> usize {
+        if self.mirror.is_some() {
+            self.columns / 2
+        } else {
+            self.columns
+        }
+    }
     /// The nodes the equilibrium is solved on (row-major node indices).
     pub fn solved_nodes(&self) -> &[usize] {
         &self.solved
