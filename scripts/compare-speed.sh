@@ -6,7 +6,9 @@
 #   scripts/compare-speed.sh /tmp/base/target/ci/texroll target/ci/texroll
 # Runs `texroll rrc FILE --json` on the bundled samples, a synthesized
 # 2.8 m SMA (seed 1), and an SMA area scan 200 mm wide (seed 1, 0.2 × 2 mm)
-# with its centre line laid across (the 2D run of the same surface),
+# with its centre line laid across (the 2D run of the same surface), both
+# with level chips (the records before the chip tilt) and as synthesized
+# by default (tilted chips),
 # alternating old and new REPEATS times (default 5), and
 # prints the median wall time of each (the run's own wall_time_s: reading,
 # metrics, tyre and simulation) and their ratio new / old.
@@ -20,27 +22,43 @@ trap 'rm -rf "$WORK"' EXIT
 "$NEW" synth --category SMA --seed 1 --out "$WORK/sma.txt" >/dev/null
 # Level chips: the area of docs/performance.md's records (the chip tilt came later).
 "$NEW" synth --category SMA --seed 1 --width-mm 200 --chip-tilt-sd-deg 0 --out "$WORK/sma-3d.txt" >/dev/null
-python3 - "$WORK/sma-3d.txt" "$WORK/sma-3d-centre-line.csv" <<'PY'
+# The default area (tilted chips), the one issue 29's speed clause names.
+"$NEW" synth --category SMA --seed 1 --width-mm 200 --out "$WORK/sma-3d-default.txt" >/dev/null
+centre_line() {
+  python3 - "$1" "$2" <<'PY'
 import sys
 rows = [l.split() for l in open(sys.argv[1]) if l[:1] != "#" and l.strip()]
 with open(sys.argv[2], "w") as f:
     f.write("x (mm),z (mm)\n")
     f.writelines(f"{i * 0.2:.1f},{z}\n" for i, z in enumerate(rows[len(rows) // 2]))
 PY
+}
+centre_line "$WORK/sma-3d.txt" "$WORK/sma-3d-centre-line.csv"
+centre_line "$WORK/sma-3d-default.txt" "$WORK/sma-3d-default-centre-line.csv"
 wall() { "$1" rrc "$2" --json | python3 -c "import json,sys; d=json.load(sys.stdin); print(d['wall_time_s'], d['revolutions'], d['rrc_texture'])"; }
 echo "| surface | old [s] | new [s] | new / old | old revolutions | new revolutions |"
 echo "| --- | --- | --- | --- | --- | --- |"
 for f in www/samples/captif_chipseal_station1.dat www/samples/generated_random_macrotexture.txt "$WORK/sma.txt" \
-  "$WORK/sma-3d-centre-line.csv" "$WORK/sma-3d.txt"; do
+  "$WORK/sma-3d-centre-line.csv" "$WORK/sma-3d.txt" "$WORK/sma-3d-default-centre-line.csv" "$WORK/sma-3d-default.txt"; do
   : >"$WORK/old" && : >"$WORK/new"
   for _ in $(seq "$REPEATS"); do
     wall "$OLD" "$f" >>"$WORK/old"
     wall "$NEW" "$f" >>"$WORK/new"
   done
-  python3 - "$WORK/old" "$WORK/new" "$(basename "$f")" <<'PY'
+  python3 - "$WORK/old" "$WORK/new" "$(basename "$f")" "$WORK/medians" <<'PY'
 import statistics, sys
 rows = [[list(map(float, l.split())) for l in open(p)] for p in sys.argv[1:3]]
 med = [statistics.median(r[0] for r in rs) for rs in rows]
 print(f"| {sys.argv[3]} | {med[0]:.3f} | {med[1]:.3f} | {med[1] / med[0]:.2f} | {rows[0][0][1]:.2f} | {rows[1][0][1]:.2f} |")
+with open(sys.argv[4], "a") as f:
+    f.write(f"{sys.argv[3]} {med[0]} {med[1]}\n")
 PY
 done
+# Each area's 3D run over its centre line's 2D run (issue 29 asks ≤ 2.5).
+python3 - "$WORK/medians" <<'PY'
+import sys
+med = {l.split()[0]: list(map(float, l.split()[1:])) for l in open(sys.argv[1])}
+for area in ["sma-3d", "sma-3d-default"]:
+    a, c = med[area + ".txt"], med[area + "-centre-line.csv"]
+    print(f"{area}: 3D / 2D old {a[0] / c[0]:.2f}, new {a[1] / c[1]:.2f}")
+PY

@@ -28,8 +28,21 @@ pub fn try_map_on_all_cores<T: Sync, R: Send, E: Send>(
     items.iter().map(f).collect()
 }
 
+/// `f()`: in WebAssembly there is one thread, and [`join`] runs its two
+/// parts one after the other.
+#[cfg(target_arch = "wasm32")]
+pub fn with_second_core<R>(f: impl FnOnce() -> R) -> R {
+    f()
+}
+
+/// `(a(), b())`, one after the other.
+#[cfg(target_arch = "wasm32")]
+pub fn join<RA, RB: Send + 'static>(a: impl FnOnce() -> RA, b: impl FnOnce() -> RB + Send + 'static) -> (RA, RB) {
+    (a(), b())
+}
+
 #[cfg(not(target_arch = "wasm32"))]
-pub use native::{map_on_all_cores, thread_budget, try_map_on_all_cores};
+pub use native::{join, map_on_all_cores, thread_budget, try_map_on_all_cores, with_second_core};
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
@@ -46,6 +59,132 @@ mod native {
         /// Set while this thread works for a map: maps it starts then run
         /// here alone.
         static IN_MAP: Cell<bool> = const { Cell::new(false) };
+    }
+
+    /// A part for the second core, and what it gives back (or its panic).
+    type Job = Box<dyn FnOnce() -> Box<dyn Any + Send> + Send>;
+    type Done = Result<Box<dyn Any + Send>, Box<dyn Any + Send>>;
+
+    /// What a thread and its second core share: one part at a time, posted
+    /// by the thread and taken by whichever of the two gets to it first.
+    #[derive(Default)]
+    struct Exchange {
+        part: Mutex<Option<Job>>,
+        posted: AtomicBool,
+        result: Mutex<Option<Done>>,
+        finished: AtomicBool,
+        closed: AtomicBool,
+    }
+
+    thread_local! {
+        /// This thread's exchange with its second core, while it has one,
+        /// and whether a part is out.
+        static SECOND_CORE: std::cell::RefCell<Option<(std::sync::Arc<Exchange>, Cell<bool>)>> =
+            const { std::cell::RefCell::new(None) };
+    }
+
+    /// Waits, without sleeping, until `ready`: a spin, then yields to the
+    /// other threads. The parts take microseconds, and waking a sleeping
+    /// thread costs as much (docs/performance.md, "The time steps on two
+    /// cores").
+    fn wait_until(ready: impl Fn() -> bool) {
+        let mut spins = 0u32;
+        while !ready() {
+            if spins < 1 << 12 {
+                spins += 1;
+                std::hint::spin_loop();
+            } else {
+                std::thread::yield_now();
+            }
+        }
+    }
+
+    /// The second core's loop: takes posted parts until the exchange closes.
+    fn second_core(exchange: &Exchange) {
+        loop {
+            wait_until(|| exchange.posted.load(Ordering::Acquire) || exchange.closed.load(Ordering::Acquire));
+            if exchange.closed.load(Ordering::Acquire) {
+                return;
+            }
+            let part = exchange.part.lock().unwrap_or_else(|p| p.into_inner()).take();
+            exchange.posted.store(false, Ordering::Release);
+            if let Some(part) = part {
+                let done = catch_unwind(AssertUnwindSafe(part));
+                *exchange.result.lock().unwrap_or_else(|p| p.into_inner()) = Some(done);
+                exchange.finished.store(true, Ordering::Release);
+            }
+        }
+    }
+
+    /// `f()`, with a helper thread of the budget ([`thread_budget`]) that
+    /// may take the second part of every [`join`] on this thread while `f`
+    /// runs, when the budget has one free; else `f()` alone.
+    ///
+    /// For work that is a long sequence of short parallel parts (a run's
+    /// time steps, where a map would start threads for each). The helper
+    /// waits for parts busily, never sleeping. A part it has not taken by
+    /// the time this thread is done with its own, this thread takes back,
+    /// so a helper the system does not schedule costs no more than the
+    /// sequential join (as rayon's join; Blumofe and Leiserson 1999).
+    pub fn with_second_core<R>(f: impl FnOnce() -> R) -> R {
+        if IN_MAP.with(Cell::get) || SECOND_CORE.with(|c| c.borrow().is_some()) || reserve(1) == 0 {
+            return f();
+        }
+        let exchange = std::sync::Arc::new(Exchange::default());
+        let theirs = std::sync::Arc::clone(&exchange);
+        let helper = std::thread::Builder::new().spawn(move || second_core(&theirs));
+        if helper.is_ok() {
+            SECOND_CORE.with(|c| *c.borrow_mut() = Some((std::sync::Arc::clone(&exchange), Cell::new(false))));
+        }
+        let r = catch_unwind(AssertUnwindSafe(f));
+        SECOND_CORE.with(|c| c.borrow_mut().take());
+        exchange.closed.store(true, Ordering::Release);
+        if let Ok(h) = helper {
+            let _ = h.join();
+        }
+        HELPERS.fetch_sub(1, Ordering::AcqRel);
+        r.unwrap_or_else(|payload| resume_unwind(payload))
+    }
+
+    /// `(a(), b())`: `b` offered to the second core of
+    /// [`with_second_core`] while `a` runs here, when this thread has one;
+    /// else one after the other. Each part computes the same wherever it
+    /// runs, so the results are the same. A panic in either is raised again
+    /// here, after both are done.
+    pub fn join<RA, RB: Send + 'static>(a: impl FnOnce() -> RA, b: impl FnOnce() -> RB + Send + 'static) -> (RA, RB) {
+        // One part out at a time: a join within `a` runs alone.
+        let exchange = SECOND_CORE.with(|c| {
+            c.borrow()
+                .as_ref()
+                .filter(|(_, out)| !out.replace(true))
+                .map(|(e, _)| std::sync::Arc::clone(e))
+        });
+        let Some(exchange) = exchange else {
+            return (a(), b());
+        };
+        *exchange.part.lock().unwrap_or_else(|p| p.into_inner()) =
+            Some(Box::new(move || Box::new(b()) as Box<dyn Any + Send>));
+        exchange.posted.store(true, Ordering::Release);
+        let ra = catch_unwind(AssertUnwindSafe(a));
+        let untaken = exchange.part.lock().unwrap_or_else(|p| p.into_inner()).take();
+        let rb = match untaken {
+            Some(part) => {
+                exchange.posted.store(false, Ordering::Release);
+                catch_unwind(AssertUnwindSafe(part))
+            }
+            None => {
+                wait_until(|| exchange.finished.load(Ordering::Acquire));
+                exchange.finished.store(false, Ordering::Release);
+                let done = exchange.result.lock().unwrap_or_else(|p| p.into_inner()).take();
+                done.expect("a finished part leaves its result")
+            }
+        };
+        SECOND_CORE.with(|c| c.borrow().as_ref().map(|(_, out)| out.set(false)));
+        let ra = ra.unwrap_or_else(|payload| resume_unwind(payload));
+        match rb {
+            Ok(v) => (ra, *v.downcast::<RB>().expect("a part gives back its own type")),
+            Err(payload) => resume_unwind(payload),
+        }
     }
 
     /// Threads the maps of this process may keep busy at once, the callers'
@@ -187,6 +326,34 @@ mod tests {
             .map(|&i| items.iter().map(|&j| i * 100 + j).collect())
             .collect();
         assert_eq!(nested, plain);
+    }
+
+    /// Joins on a second core give the sequential pairs, nested joins too,
+    /// many in a row (each part taken by either thread).
+    #[test]
+    fn joins_are_the_sequential_pairs() {
+        let data: std::sync::Arc<Vec<u64>> = std::sync::Arc::new((0..1000).collect());
+        let pairs = |k: u64| {
+            let theirs = std::sync::Arc::clone(&data);
+            join(
+                || data.iter().map(|v| v * k).sum::<u64>(),
+                move || theirs.iter().map(|v| v + k).sum::<u64>(),
+            )
+        };
+        let plain: Vec<(u64, u64)> = (0..500).map(|k| (499_500 * k, 499_500 + 1000 * k)).collect();
+        assert_eq!(with_second_core(|| (0..500).map(pairs).collect::<Vec<_>>()), plain);
+        assert_eq!((0..500).map(pairs).collect::<Vec<_>>(), plain);
+        assert_eq!(with_second_core(|| join(|| join(|| 1, || 2), || 3)), ((1, 2), 3));
+    }
+
+    /// A panic in the part on the second core is raised by its join, with
+    /// its own message, and the run goes on after it.
+    #[test]
+    fn a_part_that_panics_panics_its_join() {
+        let r = std::panic::catch_unwind(|| with_second_core(|| join(|| 1, || -> i32 { panic!("the second part") })));
+        let payload = r.expect_err("the join panics");
+        assert_eq!(payload.downcast_ref::<&str>(), Some(&"the second part"));
+        assert_eq!(with_second_core(|| join(|| 4, || 5)), (4, 5));
     }
 
     /// The first failing item's error, as a sequential pass gives it.

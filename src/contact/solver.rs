@@ -306,19 +306,20 @@ impl Coarse {
         if size == 0 {
             return None;
         }
-        // W = B Z, row by row of B (m × size), then E = Zᵀ W: m² entries
-        // read once, against m³/3 for factoring B.
+        // W = B Z, one product with B per coarse vector (separable where
+        // that is the cheaper), then E = Zᵀ W.
         let m = active.len();
+        let nodes: Vec<usize> = active.iter().map(|&r| p.nodes[r]).collect();
         let mut w = vec![0.0; m * size];
-        let mut b_row = vec![0.0; m];
-        for u in 0..m {
-            for (v, b) in b_row.iter_mut().enumerate() {
-                *b = solver.newton_entry(p, slope, active[u], active[v]);
-            }
-            let w_row = &mut w[u * size..(u + 1) * size];
-            for ((c, z), &f) in columns.iter().zip(&shapes).zip(&first) {
-                for (k, zk) in z.iter().enumerate() {
-                    w_row[f + k] = c.iter().zip(zk).map(|(&v, z)| b_row[v] * z).sum();
+        let mut z_j = vec![0.0; m];
+        for ((c, z), &f) in columns.iter().zip(&shapes).zip(&first) {
+            for (k, zk) in z.iter().enumerate() {
+                z_j.fill(0.0);
+                c.iter().zip(zk).for_each(|(&u, z)| z_j[u] = *z);
+                let bz = solver.coupled(&nodes, &z_j, &nodes);
+                for (u, b) in bz.into_iter().enumerate() {
+                    let diagonal = p.tread_compliance_m_per_n[active[u]] + 1.0 / slope[active[u]];
+                    w[u * size + f + k] = b + diagonal * z_j[u];
                 }
             }
         }
@@ -389,6 +390,67 @@ fn orthonormal_polynomials(x: &[f64], order: usize) -> Vec<Vec<f64>> {
     basis
 }
 
+/// What a column block is built of: the column, its active rows, and each
+/// one's tread compliance and contact slope.
+struct BlockJob {
+    column: usize,
+    rows: Vec<usize>,
+    tread_m_per_n: Vec<f64>,
+    slope_n_per_m: Vec<f64>,
+}
+
+impl BlockJob {
+    /// LU of B's block, its entries summed as `newton_entry` sums them,
+    /// from G1 within each column of a grid of `rows` rows (the solver's `column_g1`).
+    fn factor(&self, column_g1: &[Vec<f64>], rows: usize) -> nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn> {
+        let g = &column_g1[self.column];
+        let m = self.rows.len();
+        DMatrix::from_fn(m, m, |x, y| {
+            let v = g[self.rows[x] * rows + self.rows[y]];
+            if x == y {
+                v + self.tread_m_per_n[x] + 1.0 / self.slope_n_per_m[x]
+            } else {
+                v
+            }
+        })
+        .lu()
+    }
+}
+
+/// Factors of the blocks `jobs`, in order; when their work is large, the
+/// later ones on a second core ([`crate::parallel::join`]).
+fn factor_blocks(
+    column_g1: &std::sync::Arc<[Vec<f64>]>,
+    rows: usize,
+    mut jobs: Vec<BlockJob>,
+) -> Vec<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>> {
+    /// Multiply-adds of factoring (m³/3 a block) above which the blocks
+    /// are split between two cores: about 20 µs of work.
+    const SPLIT_MULTIPLY_ADDS: usize = 40_000;
+    let cost = |j: &BlockJob| j.rows.len().pow(3) / 3;
+    let total: usize = jobs.iter().map(cost).sum();
+    if total < SPLIT_MULTIPLY_ADDS || jobs.len() < 2 {
+        return jobs.iter().map(|j| j.factor(column_g1, rows)).collect();
+    }
+    // The first blocks here up to half the work, the rest there.
+    let mut here = 0;
+    let split = jobs
+        .iter()
+        .position(|j| {
+            here += cost(j);
+            2 * here >= total
+        })
+        .map_or(jobs.len(), |k| (k + 1).min(jobs.len() - 1));
+    let theirs = jobs.split_off(split);
+    let g = std::sync::Arc::clone(column_g1);
+    let (mut first, rest) = crate::parallel::join(
+        || jobs.iter().map(|j| j.factor(column_g1, rows)).collect::<Vec<_>>(),
+        move || theirs.iter().map(|j| j.factor(&g, rows)).collect::<Vec<_>>(),
+    );
+    first.extend(rest);
+    first
+}
+
 impl ColumnBlocks {
     fn new(solver: &StepSolver, p: &StepProblem, active: &[usize], slope: &[f64], row_nodes: usize) -> Self {
         let mut columns: Vec<Vec<usize>> = vec![Vec::new(); row_nodes];
@@ -399,15 +461,19 @@ impl ColumnBlocks {
         let coarse = (solver.coarse_order > 0)
             .then(|| Coarse::new(solver, p, (active, slope), &columns, row_nodes))
             .flatten();
-        let blocks = columns
-            .into_iter()
-            .map(|c| {
-                let block = DMatrix::from_fn(c.len(), c.len(), |x, y| {
-                    solver.newton_entry(p, slope, active[c[x]], active[c[y]])
-                });
-                (c, block.lu())
+        // Each block from its column's copy of G1 and its diagonal terms,
+        // the larger ones split over two cores by their cost (m³/3 each).
+        let jobs: Vec<BlockJob> = columns
+            .iter()
+            .map(|c| BlockJob {
+                column: p.nodes[active[c[0]]] % row_nodes,
+                rows: c.iter().map(|&u| p.nodes[active[u]] / row_nodes).collect(),
+                tread_m_per_n: c.iter().map(|&u| p.tread_compliance_m_per_n[active[u]]).collect(),
+                slope_n_per_m: c.iter().map(|&u| slope[active[u]]).collect(),
             })
             .collect();
+        let factors = factor_blocks(&solver.column_g1, solver.nodes / row_nodes, jobs);
+        let blocks = columns.into_iter().zip(factors).collect();
         ColumnBlocks {
             active: active.to_vec(),
             blocks,
@@ -440,6 +506,10 @@ pub struct StepSolver {
     /// Nodes per grid row, when the Newton systems are preconditioned by
     /// their column blocks ([`StepSolver::with_column_blocks`]).
     row_nodes: Option<usize>,
+    /// G1 within each grid column, [column][row × rows + row]: the column
+    /// blocks read from these, a few hundred kB, where their entries lie
+    /// scattered over G1 (a column's nodes are a row's length apart).
+    column_g1: std::sync::Arc<[Vec<f64>]>,
     /// The same G1 as a separable operator, for the products where it is
     /// the cheaper ([`StepSolver::with_separable`]).
     separable: Option<SeparableCompliance>,
@@ -456,6 +526,7 @@ impl StepSolver {
             tolerance_m,
             max_iterations: 60,
             row_nodes: None,
+            column_g1: Vec::new().into(),
             separable: None,
             coarse_order: 0,
         }
@@ -470,6 +541,11 @@ impl StepSolver {
     pub fn with_separable(mut self, g: Option<SeparableCompliance>) -> Self {
         self.separable = g.filter(|g| g.nodes() == self.nodes);
         self
+    }
+
+    /// Whether products may go the separable way ([`Self::with_separable`]).
+    pub fn has_separable(&self) -> bool {
+        self.separable.is_some()
     }
 
     /// The separable operator and the row spans of `sources` and `targets`
@@ -554,6 +630,19 @@ impl StepSolver {
     /// active nodes, where a factorisation costs m³/3.
     pub fn with_column_blocks(mut self, row_nodes: usize) -> Self {
         self.row_nodes = (row_nodes > 0 && self.nodes % row_nodes == 0).then_some(row_nodes);
+        self.column_g1 = match self.row_nodes {
+            Some(cols) => {
+                let rows = self.nodes / cols;
+                (0..cols)
+                    .map(|c| {
+                        (0..rows * rows)
+                            .map(|rs| self.g1[((rs / rows) * cols + c) * self.nodes + (rs % rows) * cols + c])
+                            .collect()
+                    })
+                    .collect()
+            }
+            None => Vec::new().into(),
+        };
         self
     }
 

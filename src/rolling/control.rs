@@ -490,7 +490,18 @@ pub fn run(
     run.st.offset_m = start.offset_m;
     // The smooth-road reference of the tread runs beside the textured run:
     // on the second core natively, before it in wasm (no threads there).
-    let mut textured = || control_and_measure(&mut run, road, steps, start.stiffness_n_per_m, progress);
+    // An area run's large products and block factors split over a second
+    // core when the budget has one (`crate::parallel::with_second_core`;
+    // the same results).
+    let share = run.st.shares_a_second_core();
+    let mut textured = || {
+        let mut measure = || control_and_measure(&mut run, road, steps, start.stiffness_n_per_m, progress);
+        if share {
+            crate::parallel::with_second_core(measure)
+        } else {
+            measure()
+        }
+    };
     let (smooth, measured) = match smooth_reference {
         Some(w) => (Ok(w), textured()),
         None => beside(|| smooth_tread_dissipation_with_w(tyre, params, law), textured),

@@ -222,6 +222,15 @@ impl<'a> Stepper<'a> {
     pub fn shared_tread_law(&self) -> Arc<dyn TreadLaw> {
         Arc::clone(&self.law)
     }
+    /// Whether the steps' products and block factors are large enough to
+    /// share with a second core ([`crate::parallel::with_second_core`]):
+    /// every column solved (no mirror), with the separable products. The
+    /// mirrored half of a 2D run is small enough for the dense rows, and a
+    /// helper waiting beside it would only take a core from the rest.
+    pub fn shares_a_second_core(&self) -> bool {
+        self.mirror.is_none() && self.solver.has_separable()
+    }
+
     /// Columns of the grid the equilibrium is solved on: all of them, or
     /// the first half when the solved half mirrors the other.
     pub fn solved_columns(&self) -> usize {

@@ -17,6 +17,7 @@
 //! to rounding (tests).
 
 use std::ops::Range;
+use std::sync::Arc;
 
 /// G = Σ_q l_q r_qᵀ ⊗ T_q over a row-major grid of `rows` × `columns` nodes, m/N.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,12 +26,13 @@ pub struct SeparableCompliance {
     columns: usize,
     terms: usize,
     /// l_q(c), the response's lateral shape, [q][c].
-    left: Vec<f64>,
+    left: Arc<[f64]>,
     /// r_q(d), the load's lateral shape, [q][d].
-    right: Vec<f64>,
+    right: Arc<[f64]>,
     /// T_q(δ) for δ = r − s, stored reversed so that a row's products read
-    /// it forwards: `kernel[q][rows − 1 − δ]`.
-    kernel: Vec<f64>,
+    /// it forwards: `kernel[q][rows − 1 − δ]`. (Shared: a copy of the
+    /// operator for the second core is a few pointers.)
+    kernel: Arc<[f64]>,
 }
 
 impl SeparableCompliance {
@@ -46,8 +48,8 @@ impl SeparableCompliance {
             rows,
             columns,
             terms: left.len(),
-            left: left.concat(),
-            right: right.concat(),
+            left: left.concat().into(),
+            right: right.concat().into(),
             kernel,
         }
     }
@@ -88,7 +90,7 @@ impl SeparableCompliance {
         // An odd grid has a column on the centre line, its own mirror.
         debug_assert!(self.columns % 2 == 0, "a mirrored half needs an even number of columns");
         let (cols, half) = (self.columns, self.columns / 2);
-        let pick = |shapes: &[f64], mirror: bool| -> Vec<f64> {
+        let pick = |shapes: &[f64], mirror: bool| -> Arc<[f64]> {
             shapes
                 .chunks_exact(cols)
                 .flat_map(|s| (0..half).map(move |d| if mirror { s[d] + s[cols - 1 - d] } else { s[d] }))
@@ -109,30 +111,50 @@ impl SeparableCompliance {
 
     /// out = G x on the rows `to`, for x zero outside the rows `from`
     /// (both node vectors over the whole grid; `out` is written on `to`'s
-    /// rows only).
+    /// rows only). A large product is split between two cores by its
+    /// target rows ([`crate::parallel::join`]); each entry is the same sum
+    /// either way.
     pub fn apply(&self, x: &[f64], from: Range<usize>, to: Range<usize>, out: &mut [f64]) {
         let cols = self.columns;
-        let (from_len, to_len) = (from.len(), to.len());
-        let mut along = vec![0.0; from_len];
-        let mut across = vec![0.0; self.terms * to_len];
-        for q in 0..self.terms {
-            // The load's lateral projection on each source row…
+        // The load's lateral projection on each source row, per term.
+        let mut along = vec![0.0; self.terms * from.len()];
+        for (q, a) in along.chunks_exact_mut(from.len().max(1)).enumerate().take(self.terms) {
             let right = &self.right[q * cols..(q + 1) * cols];
-            for (a, s) in along.iter_mut().zip(from.clone()) {
+            for (a, s) in a.iter_mut().zip(from.clone()) {
                 *a = crate::contact::dense::dot(right, &x[s * cols..(s + 1) * cols]);
             }
-            // …carried along the rows by the term's kernel.
-            let kernel = self.kernel_of(q);
-            for (v, r) in across[q * to_len..(q + 1) * to_len].iter_mut().zip(to.clone()) {
-                let start = self.rows - 1 - r + from.start;
-                *v = crate::contact::dense::dot(&kernel[start..start + from_len], &along);
-            }
         }
-        for (k, r) in to.enumerate() {
-            let row = &mut out[r * cols..(r + 1) * cols];
+        let targets = &mut out[to.start * cols..to.end * cols];
+        if self.terms * from.len() * to.len() < SPLIT_MULTIPLY_ADDS || to.len() < 2 {
+            return self.carry(&along, from, to, targets);
+        }
+        let middle = to.start + to.len() / 2;
+        let (first, second) = targets.split_at_mut((middle - to.start) * cols);
+        let along = Arc::new(along);
+        let second_part = {
+            let (g, along, from, rows) = (self.clone(), Arc::clone(&along), from.clone(), middle..to.end);
+            move || {
+                let mut out = vec![0.0; rows.len() * g.columns];
+                g.carry(&along, from, rows, &mut out);
+                out
+            }
+        };
+        let ((), rest) = crate::parallel::join(|| self.carry(&along, from, to.start..middle, first), second_part);
+        second.copy_from_slice(&rest);
+    }
+
+    /// The projections `along` ([q][source row]) carried along the rows
+    /// by each term's kernel and spread back across by its left shape, on
+    /// the rows `to` (`out` holds exactly those rows).
+    fn carry(&self, along: &[f64], from: Range<usize>, to: Range<usize>, out: &mut [f64]) {
+        let cols = self.columns;
+        let from_len = from.len();
+        for (r, row) in to.zip(out.chunks_exact_mut(cols)) {
             row.fill(0.0);
+            let start = self.rows - 1 - r + from.start;
             for q in 0..self.terms {
-                let v = across[q * to_len + k];
+                let kernel = &self.kernel_of(q)[start..start + from_len];
+                let v = crate::contact::dense::dot(kernel, &along[q * from_len..(q + 1) * from_len]);
                 for (o, l) in row.iter_mut().zip(&self.left[q * cols..(q + 1) * cols]) {
                     *o += l * v;
                 }
@@ -140,6 +162,11 @@ impl SeparableCompliance {
         }
     }
 }
+
+/// Multiply-adds of the kernel products above which [`SeparableCompliance::apply`]
+/// splits its rows between two cores ([`crate::parallel::join`]): about
+/// 5 µs of work, several times what handing half of it over costs.
+const SPLIT_MULTIPLY_ADDS: usize = 15_000;
 
 #[cfg(test)]
 mod tests {
