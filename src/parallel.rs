@@ -9,6 +9,11 @@
 //! caller's thread and borrows helper threads only while fewer than the
 //! budget are busy; a map started by a thread working for another map runs
 //! on that thread alone.
+//!
+//! Work that is a long sequence of short parallel parts (an area run's time
+//! steps) instead keeps one helper of the budget for its duration
+//! ([`with_second_core`]) and hands it the second half of each part
+//! ([`join`]).
 
 /// `f` of every item, in order. The results are those of a sequential map:
 /// each item's `f` runs alone on its item.
@@ -35,6 +40,12 @@ pub fn with_second_core<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
+/// No second core in WebAssembly.
+#[cfg(target_arch = "wasm32")]
+pub fn has_second_core() -> bool {
+    false
+}
+
 /// `(a(), b())`, one after the other.
 #[cfg(target_arch = "wasm32")]
 pub fn join<RA, RB: Send + 'static>(a: impl FnOnce() -> RA, b: impl FnOnce() -> RB + Send + 'static) -> (RA, RB) {
@@ -42,7 +53,7 @@ pub fn join<RA, RB: Send + 'static>(a: impl FnOnce() -> RA, b: impl FnOnce() -> 
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-pub use native::{join, map_on_all_cores, thread_budget, try_map_on_all_cores, with_second_core};
+pub use native::{has_second_core, join, map_on_all_cores, thread_budget, try_map_on_all_cores, with_second_core};
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
@@ -73,24 +84,37 @@ mod native {
         posted: AtomicBool,
         result: Mutex<Option<Done>>,
         finished: AtomicBool,
+        /// The helper is parked (or about to park): a post unparks it.
+        parked: AtomicBool,
         closed: AtomicBool,
     }
 
-    thread_local! {
-        /// This thread's exchange with its second core, while it has one,
-        /// and whether a part is out.
-        static SECOND_CORE: std::cell::RefCell<Option<(std::sync::Arc<Exchange>, Cell<bool>)>> =
-            const { std::cell::RefCell::new(None) };
+    /// This thread's second core while it has one.
+    struct SecondCore {
+        exchange: std::sync::Arc<Exchange>,
+        helper: std::thread::Thread,
+        /// A part is out (a join within a join's own part runs alone).
+        out: Cell<bool>,
     }
 
-    /// Waits, without sleeping, until `ready`: a spin, then yields to the
-    /// other threads. The parts take microseconds, and waking a sleeping
+    thread_local! {
+        static SECOND_CORE: std::cell::RefCell<Option<SecondCore>> = const { std::cell::RefCell::new(None) };
+    }
+
+    /// A lock that a panic elsewhere does not poison for us: the data
+    /// behind it (a part, a result) is whole either way.
+    fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+        m.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Waits until `ready` without sleeping: a spin, then yields to the
+    /// other threads. A part takes microseconds, and waking a sleeping
     /// thread costs as much (docs/performance.md, "The time steps on two
     /// cores").
     fn wait_until(ready: impl Fn() -> bool) {
         let mut spins = 0u32;
         while !ready() {
-            if spins < 1 << 12 {
+            if spins < 1 << 10 {
                 spins += 1;
                 std::hint::spin_loop();
             } else {
@@ -99,18 +123,46 @@ mod native {
         }
     }
 
-    /// The second core's loop: takes posted parts until the exchange closes.
+    /// How long the second core waits busily for the next part before it
+    /// parks: longer than the gaps between a step's parts and between the
+    /// steps of an area run (a whole step of the default area takes about
+    /// 1.3 ms on one core).
+    const IDLE_BEFORE_PARKING: std::time::Duration = std::time::Duration::from_millis(1);
+
+    /// The second core's loop: takes posted parts until the exchange
+    /// closes. Between parts it waits busily for a while (a step's parts
+    /// come microseconds apart, its steps a fraction of a millisecond),
+    /// then parks, so that when it is not needed it leaves its core to
+    /// other threads; a part posted while it wakes is taken back by its
+    /// poster. (Parking after 10 µs instead had half the parts of an area
+    /// run taken back, and the run slower: docs/performance.md.)
     fn second_core(exchange: &Exchange) {
+        IN_MAP.with(|m| m.set(true));
+        let ready = || exchange.posted.load(Ordering::SeqCst) || exchange.closed.load(Ordering::SeqCst);
         loop {
-            wait_until(|| exchange.posted.load(Ordering::Acquire) || exchange.closed.load(Ordering::Acquire));
-            if exchange.closed.load(Ordering::Acquire) {
+            let idle_since = std::time::Instant::now();
+            while !ready() {
+                if idle_since.elapsed() < IDLE_BEFORE_PARKING {
+                    std::hint::spin_loop();
+                } else {
+                    exchange.parked.store(true, Ordering::SeqCst);
+                    if !ready() {
+                        std::thread::park_timeout(std::time::Duration::from_millis(5));
+                    }
+                    exchange.parked.store(false, Ordering::SeqCst);
+                }
+            }
+            if exchange.closed.load(Ordering::SeqCst) {
                 return;
             }
-            let part = exchange.part.lock().unwrap_or_else(|p| p.into_inner()).take();
-            exchange.posted.store(false, Ordering::Release);
+            let part = {
+                let mut slot = lock(&exchange.part);
+                exchange.posted.store(false, Ordering::SeqCst);
+                slot.take()
+            };
             if let Some(part) = part {
                 let done = catch_unwind(AssertUnwindSafe(part));
-                *exchange.result.lock().unwrap_or_else(|p| p.into_inner()) = Some(done);
+                *lock(&exchange.result) = Some(done);
                 exchange.finished.store(true, Ordering::Release);
             }
         }
@@ -122,28 +174,45 @@ mod native {
     ///
     /// For work that is a long sequence of short parallel parts (a run's
     /// time steps, where a map would start threads for each). The helper
-    /// waits for parts busily, never sleeping. A part it has not taken by
-    /// the time this thread is done with its own, this thread takes back,
-    /// so a helper the system does not schedule costs no more than the
-    /// sequential join (as rayon's join; Blumofe and Leiserson 1999).
+    /// waits for parts busily for a moment after each, then parks. A part
+    /// it has not taken by the time this thread is done with its own, this
+    /// thread takes back (as rayon's join does; Blumofe and Leiserson
+    /// 1999), so a helper that is parked or not scheduled delays nothing.
+    /// One it has taken and then loses its core for delays the join by that
+    /// while.
     pub fn with_second_core<R>(f: impl FnOnce() -> R) -> R {
-        if IN_MAP.with(Cell::get) || SECOND_CORE.with(|c| c.borrow().is_some()) || reserve(1) == 0 {
+        if IN_MAP.with(Cell::get) || has_second_core() || reserve(1) == 0 {
             return f();
         }
         let exchange = std::sync::Arc::new(Exchange::default());
         let theirs = std::sync::Arc::clone(&exchange);
-        let helper = std::thread::Builder::new().spawn(move || second_core(&theirs));
-        if helper.is_ok() {
-            SECOND_CORE.with(|c| *c.borrow_mut() = Some((std::sync::Arc::clone(&exchange), Cell::new(false))));
-        }
+        let spawned = std::thread::Builder::new()
+            .name("texroll-second-core".into())
+            .spawn(move || second_core(&theirs));
+        let Ok(handle) = spawned else {
+            HELPERS.fetch_sub(1, Ordering::AcqRel);
+            return f();
+        };
+        SECOND_CORE.with(|c| {
+            *c.borrow_mut() = Some(SecondCore {
+                exchange: std::sync::Arc::clone(&exchange),
+                helper: handle.thread().clone(),
+                out: Cell::new(false),
+            })
+        });
         let r = catch_unwind(AssertUnwindSafe(f));
         SECOND_CORE.with(|c| c.borrow_mut().take());
-        exchange.closed.store(true, Ordering::Release);
-        if let Ok(h) = helper {
-            let _ = h.join();
-        }
+        exchange.closed.store(true, Ordering::SeqCst);
+        handle.thread().unpark();
+        let _ = handle.join();
         HELPERS.fetch_sub(1, Ordering::AcqRel);
         r.unwrap_or_else(|payload| resume_unwind(payload))
+    }
+
+    /// Whether this thread runs a [`with_second_core`] closure that got its
+    /// helper: callers split their work for [`join`] only then.
+    pub fn has_second_core() -> bool {
+        SECOND_CORE.with(|c| c.borrow().is_some())
     }
 
     /// `(a(), b())`: `b` offered to the second core of
@@ -152,34 +221,40 @@ mod native {
     /// runs, so the results are the same. A panic in either is raised again
     /// here, after both are done.
     pub fn join<RA, RB: Send + 'static>(a: impl FnOnce() -> RA, b: impl FnOnce() -> RB + Send + 'static) -> (RA, RB) {
-        // One part out at a time: a join within `a` runs alone.
-        let exchange = SECOND_CORE.with(|c| {
+        let core = SECOND_CORE.with(|c| {
             c.borrow()
                 .as_ref()
-                .filter(|(_, out)| !out.replace(true))
-                .map(|(e, _)| std::sync::Arc::clone(e))
+                .filter(|core| !core.out.replace(true))
+                .map(|core| (std::sync::Arc::clone(&core.exchange), core.helper.clone()))
         });
-        let Some(exchange) = exchange else {
+        let Some((exchange, helper)) = core else {
             return (a(), b());
         };
-        *exchange.part.lock().unwrap_or_else(|p| p.into_inner()) =
-            Some(Box::new(move || Box::new(b()) as Box<dyn Any + Send>));
-        exchange.posted.store(true, Ordering::Release);
+        *lock(&exchange.part) = Some(Box::new(move || Box::new(b()) as Box<dyn Any + Send>));
+        exchange.posted.store(true, Ordering::SeqCst);
+        if exchange.parked.load(Ordering::SeqCst) {
+            helper.unpark();
+        }
         let ra = catch_unwind(AssertUnwindSafe(a));
-        let untaken = exchange.part.lock().unwrap_or_else(|p| p.into_inner()).take();
-        let rb = match untaken {
-            Some(part) => {
-                exchange.posted.store(false, Ordering::Release);
-                catch_unwind(AssertUnwindSafe(part))
+        let untaken = {
+            let mut slot = lock(&exchange.part);
+            let part = slot.take();
+            if part.is_some() {
+                exchange.posted.store(false, Ordering::SeqCst);
             }
+            part
+        };
+        let rb = match untaken {
+            Some(part) => catch_unwind(AssertUnwindSafe(part)),
             None => {
                 wait_until(|| exchange.finished.load(Ordering::Acquire));
                 exchange.finished.store(false, Ordering::Release);
-                let done = exchange.result.lock().unwrap_or_else(|p| p.into_inner()).take();
-                done.expect("a finished part leaves its result")
+                lock(&exchange.result)
+                    .take()
+                    .expect("a finished part leaves its result")
             }
         };
-        SECOND_CORE.with(|c| c.borrow().as_ref().map(|(_, out)| out.set(false)));
+        SECOND_CORE.with(|c| c.borrow().as_ref().map(|core| core.out.set(false)));
         let ra = ra.unwrap_or_else(|payload| resume_unwind(payload));
         match rb {
             Ok(v) => (ra, *v.downcast::<RB>().expect("a part gives back its own type")),
@@ -344,6 +419,25 @@ mod tests {
         assert_eq!(with_second_core(|| (0..500).map(pairs).collect::<Vec<_>>()), plain);
         assert_eq!((0..500).map(pairs).collect::<Vec<_>>(), plain);
         assert_eq!(with_second_core(|| join(|| join(|| 1, || 2), || 3)), ((1, 2), 3));
+    }
+
+    /// With a second core, a part that waits for its partner is taken by
+    /// the helper (another thread), and gives the same result.
+    #[test]
+    fn the_second_core_takes_parts() {
+        let (helped, elsewhere) = with_second_core(|| {
+            let here = std::thread::current().id();
+            let ((), there) = join(
+                || std::thread::sleep(std::time::Duration::from_millis(20)),
+                || std::thread::current().id(),
+            );
+            (has_second_core(), there != here)
+        });
+        // Another test's map may hold the budget's helper: then no claim.
+        if helped {
+            assert!(elsewhere, "the helper took no part in 20 ms");
+        }
+        assert!(!has_second_core(), "the helper ends with its closure");
     }
 
     /// A panic in the part on the second core is raised by its join, with

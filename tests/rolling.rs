@@ -436,9 +436,7 @@ fn on_a_flat_road_the_quasi_static_start_is_the_steady_rolling_state() {
 #[test]
 fn on_every_column_the_quasi_static_start_is_the_steady_rolling_state() {
     // The check above on the whole grid (staggered columns are not mirror
-    // symmetric, so every column is solved, as in an area run): there the
-    // start's static systems couple every column, and its column blocks
-    // take a coarse level (src/rolling/start.rs) in place of factors.
+    // symmetric, so every column is solved, as in an area run).
     use texroll::rolling::{start::quasi_static_start, stepper::Stepper, Road};
     let flat = Profile::flat(2e-4, 1.0);
     let tyre = tyre(&flat, 1);
@@ -465,6 +463,34 @@ fn on_every_column_the_quasi_static_start_is_the_steady_rolling_state() {
         force = st.advance(false).total_force_n;
     }
     assert!(((force - load) / load).abs() < 1e-4, "{force} N rolling vs {load} N");
+}
+
+#[test]
+fn on_a_texture_under_every_column_the_start_factors_nothing() {
+    // Each column on its own stretch of the chip seal, as in an area run:
+    // the steady compliance couples the columns through the belt's whole
+    // deflection, and the start's column blocks solve every static system
+    // by GMRES with their coarse level (src/rolling/start.rs), none by
+    // factors (without the level, 82 of them are factored).
+    use texroll::rolling::{start::quasi_static_start, stepper::Stepper, Road};
+    let p = captif();
+    let tyre = tyre(&p, 1);
+    let params = RunParams::default();
+    let shift = p.heights_m.len() / (2 * tyre.grid.columns());
+    let lines: Vec<Vec<f64>> = (0..tyre.grid.columns())
+        .map(|c| {
+            let mut h = p.heights_m.clone();
+            h.rotate_left(c * shift);
+            h
+        })
+        .collect();
+    let strips: Vec<Vec<&[f64]>> = lines.iter().map(|l| vec![l.as_slice()]).collect();
+    let road = Road::from_column_strips(&strips, p.spacing_m, &params.tread, params.contact_law).unwrap();
+    let st = Stepper::new(&tyre, &road, &params);
+    assert_eq!(st.solved_columns(), tyre.grid.columns());
+    let start = quasi_static_start(&st, &road, tyre.deflection_m).unwrap();
+    assert_eq!((start.unconverged_solves, start.factorisations), (0, 0));
+    assert!(start.offset_m.is_finite() && start.stiffness_n_per_m > 0.0);
 }
 
 #[test]

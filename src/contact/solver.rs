@@ -58,6 +58,8 @@ pub struct StepSolution {
     pub indentation_m: Vec<f64>,
     pub force_n: Vec<f64>,
     pub iterations: usize,
+    /// Newton systems that were factored (the rest went by GMRES).
+    pub factorisations: usize,
     /// max |R| at the end, m.
     pub residual_m: f64,
     pub converged: bool,
@@ -266,7 +268,7 @@ struct ColumnBlocks {
 }
 
 /// A coarse level for the column blocks (two-level additive Schwarz;
-/// Toselli and Widlund 2005, §2.3; Saad 2003, §14.5): per column in
+/// Toselli and Widlund 2005, ch. 2; Saad 2003, §14.3.3): per column in
 /// contact, the polynomials of degree below K in the row position over its
 /// active nodes, orthonormal, as the columns of Z; E = Zᵀ B Z factored.
 /// The blocks leave out how the columns pull on one another through the
@@ -306,20 +308,22 @@ impl Coarse {
         if size == 0 {
             return None;
         }
-        // W = B Z, one product with B per coarse vector (separable where
-        // that is the cheaper), then E = Zᵀ W.
+        // W = B Z, column by column of Z: each is non-zero on one grid
+        // column only, so its product reads G1 from that column's nodes
+        // (|c| m each, separable where that is the cheaper); then E = Zᵀ W.
         let m = active.len();
         let nodes: Vec<usize> = active.iter().map(|&r| p.nodes[r]).collect();
         let mut w = vec![0.0; m * size];
-        let mut z_j = vec![0.0; m];
         for ((c, z), &f) in columns.iter().zip(&shapes).zip(&first) {
+            let sources: Vec<usize> = c.iter().map(|&u| nodes[u]).collect();
             for (k, zk) in z.iter().enumerate() {
-                z_j.fill(0.0);
-                c.iter().zip(zk).for_each(|(&u, z)| z_j[u] = *z);
-                let bz = solver.coupled(&nodes, &z_j, &nodes);
-                for (u, b) in bz.into_iter().enumerate() {
-                    let diagonal = p.tread_compliance_m_per_n[active[u]] + 1.0 / slope[active[u]];
-                    w[u * size + f + k] = b + diagonal * z_j[u];
+                let g_z = solver.coupled(&sources, zk, &nodes);
+                for (u, g) in g_z.into_iter().enumerate() {
+                    w[u * size + f + k] = g;
+                }
+                for (&u, z) in c.iter().zip(zk) {
+                    let r = active[u];
+                    w[u * size + f + k] += (p.tread_compliance_m_per_n[r] + 1.0 / slope[r]) * z;
                 }
             }
         }
@@ -403,6 +407,11 @@ impl BlockJob {
     /// LU of B's block, its entries summed as `newton_entry` sums them,
     /// from G1 within each column of a grid of `rows` rows (the solver's `column_g1`).
     fn factor(&self, column_g1: &[Vec<f64>], rows: usize) -> nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn> {
+        self.matrix(column_g1, rows).lu()
+    }
+
+    /// B's block itself.
+    fn matrix(&self, column_g1: &[Vec<f64>], rows: usize) -> DMatrix<f64> {
         let g = &column_g1[self.column];
         let m = self.rows.len();
         DMatrix::from_fn(m, m, |x, y| {
@@ -413,7 +422,6 @@ impl BlockJob {
                 v
             }
         })
-        .lu()
     }
 }
 
@@ -429,7 +437,7 @@ fn factor_blocks(
     const SPLIT_MULTIPLY_ADDS: usize = 40_000;
     let cost = |j: &BlockJob| j.rows.len().pow(3) / 3;
     let total: usize = jobs.iter().map(cost).sum();
-    if total < SPLIT_MULTIPLY_ADDS || jobs.len() < 2 {
+    if total < SPLIT_MULTIPLY_ADDS || jobs.len() < 2 || !crate::parallel::has_second_core() {
         return jobs.iter().map(|j| j.factor(column_g1, rows)).collect();
     }
     // The first blocks here up to half the work, the rest there.
@@ -764,12 +772,17 @@ impl StepSolver {
         }
         let second = self.newton(p, p.e_m, factors);
         let iterations = first.iterations + second.iterations;
+        let factorisations = first.factorisations + second.factorisations;
         let best = if second.residual_m < first.residual_m {
             second
         } else {
             first
         };
-        StepSolution { iterations, ..best }
+        StepSolution {
+            iterations,
+            factorisations,
+            ..best
+        }
     }
 
     /// Semismooth Newton from `guess_m` (module docs).
@@ -782,6 +795,7 @@ impl StepSolver {
         let norm = |r: &[f64]| r.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         let sq = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
         let mut iterations = 0;
+        let mut factorisations = 0;
         let mut blocks: Option<ColumnBlocks> = None;
         // The rolling stepper's factors live within the step (it keeps
         // none): the next step has other elements under its nodes, and its
@@ -815,6 +829,7 @@ impl StepSolver {
                 let solution = match reused {
                     Some(sol) => Some(sol),
                     None => {
+                        factorisations += 1;
                         let f = Factored::new(self, p, &active, &slope);
                         let sol = f.solve(&b);
                         factored = Some(f);
@@ -862,6 +877,7 @@ impl StepSolver {
             indentation_m: delta,
             force_n: force,
             iterations,
+            factorisations,
             residual_m: residual,
             converged: residual <= self.tolerance_m,
         }
@@ -1108,6 +1124,35 @@ mod tests {
             let back = blocks.precondition(&by).unwrap();
             for (a, b) in back.iter().zip(&y) {
                 assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+            }
+        });
+    }
+
+    /// The column blocks' entries, read from the per-column copies of G1,
+    /// are `newton_entry`'s to the bit (the same terms added in the same
+    /// order), and so are the factors split over two cores.
+    #[test]
+    fn column_blocks_are_the_newton_matrix_blocks() {
+        let s = solver().with_column_blocks(3);
+        let active: Vec<usize> = (0..12).filter(|&r| r != 7).collect();
+        on_twelve_nodes(|p, slope| {
+            for c in 0..3 {
+                let positions: Vec<usize> = (0..active.len()).filter(|&u| active[u] % 3 == c).collect();
+                let job = BlockJob {
+                    column: c,
+                    rows: positions.iter().map(|&u| active[u] / 3).collect(),
+                    tread_m_per_n: positions
+                        .iter()
+                        .map(|&u| p.tread_compliance_m_per_n[active[u]])
+                        .collect(),
+                    slope_n_per_m: positions.iter().map(|&u| slope[active[u]]).collect(),
+                };
+                let block = job.matrix(&s.column_g1, 4);
+                for (x, &u) in positions.iter().enumerate() {
+                    for (y, &v) in positions.iter().enumerate() {
+                        assert_eq!(block[(x, y)], s.newton_entry(p, slope, active[u], active[v]));
+                    }
+                }
             }
         });
     }

@@ -116,7 +116,6 @@ pub fn run_along(
     let law = st.shared_tread_law();
     let mut run = Run::new(st, tyre, params, (lead_in + measured) as i64 + 1);
     run.progress_max_revolutions = (lead_in + measured) as f64 / steps_per_rev;
-    let share = run.st.shares_a_second_core();
 
     let mut textured = || -> Result<(Vec<Measured>, Option<Window>), Error> {
         let mut qs = QuasiStatic::new(&run.st);
@@ -170,14 +169,6 @@ pub fn run_along(
             }
         }
         Ok((windows, first))
-    };
-    // As in `control::run`: an area's large products on a second core.
-    let mut textured = || {
-        if share {
-            crate::parallel::with_second_core(&mut textured)
-        } else {
-            textured()
-        }
     };
     let (smooth, measured_windows) = match smooth_reference {
         Some(w) => (Ok(w), textured()),

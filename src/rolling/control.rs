@@ -546,6 +546,7 @@ fn start_offset(run: &Run, road: &Road) -> super::start::StartOffset {
         offset_m: initial_offset(tyre, road),
         stiffness_n_per_m: tyre.spec.operating_point.load_n / tyre.deflection_m.max(1e-4),
         unconverged_solves: 0,
+        factorisations: 0,
     };
     match super::start::quasi_static_start(&run.st, road, smooth.offset_m) {
         Ok(s) if s.unconverged_solves == 0 => s,

@@ -38,9 +38,10 @@ const MAX_SECANT_STEPS: usize = 8;
 /// ([`StepSolver::with_coarse_rows`]). The steady compliance couples the
 /// columns far more than a step's G1 does (the belt's whole deflection
 /// under the load), and the blocks alone leave that to GMRES: on the
-/// default area every system took more products than a factorisation
-/// (docs/performance.md, "The quasi-static start without
-/// factorisations"). With this level none needs one.
+/// default area the first system at every position took more products
+/// than a factorisation (docs/performance.md, "The quasi-static start
+/// without factorisations, and the steps on two cores"). With this level
+/// none needs one.
 const COARSE_ROW_POLYNOMIALS: usize = 2;
 
 /// The start of load control.
@@ -53,6 +54,10 @@ pub struct StartOffset {
     /// Static solves that missed the solver's tolerance (0 for a start to
     /// trust; load control falls back to the smooth-road estimate otherwise).
     pub unconverged_solves: usize,
+    /// Newton systems of the static solves that were factored rather than
+    /// solved by GMRES on the column blocks (a diagnostic: the coarse
+    /// level should leave none on an area).
+    pub factorisations: usize,
 }
 
 /// The quasi-static contact of a stepper's tyre on its road (module docs),
@@ -63,12 +68,15 @@ pub(super) struct QuasiStatic {
     belt_base_m: Vec<f64>,
     /// Last indentations at each position (warm starts).
     warm: Vec<Option<Vec<f64>>>,
-    /// Last Newton factors at each position: the secant's next offset
-    /// moves the contact a little, so they precondition its first Newton
-    /// systems ([`StepSolver::solve_reusing`]).
+    /// Last Newton factors at each position, where a system there had to
+    /// be factored (the column blocks with their coarse level leave none
+    /// on the areas measured): the secant's next offset moves the contact
+    /// a little, so they precondition its first Newton systems
+    /// ([`StepSolver::solve_reusing`]).
     factors: Vec<NewtonFactors>,
     steps: Vec<i64>,
     unconverged: usize,
+    factorisations: usize,
 }
 
 impl QuasiStatic {
@@ -86,6 +94,7 @@ impl QuasiStatic {
             factors: Vec::new(),
             steps: Vec::new(),
             unconverged: 0,
+            factorisations: 0,
         }
     }
 
@@ -135,6 +144,7 @@ impl QuasiStatic {
         let mut total = 0.0;
         for sol in solutions {
             self.unconverged += usize::from(!sol.converged);
+            self.factorisations += sol.factorisations;
             total += st.mirror_weight() * sol.force_n.iter().sum::<f64>();
             self.warm.push(Some(sol.indentation_m));
         }
@@ -204,7 +214,7 @@ impl QuasiStatic {
         first_offset_m: f64,
         stiffness_n_per_m: f64,
     ) -> Result<StartOffset, Error> {
-        let before = self.unconverged;
+        let (before, factored_before) = (self.unconverged, self.factorisations);
         let mut stiffness = stiffness_n_per_m;
         let (mut o0, mut f0) = (first_offset_m, self.mean_force(st, first_offset_m));
         for _ in 0..MAX_SECANT_STEPS {
@@ -228,6 +238,7 @@ impl QuasiStatic {
             offset_m: o0,
             stiffness_n_per_m: stiffness,
             unconverged_solves: self.unconverged - before,
+            factorisations: self.factorisations - factored_before,
         })
     }
 }

@@ -125,7 +125,8 @@ impl SeparableCompliance {
             }
         }
         let targets = &mut out[to.start * cols..to.end * cols];
-        if self.terms * from.len() * to.len() < SPLIT_MULTIPLY_ADDS || to.len() < 2 {
+        let large = self.terms * from.len() * to.len() >= SPLIT_MULTIPLY_ADDS && to.len() >= 2;
+        if !large || !crate::parallel::has_second_core() {
             return self.carry(&along, from, to, targets);
         }
         let middle = to.start + to.len() / 2;
@@ -205,6 +206,30 @@ mod tests {
                 assert!((o - expected).abs() < 1e-12, "{from:?} {to:?} node {i}");
             }
         }
+    }
+
+    /// A product large enough to be split between two cores is the same,
+    /// to the bit, as the one computed on one core.
+    #[test]
+    fn a_split_product_is_the_whole_one() {
+        let (rows, cols, terms) = (40, 6, 10);
+        let shape = |q: usize, k: f64| (0..cols).map(|c| ((q * cols + c) as f64 * k).sin()).collect::<Vec<_>>();
+        let left: Vec<_> = (0..terms).map(|q| shape(q, 0.7)).collect();
+        let right: Vec<_> = (0..terms).map(|q| shape(q, 1.3)).collect();
+        let along: Vec<_> = (0..terms)
+            .map(|q| (0..2 * rows - 1).map(|o| 1.0 / (1.0 + (o + q) as f64)).collect())
+            .collect();
+        let g = SeparableCompliance::new(rows, cols, &left, &right, &along);
+        assert!(terms * rows * rows >= SPLIT_MULTIPLY_ADDS);
+        let x: Vec<f64> = (0..g.nodes()).map(|i| (i as f64 * 0.37).cos()).collect();
+        let mut alone = vec![0.0; g.nodes()];
+        g.apply(&x, 0..rows, 0..rows, &mut alone);
+        let (split, helped) = crate::parallel::with_second_core(|| {
+            let mut out = vec![0.0; g.nodes()];
+            g.apply(&x, 0..rows, 0..rows, &mut out);
+            (out, crate::parallel::has_second_core())
+        });
+        assert_eq!(split, alone, "with a second core: {helped}");
     }
 
     /// The mirrored half couples as the full operator does under a load
