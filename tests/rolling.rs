@@ -393,19 +393,19 @@ fn a_precomputed_smooth_reference_gives_the_same_run() {
     assert_eq!(shared.energy.tread_smooth_road_w, alone.energy.tread_smooth_road_w);
 }
 
-#[test]
-fn on_a_flat_road_the_quasi_static_start_is_the_steady_rolling_state() {
-    // With a slick tread and no tread damping, steady rolling on a flat
-    // road is a static problem: each node's force is constant, the belt's
-    // response to it is the steady compliance C = ∫g dt, and the tread
-    // elements carry F/k wherever they are. So the rolling tyre, started
-    // at the quasi-static offset and settled, carries exactly the load.
+/// On a flat road with a slick, undamped tread of columns staggered by
+/// `stagger_elements`: the tyre, the quasi-static start, how many columns
+/// the stepper solves, and the total force once rolled from that start
+/// and settled (the patch crossed, the belt's transients below 1e-6,
+/// e^{−αt/2}).
+fn flat_road_start(stagger_elements: usize) -> (TyreModel, texroll::rolling::start::StartOffset, usize, f64) {
     use texroll::rolling::{start::quasi_static_start, stepper::Stepper, Road};
     let flat = Profile::flat(2e-4, 1.0);
     let tyre = tyre(&flat, 1);
     let params = RunParams {
         tread: TreadParams {
             void_elements: 0,
+            column_stagger_elements: stagger_elements,
             loss: TreadLoss::Damper { damping_ns_per_m: 0.0 },
             ..Default::default()
         },
@@ -413,16 +413,27 @@ fn on_a_flat_road_the_quasi_static_start_is_the_steady_rolling_state() {
     };
     let road = Road::from_profile(&flat, &params.tread, params.contact_law).unwrap();
     let mut st = Stepper::new(&tyre, &road, &params);
+    let solved_columns = st.solved_columns();
     let start = quasi_static_start(&st, &road, tyre.deflection_m + 1e-3).unwrap();
     st.offset_m = start.offset_m;
-    let load = tyre.spec.operating_point.load_n;
-    // Settle: the patch crossed, the belt's transients below 1e-6 (e^{−αt/2}).
     let steps =
         tyre.grid.rows() + (2.0 * 1e6f64.ln() / tyre.spec.tyre.rayleigh_alpha_per_s().unwrap() / tyre.dt_s) as usize;
     let mut force = 0.0;
     for _ in 0..steps {
         force = st.advance(false).total_force_n;
     }
+    (tyre, start, solved_columns, force)
+}
+
+#[test]
+fn on_a_flat_road_the_quasi_static_start_is_the_steady_rolling_state() {
+    // With a slick tread and no tread damping, steady rolling on a flat
+    // road is a static problem: each node's force is constant, the belt's
+    // response to it is the steady compliance C = ∫g dt, and the tread
+    // elements carry F/k wherever they are. So the rolling tyre, started
+    // at the quasi-static offset and settled, carries exactly the load.
+    let (tyre, start, _, force) = flat_road_start(0);
+    let load = tyre.spec.operating_point.load_n;
     assert!(((force - load) / load).abs() < 1e-4, "{force} N rolling vs {load} N");
     // The secant's slope is the tangent stiffness of the flat-road contact:
     // above the secant load / deflection, since the patch grows with load.
@@ -437,31 +448,10 @@ fn on_a_flat_road_the_quasi_static_start_is_the_steady_rolling_state() {
 fn on_every_column_the_quasi_static_start_is_the_steady_rolling_state() {
     // The check above on the whole grid (staggered columns are not mirror
     // symmetric, so every column is solved, as in an area run).
-    use texroll::rolling::{start::quasi_static_start, stepper::Stepper, Road};
-    let flat = Profile::flat(2e-4, 1.0);
-    let tyre = tyre(&flat, 1);
-    let params = RunParams {
-        tread: TreadParams {
-            void_elements: 0,
-            column_stagger_elements: 3,
-            loss: TreadLoss::Damper { damping_ns_per_m: 0.0 },
-            ..Default::default()
-        },
-        ..Default::default()
-    };
-    let road = Road::from_profile(&flat, &params.tread, params.contact_law).unwrap();
-    let mut st = Stepper::new(&tyre, &road, &params);
-    assert_eq!(st.solved_columns(), tyre.grid.columns());
-    let start = quasi_static_start(&st, &road, tyre.deflection_m + 1e-3).unwrap();
+    let (tyre, start, solved_columns, force) = flat_road_start(3);
+    assert_eq!(solved_columns, tyre.grid.columns());
     assert_eq!(start.unconverged_solves, 0);
-    st.offset_m = start.offset_m;
     let load = tyre.spec.operating_point.load_n;
-    let steps =
-        tyre.grid.rows() + (2.0 * 1e6f64.ln() / tyre.spec.tyre.rayleigh_alpha_per_s().unwrap() / tyre.dt_s) as usize;
-    let mut force = 0.0;
-    for _ in 0..steps {
-        force = st.advance(false).total_force_n;
-    }
     assert!(((force - load) / load).abs() < 1e-4, "{force} N rolling vs {load} N");
 }
 
