@@ -52,8 +52,20 @@ pub fn join<RA, RB: Send + 'static>(a: impl FnOnce() -> RA, b: impl FnOnce() -> 
     (a(), b())
 }
 
+/// `fill(0..units, out)`: one thread fills every unit.
+#[cfg(target_arch = "wasm32")]
+pub fn fill_in_turns<T, F>(out: &mut [T], unit_len: usize, fill: F)
+where
+    T: Copy + Default + Send + 'static,
+    F: Fn(std::ops::Range<usize>, &mut [T]) + Send + Sync + 'static,
+{
+    fill(0..out.len() / unit_len.max(1), out)
+}
+
 #[cfg(not(target_arch = "wasm32"))]
-pub use native::{has_second_core, join, map_on_all_cores, thread_budget, try_map_on_all_cores, with_second_core};
+pub use native::{
+    fill_in_turns, has_second_core, join, map_on_all_cores, thread_budget, try_map_on_all_cores, with_second_core,
+};
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
@@ -262,6 +274,66 @@ mod native {
         }
     }
 
+    /// Chunks [`fill_in_turns`] cuts its units into: enough that a core
+    /// slower by half (or later by a chunk) still ends with the other
+    /// within about a chunk, few enough that claiming them costs little
+    /// beside the work (one atomic add each).
+    pub(super) const TURNS: usize = 8;
+
+    /// `fill` of every unit of `out` (`out.len() / unit_len` units of
+    /// `unit_len` values each), in chunks that this thread and the second
+    /// core of [`with_second_core`] take in turn, each the next one not yet
+    /// taken: a core that is slower, or busy elsewhere, takes fewer. A
+    /// half given to each core ([`join`]) waits for the slower of the two,
+    /// and the two cores of a shared machine were measured to differ by up
+    /// to 1.8× on the same half (docs/performance.md). `fill(units, values)`
+    /// must compute each unit from its own values only; then the results
+    /// are the same wherever each chunk runs. Without a second core,
+    /// `fill(0..units, out)`.
+    pub fn fill_in_turns<T, F>(out: &mut [T], unit_len: usize, fill: F)
+    where
+        T: Copy + Default + Send + 'static,
+        F: Fn(std::ops::Range<usize>, &mut [T]) + Send + Sync + 'static,
+    {
+        let unit_len = unit_len.max(1);
+        let units = out.len() / unit_len;
+        if units < 2 || !has_second_core() {
+            return fill(0..units, out);
+        }
+        let turns = TURNS.min(units);
+        let chunk = move |t: usize| t * units / turns..(t + 1) * units / turns;
+        let next = std::sync::Arc::new(AtomicUsize::new(0));
+        let fill = std::sync::Arc::new(fill);
+        let theirs = {
+            let (next, fill) = (std::sync::Arc::clone(&next), std::sync::Arc::clone(&fill));
+            move || {
+                let mut done = Vec::new();
+                loop {
+                    let t = next.fetch_add(1, Ordering::Relaxed);
+                    if t >= turns {
+                        return done;
+                    }
+                    let mut values = vec![T::default(); chunk(t).len() * unit_len];
+                    fill(chunk(t), &mut values);
+                    done.push((t, values));
+                }
+            }
+        };
+        let ours = || loop {
+            let t = next.fetch_add(1, Ordering::Relaxed);
+            if t >= turns {
+                return;
+            }
+            let units = chunk(t);
+            fill(units.clone(), &mut out[units.start * unit_len..units.end * unit_len]);
+        };
+        let ((), done) = join(ours, theirs);
+        for (t, values) in done {
+            let units = chunk(t);
+            out[units.start * unit_len..units.end * unit_len].copy_from_slice(&values);
+        }
+    }
+
     /// Threads the maps of this process may keep busy at once, the callers'
     /// own included: `TEXROLL_THREADS` if it is set to a whole number ≥ 1
     /// (the Spark job sets 1: its tasks are the parallelism), else the
@@ -390,6 +462,7 @@ mod native {
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
 
     /// The map is the sequential map, nested maps included.
     #[test]
@@ -438,6 +511,54 @@ mod tests {
             assert!(elsewhere, "the helper took no part in 20 ms");
         }
         assert!(!has_second_core(), "the helper ends with its closure");
+    }
+
+    /// Filled in turns, every unit holds what `fill` alone gives it, to
+    /// the bit, and a thread slowed down fills fewer chunks: with this one
+    /// asleep 5 ms in each of its chunks, the second core fills more than
+    /// half of them.
+    #[test]
+    fn units_filled_in_turns_are_the_units_filled_alone() {
+        let main = std::thread::current().id();
+        let slow_here = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let by_helper = std::sync::Arc::new(AtomicUsize::new(0));
+        let fill = {
+            let (slow_here, by_helper) = (std::sync::Arc::clone(&slow_here), std::sync::Arc::clone(&by_helper));
+            std::sync::Arc::new(move |units: std::ops::Range<usize>, out: &mut [f64]| {
+                if std::thread::current().id() != main {
+                    by_helper.fetch_add(1, Ordering::Relaxed);
+                } else if slow_here.load(Ordering::Relaxed) {
+                    std::thread::sleep(std::time::Duration::from_millis(5));
+                }
+                for (u, pair) in units.zip(out.chunks_exact_mut(2)) {
+                    pair[0] = (u as f64 * 0.37).sin() / 3.0;
+                    pair[1] = pair[0].exp();
+                }
+            })
+        };
+        let call = |out: &mut [f64]| {
+            let fill = std::sync::Arc::clone(&fill);
+            fill_in_turns(out, 2, move |u, o| fill(u, o));
+        };
+        let mut alone = vec![0.0; 2 * 37];
+        call(&mut alone);
+        assert_eq!(by_helper.load(Ordering::Relaxed), 0, "no second core, no helper");
+        let (split, helped) = with_second_core(|| {
+            slow_here.store(true, Ordering::Relaxed);
+            let mut out = vec![f64::NAN; 2 * 37];
+            call(&mut out);
+            (out, has_second_core())
+        });
+        let same = split.iter().zip(&alone).all(|(a, b)| a.to_bits() == b.to_bits());
+        assert!(same, "with a second core ({helped}): {split:?} against {alone:?}");
+        // Another test's map may hold the budget's helper: then no claim.
+        if helped {
+            let turns = native::TURNS;
+            assert!(
+                by_helper.load(Ordering::Relaxed) > turns / 2,
+                "{by_helper:?} of {turns}"
+            );
+        }
     }
 
     /// A panic in the part on the second core is raised by its join, with

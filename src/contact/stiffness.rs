@@ -85,8 +85,13 @@ impl ElementLaw {
         // first touch, so a flat element has its full area at once). As a
         // ratio of counts, k copies of the points give the same law to the
         // bit: an area scan's strip of identical lines is the line's law.
-        let area = |s: f64| {
-            let touching = depths.partition_point(|&d| d <= s);
+        // The indentations s below only rise, so the count of depths within
+        // s moves forward from where it was (the same count as a search).
+        let mut touching = 0;
+        let mut area = |s: f64| {
+            while touching < depths.len() && depths[touching] <= s {
+                touching += 1;
+            }
             (touching.max(1) as f64 / points * length_m).min(length_m) * width_m
         };
         let d_max = TABLE_DEPTH_FRACTION * tread_height_m;

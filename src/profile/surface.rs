@@ -226,6 +226,12 @@ pub(super) fn text_shape(bytes: &[u8]) -> Shape {
         return Shape::Line;
     }
     let Ok(t) = text_of(&text) else { return Shape::Line };
+    shape_of_rows(&t)
+}
+
+/// The shape of a text's first data rows (as [`text_shape`], for a text
+/// already split into lines).
+fn shape_of_rows(t: &Text) -> Shape {
     let data: Vec<Vec<Option<f64>>> = t.lines[t.first_data..]
         .iter()
         .filter(|l| !is_comment(l) && !l.trim().is_empty())
@@ -233,7 +239,7 @@ pub(super) fn text_shape(bytes: &[u8]) -> Shape {
         .map(|l| numbers(l, t.delim, t.decimal_comma))
         .collect();
     let columns = data[0].len();
-    if columns >= 3 && stated_offsets(&t).is_some_and(|o| o.len() == columns - 1) {
+    if columns >= 3 && stated_offsets(t).is_some_and(|o| o.len() == columns - 1) {
         return Shape::ParallelLines;
     }
     match columns {
@@ -294,7 +300,12 @@ fn plausible(v: f64, line: usize, column: usize, field: &str) -> Result<f64, Rea
 pub(super) fn read_text_surface(bytes: &[u8], options: &ReadOptions) -> Result<Surface, ReadError> {
     let text = text_within_limits(bytes)?;
     let t = text_of(&text)?;
-    match text_shape(bytes) {
+    // The text decoded and split once (a scan's text is up to
+    // MAX_FILE_BYTES); a profile-format file is no area scan.
+    if text.contains("*****DATA") {
+        return Err(ReadError::NoData);
+    }
+    match shape_of_rows(&t) {
         Shape::Matrix => read_matrix(&t, options),
         Shape::ParallelLines => read_parallel_lines(&t, options),
         Shape::PointList => read_points(&t, options),
@@ -488,34 +499,46 @@ fn read_points(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
     )
 }
 
-fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
-    let mut z = Vec::new();
-    let mut nx = 0;
-    let mut lines = 0;
-    for (line, fields) in rows(t) {
-        if nx == 0 {
-            nx = fields.len();
-        }
+/// The heights of a matrix's rows, row after row, with the row length
+/// and the row count. The rows are parsed on all cores; the error is the
+/// one a pass row by row would meet first: a row of another length or a
+/// field that is no number, else too many samples at the row that passes
+/// [`MAX_SAMPLES`] (the rows after it are not read).
+fn matrix_heights(t: &Text) -> Result<(Vec<f64>, usize, usize), ReadError> {
+    let all: Vec<(usize, Vec<&str>)> = rows(t).collect();
+    let nx = all.first().map_or(0, |(_, fields)| fields.len());
+    let within = match nx {
+        0 => all.len(),
+        _ => all.len().min(MAX_SAMPLES / nx + 1),
+    };
+    let parsed = crate::parallel::try_map_on_all_cores(&all[..within], |(line, fields)| {
         if fields.len() != nx {
             return Err(ReadError::Line {
-                line,
+                line: *line,
                 message: format!(
                     "expected {nx} heights like the first row of the matrix, found {}",
                     fields.len()
                 ),
             });
         }
-        for (c, f) in fields.iter().enumerate() {
-            z.push(field_value(f, t.decimal_comma, line, c + 1)?);
-        }
-        lines += 1;
-        if z.len() > MAX_SAMPLES {
-            return Err(ReadError::TooManySamples {
-                samples: z.len(),
-                limit: MAX_SAMPLES,
-            });
-        }
+        let row: Result<Vec<f64>, ReadError> = fields
+            .iter()
+            .enumerate()
+            .map(|(c, f)| field_value(f, t.decimal_comma, *line, c + 1))
+            .collect();
+        row
+    })?;
+    if nx * within > MAX_SAMPLES {
+        return Err(ReadError::TooManySamples {
+            samples: nx * within,
+            limit: MAX_SAMPLES,
+        });
     }
+    Ok((parsed.concat(), nx, within))
+}
+
+fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
+    let (z, nx, lines) = matrix_heights(t)?;
     let header: Vec<&str> = t.lines[..t.first_data].to_vec();
     let need = |name: &'static str| ReadError::Option {
         name,
@@ -822,6 +845,36 @@ pub(crate) fn finish(
 mod tests {
     use super::*;
     use crate::profile::{read_surface, shape_of};
+
+    /// A matrix's rows are parsed on all cores, and its error is the one a
+    /// pass row by row meets first: the earlier of a short row and a bad
+    /// field, and too many samples before anything in the rows past them.
+    #[test]
+    fn a_matrix_reports_the_first_error_of_a_pass_row_by_row() {
+        let read = |rows: &[String]| {
+            let text = format!("# dx = 0.5 mm\n# dy = 1 mm\n{}\n", rows.join("\n"));
+            read_surface(text.as_bytes(), &ReadOptions::default())
+                .unwrap_err()
+                .to_string()
+        };
+        let good = || "0.1 0.2 0.3 0.4".to_string();
+        let mut rows = vec![good(); 8];
+        rows[2] = "0.1 0.2 0.3".into();
+        rows[5] = "0.1 x 0.3 0.4".into();
+        assert_eq!(
+            read(&rows),
+            "line 5: expected 4 heights like the first row of the matrix, found 3"
+        );
+        rows[1] = "0.1 0.2 y 0.4".into();
+        assert_eq!(read(&rows), "line 4: column 3: `y` is not a number");
+        // Rows of 500 000 heights: the sixth passes MAX_SAMPLES (2.5 M),
+        // and the bad seventh is not read.
+        let wide = vec!["0"; 500_000].join(" ");
+        let mut rows = vec![wide.clone(); 6];
+        rows.push(format!("{} x", vec!["0"; 499_999].join(" ")));
+        let err = read(&rows);
+        assert!(err.contains("has 3,000,000 samples"), "{err}");
+    }
 
     fn egg_box_xyz(shuffled: bool) -> String {
         let mut rows: Vec<String> = Vec::new();

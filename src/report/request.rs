@@ -8,7 +8,7 @@ use crate::error::Error;
 use crate::profile::{Profile, ReadOptions};
 use crate::request::{Apply, Parameter};
 use crate::rolling::RunParams;
-use crate::texture::unevenness::{remove_unevenness, UnevennessRemoved, DEFAULT_CUTOFF_MM};
+use crate::texture::unevenness::{remove_unevenness, unevenness_removed, UnevennessRemoved, DEFAULT_CUTOFF_MM};
 use crate::texture::TextureOptions;
 use crate::tyre::TyreSpec;
 
@@ -63,6 +63,10 @@ impl Default for RrcRequest {
 
 /// A profile as the contact run takes it, and what was filtered out of it.
 pub type RoadTexture = (Profile, Option<UnevennessRemoved>);
+
+/// A profile's heights split by the unevenness filter: the texture it
+/// keeps and the long waves it removes, m.
+pub(crate) type LineSplit = (Vec<f64>, Vec<f64>);
 
 // Higher peaks than the grid's largest clearance
 // (`tyre::params::MAX_TEXTURE_CLEARANCE_M`) are caught by the run's edge
@@ -119,6 +123,18 @@ impl RrcRequest {
     /// road texture ([`crate::texture::plausible`]), its unevenness removed
     /// ([`crate::texture::unevenness`]) when the filter is on.
     pub fn road_texture(&self, profile: &Profile) -> Result<RoadTexture, Error> {
+        self.road_texture_split(profile, None)
+    }
+
+    /// [`Self::road_texture`], given the profile's split at the default
+    /// cut-off when the caller has it already (`below_500_mm`: the texture
+    /// and the long waves of [`crate::texture::unevenness::split_unevenness`]
+    /// at [`DEFAULT_CUTOFF_MM`]), as an area scan's metrics and run share it.
+    pub(crate) fn road_texture_split(
+        &self,
+        profile: &Profile,
+        below_500_mm: Option<&LineSplit>,
+    ) -> Result<RoadTexture, Error> {
         // The reader's shortest profile, for profiles built in code too.
         let length_mm = profile.length_m() * 1e3;
         if profile.len() < 2 || length_mm < crate::profile::MIN_LENGTH_MM {
@@ -130,7 +146,12 @@ impl RrcRequest {
         }
         self.check_unevenness_cutoff()?;
         let cutoff = self.unevenness_cutoff_mm;
-        let removed = cutoff.map(|c| remove_unevenness(&profile.heights_m, profile.spacing_m, c));
+        let removed = cutoff.map(|c| match below_500_mm {
+            Some((kept, long)) if c == DEFAULT_CUTOFF_MM => {
+                (kept.clone(), unevenness_removed(&profile.heights_m, kept, long, c))
+            }
+            _ => remove_unevenness(&profile.heights_m, profile.spacing_m, c),
+        });
         // At the default cutoff what the filter keeps is the part below
         // 500 mm the plausibility checks look at.
         match &removed {

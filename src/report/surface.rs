@@ -4,11 +4,12 @@
 use serde::{Deserialize, Serialize};
 
 use super::metrics::SpectrumArrays;
-use super::request::{AnalysisRequest, RrcRequest, EXPECTED_RISE_M};
+use super::request::{AnalysisRequest, LineSplit, RrcRequest, EXPECTED_RISE_M};
 use crate::error::Error;
 use crate::profile::Profile;
 use crate::rolling::{Progress, RunResult};
 use crate::texture::analyse_texture;
+use crate::texture::unevenness::{split_unevenness, DEFAULT_CUTOFF_MM};
 use crate::tyre::{tyre_for, TyreSpec};
 
 /// The texture metrics of one line of an area scan.
@@ -146,13 +147,37 @@ pub fn surface_metrics_report(
     surface: &crate::profile::Surface,
     request: &AnalysisRequest,
 ) -> Result<SurfaceMetricsReport, Error> {
+    surface_metrics_split(surface, request, None)
+}
+
+/// Each line of a scan split at the default unevenness cut-off, on all
+/// cores: the plausibility check of the metrics and the run's unevenness
+/// removal both start from it, and it is an area run's largest filter.
+fn lines_below_500_mm(surface: &crate::profile::Surface) -> Vec<LineSplit> {
+    let rows: Vec<usize> = (0..surface.ny).collect();
+    crate::parallel::map_on_all_cores(&rows, |&iy| {
+        split_unevenness(surface.line(iy), surface.spacing_x_m, DEFAULT_CUTOFF_MM / 1e3)
+    })
+}
+
+/// [`surface_metrics_report`], given the lines' splits of
+/// [`lines_below_500_mm`] when the caller has them.
+fn surface_metrics_split(
+    surface: &crate::profile::Surface,
+    request: &AnalysisRequest,
+    below_500_mm: Option<&[LineSplit]>,
+) -> Result<SurfaceMetricsReport, Error> {
     // The lines are independent: on all cores, the first bad line (in
     // order) reported as a sequential pass would, the rest not started.
     let rows: Vec<usize> = (0..surface.ny).collect();
     let analysed = crate::parallel::try_map_on_all_cores(&rows, |&iy| {
         let p = Profile::from_heights(surface.spacing_x_m, surface.line(iy).to_vec(), "line");
         let at = |e: Error| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy)));
-        crate::texture::plausible::check_texture(&p).map_err(at)?;
+        match below_500_mm {
+            Some(splits) => crate::texture::plausible::check_texture_part(&p, &splits[iy].0),
+            None => crate::texture::plausible::check_texture(&p),
+        }
+        .map_err(at)?;
         analyse_texture(&p, &request.texture).map_err(at)
     })?;
     let mut lines = Vec::with_capacity(surface.ny);
@@ -234,6 +259,17 @@ pub fn run_surface(
     request: &RrcRequest,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<(RunResult, crate::rolling::wheel_path::WheelPath), Error> {
+    run_surface_split(surface, request, None, progress)
+}
+
+/// [`run_surface`], given the lines' splits of [`lines_below_500_mm`]
+/// when the caller has them.
+fn run_surface_split(
+    surface: &crate::profile::Surface,
+    request: &RrcRequest,
+    below_500_mm: Option<&[LineSplit]>,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<(RunResult, crate::rolling::wheel_path::WheelPath), Error> {
     let dx = surface.spacing_x_m;
     let mut prepared = surface.clone();
     let mut removed = Vec::with_capacity(surface.ny);
@@ -241,7 +277,7 @@ pub fn run_surface(
     let roads = crate::parallel::try_map_on_all_cores(&rows, |&iy| {
         let line = Profile::from_heights(dx, surface.line(iy).to_vec(), "line");
         request
-            .road_texture(&line)
+            .road_texture_split(&line, below_500_mm.map(|s| &s[iy]))
             .map_err(|e| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy))))
     })?;
     for (iy, (road_line, r)) in roads.into_iter().enumerate() {
@@ -291,8 +327,9 @@ pub fn rolling_resistance_surface(
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<SurfaceRrcReport, Error> {
     let surface = crate::profile::read_surface(bytes, &request.analysis.read)?;
-    let metrics = surface_metrics_report(&surface, &request.analysis)?;
-    let (result, wheel_path) = run_surface(&surface, request, progress)?;
+    let below_500_mm = lines_below_500_mm(&surface);
+    let metrics = surface_metrics_split(&surface, &request.analysis, Some(&below_500_mm))?;
+    let (result, wheel_path) = run_surface_split(&surface, request, Some(&below_500_mm), progress)?;
     Ok(SurfaceRrcReport {
         metrics,
         result,

@@ -84,28 +84,34 @@ impl Road {
             h[i] * (1.0 - t) + h[i + 1] * t - mean
         };
         let lines = strips.len();
-        let mut top = Vec::with_capacity(elements * lines);
-        let mut laws = Vec::with_capacity(elements * lines);
-        for e in 0..elements {
-            for strip in &seamless {
-                let z: Vec<f64> = strip
-                    .iter()
-                    .flat_map(|h| {
-                        (0..per_element)
-                            .map(move |k| sample(h, (e as f64 + (k as f64 + 0.5) / per_element as f64) * dx))
-                    })
-                    .collect();
-                top.push(z.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
-                laws.push(ElementLaw::from_texture(
-                    &z,
-                    dx,
-                    tread.block_width_m,
-                    tread.block_height_m,
-                    tread.shear_modulus_pa,
-                    law,
-                ));
-            }
-        }
+        // Each element's laws (one per strip) on all cores: an area run's
+        // road is elements × columns laws, each its own sort and table.
+        let element_ids: Vec<usize> = (0..elements).collect();
+        let per_strip = crate::parallel::map_on_all_cores(&element_ids, |&e| {
+            seamless
+                .iter()
+                .map(|strip| {
+                    let z: Vec<f64> = strip
+                        .iter()
+                        .flat_map(|h| {
+                            (0..per_element)
+                                .map(move |k| sample(h, (e as f64 + (k as f64 + 0.5) / per_element as f64) * dx))
+                        })
+                        .collect();
+                    let top = z.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+                    let element_law = ElementLaw::from_texture(
+                        &z,
+                        dx,
+                        tread.block_width_m,
+                        tread.block_height_m,
+                        tread.shear_modulus_pa,
+                        law,
+                    );
+                    (top, element_law)
+                })
+                .collect::<Vec<_>>()
+        });
+        let (top, laws) = per_strip.into_iter().flatten().unzip();
         Ok(Road {
             top_m: top,
             laws,

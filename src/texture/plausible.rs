@@ -52,8 +52,10 @@ fn below_500_mm(profile: &Profile) -> Vec<f64> {
     split_unevenness(&profile.heights_m, profile.spacing_m, DEFAULT_CUTOFF_MM / 1e3).0
 }
 
-/// [`check_texture`] of `profile` given its part below 500 mm, `texture`.
-fn check_texture_part(profile: &Profile, texture: &[f64]) -> Result<(), Error> {
+/// [`check_texture`] of `profile` given its part below 500 mm, `texture`
+/// (the texture [`crate::texture::unevenness::split_unevenness`] keeps at
+/// [`DEFAULT_CUTOFF_MM`]).
+pub(crate) fn check_texture_part(profile: &Profile, texture: &[f64]) -> Result<(), Error> {
     let Some((rms, ptv)) = beyond_limits(texture) else {
         return Ok(());
     };

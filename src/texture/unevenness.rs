@@ -108,14 +108,21 @@ fn peak_to_valley(z: &[f64]) -> f64 {
 /// what was removed.
 pub fn remove_unevenness(heights_m: &[f64], spacing_m: f64, cutoff_mm: f64) -> (Vec<f64>, UnevennessRemoved) {
     let (kept, removed) = split_unevenness(heights_m, spacing_m, cutoff_mm / 1e3);
-    let report = UnevennessRemoved {
-        cutoff_mm,
-        removed_rms_mm: rms_about_mean(&removed) * 1e3,
-        removed_peak_to_valley_mm: peak_to_valley(&removed) * 1e3,
-        rms_before_mm: rms_about_mean(heights_m) * 1e3,
-        rms_after_mm: rms_about_mean(&kept) * 1e3,
-    };
+    let report = unevenness_removed(heights_m, &kept, &removed, cutoff_mm);
     (kept, report)
+}
+
+/// What removing the unevenness at `cutoff_mm` did to `heights_m`, from
+/// the split [`split_unevenness`] gave: the texture `kept` and the long
+/// waves `removed`.
+pub fn unevenness_removed(heights_m: &[f64], kept: &[f64], removed: &[f64], cutoff_mm: f64) -> UnevennessRemoved {
+    UnevennessRemoved {
+        cutoff_mm,
+        removed_rms_mm: rms_about_mean(removed) * 1e3,
+        removed_peak_to_valley_mm: peak_to_valley(removed) * 1e3,
+        rms_before_mm: rms_about_mean(heights_m) * 1e3,
+        rms_after_mm: rms_about_mean(kept) * 1e3,
+    }
 }
 
 /// Peak-to-valley of heights, m (shared with the plausibility checks).

@@ -33,6 +33,8 @@
 
 use rustfft::num_complex::Complex64;
 use serde::{Deserialize, Serialize};
+use std::ops::Range;
+use std::sync::Arc;
 
 use super::params::TyreParams;
 use super::plate::{
@@ -156,27 +158,27 @@ impl ContactGrid {
 /// The modal model of the rolling belt on a contact grid.
 #[derive(Debug, Clone)]
 pub struct BeltModes {
-    pub modes: Vec<PlateMode>,
+    pub modes: Arc<[PlateMode]>,
     /// e^{i k_n x_r}, indexed [n][row] (n = 0..=n_max).
-    row_phase: Vec<Vec<Complex64>>,
+    row_phase: Arc<[Vec<Complex64>]>,
     /// The element mean of e^{ikx} relative to its centre value, sinc(kδx/2), per n.
-    row_mean: Vec<f64>,
+    row_mean: Arc<[f64]>,
     /// The lateral shape φ_q(y_c) of the j-th lateral mode (cos κ_q y on the
     /// sidewalls, sin κ_q y pinned: [`super::plate::lateral_shape`]) times
     /// its column mean, indexed [j − 1][column].
-    lateral: Vec<Vec<f64>>,
+    lateral: Arc<[Vec<f64>]>,
     /// Propagator e^{Aδt} of each mode, in `modes` order.
-    propagator: Vec<[[Complex64; 2]; 2]>,
+    propagator: Arc<[[[Complex64; 2]; 2]]>,
     /// Response Γ = ∫₀^δt e^{Aτ} e₂ dτ of each mode's state to a unit modal
     /// force held over the step.
-    hold: Vec<[Complex64; 2]>,
+    hold: Arc<[[Complex64; 2]]>,
     /// Loads are symmetric about the centre line and only the symmetric modes are
     /// kept ([`BeltModes::symmetric_lateral_only`]): projections and evaluations
     /// use half the columns.
     mirrored: bool,
     /// Per-mode constants of the closed-form damping integral (None for a
     /// critically damped mode).
-    step_integrals: Vec<Option<StepIntegrals>>,
+    step_integrals: Arc<[Option<StepIntegrals>]>,
 
     n_max: usize,
     q_max: usize,
@@ -263,11 +265,11 @@ impl BeltModes {
             .collect();
 
         BeltModes {
-            modes,
+            modes: modes.into(),
             row_phase,
-            row_mean,
+            row_mean: row_mean.into(),
             lateral,
-            propagator,
+            propagator: propagator.into(),
             hold,
             step_integrals,
             mirrored: false,
@@ -489,21 +491,37 @@ impl BeltModes {
     }
 
     /// Modal forces P_k = Σ_j F_j conj φ_k(j), N, for node forces F (row-major).
+    /// On an area run the orders n are shared with a second core in turns
+    /// ([`crate::parallel::fill_in_turns`]); each P_k is the same sum
+    /// either way.
     pub fn project(&self, forces_n: &[f64]) -> Vec<Complex64> {
-        // A mirrored model sees symmetric forces: half the columns, twice.
-        let (cols, twice) = if self.mirrored {
-            (self.columns / 2, 2.0)
-        } else {
-            (self.columns, 1.0)
-        };
-        // Real and imaginary parts of Σ_r conj(e^{ik x_r}) F_rc apart, so
-        // the column loops are plain multiply-adds the compiler vectorises.
-        let (mut re, mut im) = (vec![0.0; cols], vec![0.0; cols]);
-        let mut p = vec![Complex64::new(0.0, 0.0); self.modes.len()];
         // Only the rows that carry a force change contribute; on a grid that
         // clears the texture, the margin rows are mostly unloaded.
         let loaded = super::loaded_rows(forces_n, self.columns);
-        for n in 0..=self.n_max {
+        let orders = self.n_max + 1;
+        let mut p = vec![Complex64::new(0.0, 0.0); orders * self.q_max];
+        if !splits(orders * loaded.len() * self.used_columns()) {
+            self.project_orders(forces_n, loaded, 0..orders, &mut p);
+        } else {
+            let (me, forces) = (self.clone(), forces_n.to_vec());
+            crate::parallel::fill_in_turns(&mut p, self.q_max, move |orders, out| {
+                me.project_orders(&forces, loaded.clone(), orders, out)
+            });
+        }
+        p
+    }
+
+    /// The modal forces of the orders n in `orders` (every lateral mode of
+    /// each, in `modes` order, into `out`), from the forces on the rows
+    /// `loaded`.
+    fn project_orders(&self, forces_n: &[f64], loaded: Range<usize>, orders: Range<usize>, out: &mut [Complex64]) {
+        // A mirrored model sees symmetric forces: half the columns, twice.
+        let cols = self.used_columns();
+        let twice = if self.mirrored { 2.0 } else { 1.0 };
+        // Real and imaginary parts of Σ_r conj(e^{ik x_r}) F_rc apart, so
+        // the column loops are plain multiply-adds the compiler vectorises.
+        let (mut re, mut im) = (vec![0.0; cols], vec![0.0; cols]);
+        for (n, p) in orders.zip(out.chunks_exact_mut(self.q_max)) {
             re.fill(0.0);
             im.fill(0.0);
             for (r, phase) in self.row_phase[n].iter().enumerate().take(loaded.end).skip(loaded.start) {
@@ -514,28 +532,56 @@ impl BeltModes {
                     *b += s * f;
                 }
             }
-            for q in 1..=self.q_max {
-                let lat = &self.lateral[q - 1];
+            for (lat, p) in self.lateral[..self.q_max].iter().zip(p.iter_mut()) {
                 let mut s = Complex64::new(0.0, 0.0);
                 for ((a, b), &l) in re.iter().zip(&im).zip(lat) {
                     s += Complex64::new(a * l, b * l);
                 }
-                p[self.index(n, q)] = s * twice;
+                *p = s * twice;
             }
         }
-        p
+    }
+
+    /// Columns a projection or an evaluation works on: a mirrored model's
+    /// first half (its loads are symmetric), else all.
+    fn used_columns(&self) -> usize {
+        if self.mirrored {
+            self.columns / 2
+        } else {
+            self.columns
+        }
     }
 
     /// Node displacements Σ_k w_n Re(φ_k(i) a_k) / M, m, of modal amplitudes a.
+    /// On an area run the rows are shared with a second core in turns;
+    /// each displacement is the same sum either way.
     pub fn evaluate(&self, amplitudes: &[Complex64], out_m: &mut [f64]) {
-        // A mirrored model sees symmetric loads: the first half of the
-        // columns, copied to their mirrors at the end.
-        let cols = self.columns;
-        let used = if self.mirrored { cols / 2 } else { cols };
-        // Real and imaginary parts of each column's sum apart, so the row
-        // loops are plain multiply-adds the compiler vectorises.
-        let (mut xr, mut xi) = (vec![0.0; used], vec![0.0; used]);
-        out_m.iter_mut().for_each(|v| *v = 0.0);
+        let (cols, used) = (self.columns, self.used_columns());
+        let across = self.across(amplitudes);
+        if !splits((self.n_max + 1) * self.rows * used) {
+            self.evaluate_rows(&across, 0..self.rows, out_m);
+        } else {
+            let (me, across) = (self.clone(), Arc::new(across));
+            crate::parallel::fill_in_turns(out_m, cols, move |rows, out| me.evaluate_rows(&across, rows, out));
+        }
+        // A mirrored model's loads are symmetric: its first half of the
+        // columns, copied to their mirrors.
+        if self.mirrored {
+            for r in 0..self.rows {
+                for c in 0..used {
+                    out_m[r * cols + cols - 1 - c] = out_m[r * cols + c];
+                }
+            }
+        }
+    }
+
+    /// Each order's lateral sums Σ_q a_nq φ_q(y_c) w_n / M on the used
+    /// columns, real and imaginary parts apart ([n][column]), so the row
+    /// loops of [`Self::evaluate_rows`] are plain multiply-adds the
+    /// compiler vectorises.
+    fn across(&self, amplitudes: &[Complex64]) -> (Vec<f64>, Vec<f64>) {
+        let used = self.used_columns();
+        let (mut xr, mut xi) = (vec![0.0; (self.n_max + 1) * used], vec![0.0; (self.n_max + 1) * used]);
         for n in 0..=self.n_max {
             for c in 0..used {
                 let mut s = Complex64::new(0.0, 0.0);
@@ -543,19 +589,23 @@ impl BeltModes {
                     s += amplitudes[self.index(n, q)] * self.lateral[q - 1][c];
                 }
                 let x = s * (Self::weight(n) / self.modal_mass_kg);
-                (xr[c], xi[c]) = (x.re, x.im);
-            }
-            for (r, phase) in self.row_phase[n].iter().enumerate() {
-                let row = &mut out_m[r * cols..r * cols + used];
-                for ((o, a), b) in row.iter_mut().zip(&xr).zip(&xi) {
-                    *o += phase.re * a - phase.im * b;
-                }
+                (xr[n * used + c], xi[n * used + c]) = (x.re, x.im);
             }
         }
-        if self.mirrored {
-            for r in 0..self.rows {
-                for c in 0..used {
-                    out_m[r * cols + cols - 1 - c] = out_m[r * cols + c];
+        (xr, xi)
+    }
+
+    /// The displacements of the rows `rows` (`out_m` holds exactly those
+    /// rows) from the lateral sums of [`Self::across`], the orders added in
+    /// turn.
+    fn evaluate_rows(&self, (xr, xi): &(Vec<f64>, Vec<f64>), rows: Range<usize>, out_m: &mut [f64]) {
+        let (cols, used) = (self.columns, self.used_columns());
+        out_m.fill(0.0);
+        for n in 0..=self.n_max {
+            let (xr, xi) = (&xr[n * used..(n + 1) * used], &xi[n * used..(n + 1) * used]);
+            for (phase, row) in self.row_phase[n][rows.clone()].iter().zip(out_m.chunks_exact_mut(cols)) {
+                for ((o, a), b) in row[..used].iter_mut().zip(xr).zip(xi) {
+                    *o += phase.re * a - phase.im * b;
                 }
             }
         }
@@ -567,7 +617,7 @@ impl BeltModes {
         let modal = state
             .modal
             .iter()
-            .zip(&self.propagator)
+            .zip(self.propagator.iter())
             .map(|(s, e)| [e[0][0] * s[0] + e[0][1] * s[1], e[1][0] * s[0] + e[1][1] * s[1]])
             .collect();
         BeltState { modal }
@@ -576,7 +626,12 @@ impl BeltModes {
     /// Adds the step's own modal impulses δt P (the second term of
     /// S(N) = E S(N−1) + δt E e₂ P(N)) to a propagated state.
     pub fn add_impulse(&self, propagated: &mut BeltState, modal_force_n: &[Complex64]) {
-        for ((s, e), p) in propagated.modal.iter_mut().zip(&self.propagator).zip(modal_force_n) {
+        for ((s, e), p) in propagated
+            .modal
+            .iter_mut()
+            .zip(self.propagator.iter())
+            .zip(modal_force_n)
+        {
             let dp = p * self.dt_s;
             s[0] += e[0][1] * dp;
             s[1] += e[1][1] * dp;
@@ -592,7 +647,7 @@ impl BeltModes {
     /// above the step's Nyquist frequency even for a constant force, which
     /// does no work in continuous time and none here.
     pub fn add_held_force(&self, propagated: &mut BeltState, modal_force_n: &[Complex64]) {
-        for ((s, g), p) in propagated.modal.iter_mut().zip(&self.hold).zip(modal_force_n) {
+        for ((s, g), p) in propagated.modal.iter_mut().zip(self.hold.iter()).zip(modal_force_n) {
             s[0] += g[0] * p;
             s[1] += g[1] * p;
         }
@@ -604,47 +659,62 @@ impl BeltModes {
     /// Within a step each mode's state is z(τ) = z_p + c₁v₁e^{λ₁τ} + c₂v₂e^{λ₂τ}
     /// (z_p = (P/b, 0) the held force's static response, λ = −a/2 ± β,
     /// v = (1, λ)), so the power is a sum of exponentials e^{(λᵢ + λⱼ*)τ} and
-    /// e^{λⱼ*τ}, each integrated exactly. Returns the end state as well.
-    pub fn damping_energy_over_step(&self, start: &BeltState, modal_force_n: &[Complex64]) -> (f64, BeltState) {
-        let mut energy = 0.0;
-        let mut end = Vec::with_capacity(start.modal.len());
-        for (k, (((s, p), (e, g)), w)) in start
-            .modal
-            .iter()
-            .zip(modal_force_n)
-            .zip(self.propagator.iter().zip(&self.hold))
-            .zip(&self.step_integrals)
-            .enumerate()
-        {
-            end.push([
-                e[0][0] * s[0] + e[0][1] * s[1] + g[0] * p,
-                e[1][0] * s[0] + e[1][1] * s[1] + g[1] * p,
-            ]);
-            let n = k / self.q_max;
-            let Some(w) = w else {
-                let mode = &self.modes[k];
-                energy += Self::weight(n) * mode.damping_per_s / self.modal_mass_kg
-                    * simpson_mode_power(s, p, w_fallback(mode, self.belt_velocity_m_per_s), self.dt_s);
-                continue;
+    /// e^{λⱼ*τ}, each integrated exactly. On an area run's second core the
+    /// upper half of the modes is integrated there; the modes' energies are
+    /// added in order here, so the sum is the same either way.
+    pub fn damping_energy_over_step(&self, start: &BeltState, modal_force_n: &[Complex64]) -> f64 {
+        let modes = self.modes.len();
+        let energies = if !splits(modes * MULTIPLY_ADDS_PER_MODE_ENERGY) {
+            self.mode_energies(&start.modal, modal_force_n, 0..modes)
+        } else {
+            let middle = modes / 2;
+            let upper = {
+                let (me, states, forces) = (
+                    self.clone(),
+                    start.modal[middle..].to_vec(),
+                    modal_force_n[middle..].to_vec(),
+                );
+                move || me.mode_energies(&states, &forces, middle..modes)
             };
-            let zp = *p / w.b;
-            let (d0, d1) = (s[0] - zp, s[1]);
-            let c2 = (d1 - w.lam[0] * d0) / (w.lam[1] - w.lam[0]);
-            let c = [d0 - c2, c2];
-            let big_a = [c[0] * (w.lam[0] + w.iku), c[1] * (w.lam[1] + w.iku)];
-            let big_b = [c[0] * w.lam[0], c[1] * w.lam[1]];
-            let mut acc = Complex64::new(0.0, 0.0);
-            for (a_i, pair_i) in big_a.iter().zip(&w.pair) {
-                for (b_j, integral) in big_b.iter().zip(pair_i) {
-                    acc += a_i * b_j.conj() * integral;
+            let (mut lower, rest) =
+                crate::parallel::join(|| self.mode_energies(&start.modal, modal_force_n, 0..middle), upper);
+            lower.extend(rest);
+            lower
+        };
+        energies.iter().fold(0.0, |sum, e| sum + e)
+    }
+
+    /// The damping energy over the step of each mode of `modes`, J, from its
+    /// start state and held force (`states` and `forces` from the first of
+    /// `modes` on).
+    fn mode_energies(&self, states: &[[Complex64; 2]], forces: &[Complex64], modes: Range<usize>) -> Vec<f64> {
+        modes
+            .zip(states.iter().zip(forces))
+            .map(|(k, (s, p))| {
+                let n = k / self.q_max;
+                let Some(w) = &self.step_integrals[k] else {
+                    let mode = &self.modes[k];
+                    return Self::weight(n) * mode.damping_per_s / self.modal_mass_kg
+                        * simpson_mode_power(s, p, w_fallback(mode, self.belt_velocity_m_per_s), self.dt_s);
+                };
+                let zp = *p / w.b;
+                let (d0, d1) = (s[0] - zp, s[1]);
+                let c2 = (d1 - w.lam[0] * d0) / (w.lam[1] - w.lam[0]);
+                let c = [d0 - c2, c2];
+                let big_a = [c[0] * (w.lam[0] + w.iku), c[1] * (w.lam[1] + w.iku)];
+                let big_b = [c[0] * w.lam[0], c[1] * w.lam[1]];
+                let mut acc = Complex64::new(0.0, 0.0);
+                for (a_i, pair_i) in big_a.iter().zip(&w.pair) {
+                    for (b_j, integral) in big_b.iter().zip(pair_i) {
+                        acc += a_i * b_j.conj() * integral;
+                    }
                 }
-            }
-            for (b_j, integral) in big_b.iter().zip(&w.single) {
-                acc += w.iku * zp * b_j.conj() * integral;
-            }
-            energy += Self::weight(n) * self.modes[k].damping_per_s * acc.re / self.modal_mass_kg;
-        }
-        (energy, BeltState { modal: end })
+                for (b_j, integral) in big_b.iter().zip(&w.single) {
+                    acc += w.iku * zp * b_j.conj() * integral;
+                }
+                Self::weight(n) * self.modes[k].damping_per_s * acc.re / self.modal_mass_kg
+            })
+            .collect()
     }
 
     /// First components of the state (the modal displacements W).
@@ -701,9 +771,9 @@ impl BeltModes {
                 .filter(|q| q % 2 == 0)
                 .map(|q| self.lateral[q].clone())
                 .collect(),
-            propagator: pick(&self.propagator, &keep),
-            hold: pick(&self.hold, &keep),
-            step_integrals: pick(&self.step_integrals, &keep),
+            propagator: pick(&self.propagator, &keep).into(),
+            hold: pick(&self.hold, &keep).into(),
+            step_integrals: pick(&self.step_integrals, &keep).into(),
             n_max: self.n_max,
             q_max: self.q_max.div_ceil(2),
             mirrored: self.columns % 2 == 0,
@@ -746,6 +816,23 @@ impl BeltModes {
 /// The plate (on its sidewalls or pinned) as a belt law: its own damping
 /// law, integrated in closed form, and modes symmetric or antisymmetric
 /// about the centre line by construction.
+/// Multiply-adds above which a step's projection, evaluation or damping
+/// energy splits between two cores ([`crate::parallel::join`]): about 5 µs
+/// of work, several times what handing half of it over costs (as
+/// [`super::SeparableCompliance::apply`]'s).
+const SPLIT_MULTIPLY_ADDS: usize = 15_000;
+
+/// About the complex multiply-adds of one mode's closed-form damping
+/// energy, as real ones: eight products of the pair and single sums and
+/// the constants.
+const MULTIPLY_ADDS_PER_MODE_ENERGY: usize = 40;
+
+/// Whether work of `multiply_adds` is worth splitting: it is large, and
+/// this thread has a second core ([`crate::parallel::has_second_core`]).
+fn splits(multiply_adds: usize) -> bool {
+    multiply_adds >= SPLIT_MULTIPLY_ADDS && crate::parallel::has_second_core()
+}
+
 impl super::Belt for BeltModes {
     fn nodes(&self) -> usize {
         BeltModes::nodes(self)
@@ -791,7 +878,7 @@ impl super::Belt for BeltModes {
         BeltModes::add_held_force(self, state, modal_force_n)
     }
     fn damping_energy_over_step(&self, start: &BeltState, modal_force_n: &[Complex64]) -> Option<f64> {
-        Some(BeltModes::damping_energy_over_step(self, start, modal_force_n).0)
+        Some(BeltModes::damping_energy_over_step(self, start, modal_force_n))
     }
     fn fixed_frame_energy_j(&self, state: &BeltState) -> Option<f64> {
         Some(BeltModes::fixed_frame_energy_j(self, state))
@@ -810,5 +897,45 @@ impl super::Belt for BeltModes {
     }
     fn plate(&self) -> Option<&BeltModes> {
         Some(self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tyre::Belt;
+
+    /// A step's belt work on two cores (the projection, the evaluation and
+    /// the damping energy, each split) gives the numbers of one core, to
+    /// the bit, on the default tyre, whose sizes pass every split's bar.
+    #[test]
+    fn a_belt_step_on_two_cores_is_the_step_on_one_to_the_bit() {
+        let tyre = crate::tyre::tyre_for(&crate::tyre::TyreSpec::default()).unwrap();
+        let belt = tyre.belt.plate().expect("the default belt is modal");
+        let nodes = belt.nodes();
+        let forces: Vec<f64> = (0..nodes).map(|i| 40.0 * (i as f64 * 0.37).cos()).collect();
+        let loaded = super::super::loaded_rows(&forces, belt.columns);
+        assert!((belt.n_max + 1) * loaded.len() * belt.used_columns() >= SPLIT_MULTIPLY_ADDS);
+        assert!((belt.n_max + 1) * belt.rows * belt.used_columns() >= SPLIT_MULTIPLY_ADDS);
+        assert!(belt.modes.len() * MULTIPLY_ADDS_PER_MODE_ENERGY >= SPLIT_MULTIPLY_ADDS);
+        let step = || {
+            let p = Belt::project(belt, &forces);
+            let mut state = belt.zero_state();
+            belt.add_held_force(&mut state, &p);
+            let state = belt.propagate(&state);
+            let mut out = vec![0.0; nodes];
+            Belt::evaluate(belt, &state, &mut out);
+            let energy = belt.damping_energy_over_step(&state, &p);
+            (p, out, energy.to_bits(), crate::parallel::has_second_core())
+        };
+        let alone = step();
+        let split = crate::parallel::with_second_core(step);
+        assert!(alone.2 != 0, "a loaded belt dissipates");
+        assert_eq!(
+            (&split.0, &split.1, split.2),
+            (&alone.0, &alone.1, alone.2),
+            "with a second core: {}",
+            split.3
+        );
     }
 }

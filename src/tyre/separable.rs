@@ -111,9 +111,9 @@ impl SeparableCompliance {
 
     /// out = G x on the rows `to`, for x zero outside the rows `from`
     /// (both node vectors over the whole grid; `out` is written on `to`'s
-    /// rows only). A large product is split between two cores by its
-    /// target rows ([`crate::parallel::join`]); each entry is the same sum
-    /// either way.
+    /// rows only). A large product's target rows are shared with a second
+    /// core in turns ([`crate::parallel::fill_in_turns`]); each entry is the
+    /// same sum either way.
     pub fn apply(&self, x: &[f64], from: Range<usize>, to: Range<usize>, out: &mut [f64]) {
         let cols = self.columns;
         // The load's lateral projection on each source row, per term.
@@ -125,23 +125,14 @@ impl SeparableCompliance {
             }
         }
         let targets = &mut out[to.start * cols..to.end * cols];
-        let large = self.terms * from.len() * to.len() >= SPLIT_MULTIPLY_ADDS && to.len() >= 2;
+        let large = self.terms * from.len() * to.len() >= SPLIT_MULTIPLY_ADDS;
         if !large || !crate::parallel::has_second_core() {
             return self.carry(&along, from, to, targets);
         }
-        let middle = to.start + to.len() / 2;
-        let (first, second) = targets.split_at_mut((middle - to.start) * cols);
-        let along = Arc::new(along);
-        let second_part = {
-            let (g, along, from, rows) = (self.clone(), Arc::clone(&along), from.clone(), middle..to.end);
-            move || {
-                let mut out = vec![0.0; rows.len() * g.columns];
-                g.carry(&along, from, rows, &mut out);
-                out
-            }
-        };
-        let ((), rest) = crate::parallel::join(|| self.carry(&along, from, to.start..middle, first), second_part);
-        second.copy_from_slice(&rest);
+        let (g, along, first) = (self.clone(), Arc::new(along), to.start);
+        crate::parallel::fill_in_turns(targets, cols, move |rows, out| {
+            g.carry(&along, from.clone(), first + rows.start..first + rows.end, out)
+        });
     }
 
     /// The projections `along` ([q][source row]) carried along the rows
@@ -165,7 +156,7 @@ impl SeparableCompliance {
 }
 
 /// Multiply-adds of the kernel products above which [`SeparableCompliance::apply`]
-/// splits its rows between two cores ([`crate::parallel::join`]): about
+/// shares its rows with a second core ([`crate::parallel::fill_in_turns`]): about
 /// 5 µs of work, several times what handing half of it over costs.
 const SPLIT_MULTIPLY_ADDS: usize = 15_000;
 
