@@ -52,6 +52,17 @@ pub fn join<RA, RB: Send + 'static>(a: impl FnOnce() -> RA, b: impl FnOnce() -> 
     (a(), b())
 }
 
+/// `f` of every item, in order, on the one thread.
+#[cfg(target_arch = "wasm32")]
+pub fn map_in_turns<T, R, F>(items: Vec<T>, f: F) -> Vec<R>
+where
+    T: Send + Sync + 'static,
+    R: Send + 'static,
+    F: Fn(&T) -> R + Send + Sync + 'static,
+{
+    items.iter().map(f).collect()
+}
+
 /// `fill(0..units, out)`: one thread fills every unit.
 #[cfg(target_arch = "wasm32")]
 pub fn fill_in_turns<T, F>(out: &mut [T], unit_len: usize, fill: F)
@@ -64,7 +75,8 @@ where
 
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{
-    fill_in_turns, has_second_core, join, map_on_all_cores, thread_budget, try_map_on_all_cores, with_second_core,
+    fill_in_turns, has_second_core, join, map_in_turns, map_on_all_cores, thread_budget, try_map_on_all_cores,
+    with_second_core,
 };
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -274,22 +286,36 @@ mod native {
         }
     }
 
-    /// Chunks [`fill_in_turns`] cuts its units into: enough that a core
-    /// slower by half (or later by a chunk) still ends with the other
-    /// within about a chunk, few enough that claiming them costs little
-    /// beside the work (one atomic add each).
-    pub(super) const TURNS: usize = 8;
+    /// The next chunk of `units` to take, from the count of units taken,
+    /// `next`: a quarter of those left, at least one. Large chunks first
+    /// keep the claims few; small ones last keep the core that ends first
+    /// from waiting long for the other (factoring, Hummel, Schonberg and
+    /// Flynn 1992, with its batch of half the remaining work over two
+    /// cores).
+    fn claim(next: &AtomicUsize, units: usize) -> Option<std::ops::Range<usize>> {
+        let mut start = next.load(Ordering::Relaxed);
+        loop {
+            if start >= units {
+                return None;
+            }
+            let end = start + ((units - start) / 4).max(1);
+            match next.compare_exchange_weak(start, end, Ordering::Relaxed, Ordering::Relaxed) {
+                Ok(_) => return Some(start..end),
+                Err(now) => start = now,
+            }
+        }
+    }
 
     /// `fill` of every unit of `out` (`out.len() / unit_len` units of
     /// `unit_len` values each), in chunks that this thread and the second
     /// core of [`with_second_core`] take in turn, each the next one not yet
-    /// taken: a core that is slower, or busy elsewhere, takes fewer. A
-    /// half given to each core ([`join`]) waits for the slower of the two,
-    /// and the two cores of a shared machine were measured to differ by up
-    /// to 1.8× on the same half (docs/performance.md). `fill(units, values)`
-    /// must compute each unit from its own values only; then the results
-    /// are the same wherever each chunk runs. Without a second core,
-    /// `fill(0..units, out)`.
+    /// taken ([`claim`]): a core that is slower, or busy elsewhere, takes
+    /// fewer. A half given to each core ([`join`]) waits for the slower of
+    /// the two, and the two cores of this shared machine were measured to
+    /// differ by up to 1.8× on the same half (docs/performance.md).
+    /// `fill(units, values)` must compute each unit from its own values
+    /// only; then the results are the same wherever each chunk runs.
+    /// Without a second core, `fill(0..units, out)`.
     pub fn fill_in_turns<T, F>(out: &mut [T], unit_len: usize, fill: F)
     where
         T: Copy + Default + Send + 'static,
@@ -300,38 +326,71 @@ mod native {
         if units < 2 || !has_second_core() {
             return fill(0..units, out);
         }
-        let turns = TURNS.min(units);
-        let chunk = move |t: usize| t * units / turns..(t + 1) * units / turns;
         let next = std::sync::Arc::new(AtomicUsize::new(0));
         let fill = std::sync::Arc::new(fill);
         let theirs = {
             let (next, fill) = (std::sync::Arc::clone(&next), std::sync::Arc::clone(&fill));
             move || {
                 let mut done = Vec::new();
-                loop {
-                    let t = next.fetch_add(1, Ordering::Relaxed);
-                    if t >= turns {
-                        return done;
-                    }
-                    let mut values = vec![T::default(); chunk(t).len() * unit_len];
-                    fill(chunk(t), &mut values);
-                    done.push((t, values));
+                while let Some(chunk) = claim(&next, units) {
+                    let mut values = vec![T::default(); chunk.len() * unit_len];
+                    fill(chunk.clone(), &mut values);
+                    done.push((chunk, values));
                 }
+                done
             }
         };
-        let ours = || loop {
-            let t = next.fetch_add(1, Ordering::Relaxed);
-            if t >= turns {
-                return;
+        let ours = || {
+            while let Some(chunk) = claim(&next, units) {
+                let values = &mut out[chunk.start * unit_len..chunk.end * unit_len];
+                fill(chunk, values);
             }
-            let units = chunk(t);
-            fill(units.clone(), &mut out[units.start * unit_len..units.end * unit_len]);
         };
         let ((), done) = join(ours, theirs);
-        for (t, values) in done {
-            let units = chunk(t);
-            out[units.start * unit_len..units.end * unit_len].copy_from_slice(&values);
+        for (chunk, values) in done {
+            out[chunk.start * unit_len..chunk.end * unit_len].copy_from_slice(&values);
         }
+    }
+
+    /// `f` of every item, in order, the items taken one at a time by this
+    /// thread and the second core of [`with_second_core`], each the next
+    /// one not yet taken (so give the costly ones first: the last to be
+    /// taken are then the cheap ones; Graham 1969). Each result is `f` of
+    /// its item alone. Without a second core, a plain map.
+    pub fn map_in_turns<T, R, F>(items: Vec<T>, f: F) -> Vec<R>
+    where
+        T: Send + Sync + 'static,
+        R: Send + 'static,
+        F: Fn(&T) -> R + Send + Sync + 'static,
+    {
+        if items.len() < 2 || !has_second_core() {
+            return items.iter().map(f).collect();
+        }
+        let n = items.len();
+        let shared = std::sync::Arc::new((items, f, AtomicUsize::new(0)));
+        let take = |(items, f, next): &(Vec<T>, F, AtomicUsize)| {
+            let mut done = Vec::new();
+            loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                if k >= items.len() {
+                    return done;
+                }
+                done.push((k, f(&items[k])));
+            }
+        };
+        let theirs = {
+            let shared = std::sync::Arc::clone(&shared);
+            move || take(&shared)
+        };
+        let (ours, theirs) = join(|| take(&shared), theirs);
+        let mut slots: Vec<Option<R>> = (0..n).map(|_| None).collect();
+        for (k, r) in ours.into_iter().chain(theirs) {
+            slots[k] = Some(r);
+        }
+        slots
+            .into_iter()
+            .map(|r| r.expect("every item is taken once"))
+            .collect()
     }
 
     /// Threads the maps of this process may keep busy at once, the callers'
@@ -514,7 +573,7 @@ mod tests {
     }
 
     /// Filled in turns, every unit holds what `fill` alone gives it, to
-    /// the bit, and a thread slowed down fills fewer chunks: with this one
+    /// the bit, and a thread slowed down fills fewer units: with this one
     /// asleep 5 ms in each of its chunks, the second core fills more than
     /// half of them.
     #[test]
@@ -526,7 +585,7 @@ mod tests {
             let (slow_here, by_helper) = (std::sync::Arc::clone(&slow_here), std::sync::Arc::clone(&by_helper));
             std::sync::Arc::new(move |units: std::ops::Range<usize>, out: &mut [f64]| {
                 if std::thread::current().id() != main {
-                    by_helper.fetch_add(1, Ordering::Relaxed);
+                    by_helper.fetch_add(units.len(), Ordering::Relaxed);
                 } else if slow_here.load(Ordering::Relaxed) {
                     std::thread::sleep(std::time::Duration::from_millis(5));
                 }
@@ -553,11 +612,31 @@ mod tests {
         assert!(same, "with a second core ({helped}): {split:?} against {alone:?}");
         // Another test's map may hold the budget's helper: then no claim.
         if helped {
-            let turns = native::TURNS;
-            assert!(
-                by_helper.load(Ordering::Relaxed) > turns / 2,
-                "{by_helper:?} of {turns}"
-            );
+            assert!(by_helper.load(Ordering::Relaxed) > 37 / 2, "{by_helper:?} of 37 units");
+        }
+    }
+
+    /// Items mapped in turns give the plain map's results in order, and
+    /// with this thread asleep 5 ms in each of its items, the second core
+    /// maps more than half of them.
+    #[test]
+    fn items_mapped_in_turns_are_the_map_in_order() {
+        let main = std::thread::current().id();
+        let items: Vec<u64> = (0..12).collect();
+        let f = move |&i: &u64| {
+            let here = std::thread::current().id() == main;
+            if here && has_second_core() {
+                std::thread::sleep(std::time::Duration::from_millis(5));
+            }
+            (i * i + 7, here)
+        };
+        let plain: Vec<u64> = items.iter().map(|i| i * i + 7).collect();
+        let (mapped, helped) = with_second_core(|| (map_in_turns(items.clone(), f), has_second_core()));
+        assert_eq!(mapped.iter().map(|r| r.0).collect::<Vec<_>>(), plain);
+        // Another test's map may hold the budget's helper: then no claim.
+        if helped {
+            let by_helper = mapped.iter().filter(|r| !r.1).count();
+            assert!(by_helper > items.len() / 2, "{by_helper} of {}", items.len());
         }
     }
 

@@ -426,11 +426,11 @@ impl BlockJob {
 }
 
 /// Factors of the blocks `jobs`, in order; when their work is large, the
-/// later ones on a second core ([`crate::parallel::join`]).
+/// blocks are shared with a second core ([`crate::parallel::map_in_turns`]).
 fn factor_blocks(
     column_g1: &std::sync::Arc<[Vec<f64>]>,
     rows: usize,
-    mut jobs: Vec<BlockJob>,
+    jobs: Vec<BlockJob>,
 ) -> Vec<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>> {
     /// Multiply-adds of factoring (m³/3 a block) above which the blocks
     /// are split between two cores: about 20 µs of work.
@@ -440,23 +440,25 @@ fn factor_blocks(
     if total < SPLIT_MULTIPLY_ADDS || jobs.len() < 2 || !crate::parallel::has_second_core() {
         return jobs.iter().map(|j| j.factor(column_g1, rows)).collect();
     }
-    // The first blocks here up to half the work, the rest there.
-    let mut here = 0;
-    let split = jobs
+    // Taken in turns by the two cores, the largest first; then put back
+    // in the blocks' order.
+    let mut order: Vec<usize> = (0..jobs.len()).collect();
+    order.sort_by_key(|&k| std::cmp::Reverse(cost(&jobs[k])));
+    let mut slots: Vec<Option<BlockJob>> = jobs.into_iter().map(Some).collect();
+    let largest_first: Vec<BlockJob> = order
         .iter()
-        .position(|j| {
-            here += cost(j);
-            2 * here >= total
-        })
-        .map_or(jobs.len(), |k| (k + 1).min(jobs.len() - 1));
-    let theirs = jobs.split_off(split);
+        .map(|&k| slots[k].take().expect("each block once"))
+        .collect();
     let g = std::sync::Arc::clone(column_g1);
-    let (mut first, rest) = crate::parallel::join(
-        || jobs.iter().map(|j| j.factor(column_g1, rows)).collect::<Vec<_>>(),
-        move || theirs.iter().map(|j| j.factor(&g, rows)).collect::<Vec<_>>(),
-    );
-    first.extend(rest);
-    first
+    let factors = crate::parallel::map_in_turns(largest_first, move |j| j.factor(&g, rows));
+    let mut placed: Vec<Option<_>> = (0..order.len()).map(|_| None).collect();
+    for (k, lu) in order.into_iter().zip(factors) {
+        placed[k] = Some(lu);
+    }
+    placed
+        .into_iter()
+        .map(|lu| lu.expect("each block factored once"))
+        .collect()
 }
 
 impl ColumnBlocks {
