@@ -70,6 +70,7 @@ where
     T: Copy + Default + Send + 'static,
     F: Fn(std::ops::Range<usize>, &mut [T]) + Send + Sync + 'static,
 {
+    debug_assert!(unit_len > 0, "a unit holds at least one value");
     fill(0..out.len() / unit_len.max(1), out)
 }
 
@@ -205,7 +206,8 @@ mod native {
     /// One it has taken and then loses its core for delays the join by that
     /// while.
     pub fn with_second_core<R>(f: impl FnOnce() -> R) -> R {
-        if IN_MAP.with(Cell::get) || has_second_core() || reserve(1) == 0 {
+        let has_one = SECOND_CORE.with(|c| c.borrow().is_some());
+        if IN_MAP.with(Cell::get) || has_one || reserve(1) == 0 {
             return f();
         }
         let exchange = std::sync::Arc::new(Exchange::default());
@@ -234,9 +236,10 @@ mod native {
     }
 
     /// Whether this thread runs a [`with_second_core`] closure that got its
-    /// helper: callers split their work for [`join`] only then.
+    /// helper, and no part of a [`join`] is out with it (within a join's
+    /// own part a join runs alone): callers split their work only then.
     pub fn has_second_core() -> bool {
-        SECOND_CORE.with(|c| c.borrow().is_some())
+        SECOND_CORE.with(|c| c.borrow().as_ref().is_some_and(|core| !core.out.get()))
     }
 
     /// `(a(), b())`: `b` offered to the second core of
@@ -289,9 +292,11 @@ mod native {
     /// The next chunk of `units` to take, from the count of units taken,
     /// `next`: a quarter of those left, at least one. Large chunks first
     /// keep the claims few; small ones last keep the core that ends first
-    /// from waiting long for the other (factoring, Hummel, Schonberg and
-    /// Flynn 1992, with its batch of half the remaining work over two
-    /// cores).
+    /// from waiting long for the other. This is guided self-scheduling
+    /// (Polychronopoulos and Kuck 1987) with a chunk of R/(2P) for R units
+    /// left on P = 2 cores, not R/P, the size of factoring's chunks
+    /// (Hummel, Schonberg and Flynn 1992): so the first chunk a slower
+    /// core takes is a quarter of the work, not half.
     fn claim(next: &AtomicUsize, units: usize) -> Option<std::ops::Range<usize>> {
         let mut start = next.load(Ordering::Relaxed);
         loop {
@@ -321,6 +326,7 @@ mod native {
         T: Copy + Default + Send + 'static,
         F: Fn(std::ops::Range<usize>, &mut [T]) + Send + Sync + 'static,
     {
+        debug_assert!(unit_len > 0, "a unit holds at least one value");
         let unit_len = unit_len.max(1);
         let units = out.len() / unit_len;
         if units < 2 || !has_second_core() {
@@ -518,6 +524,24 @@ mod native {
     }
 }
 
+/// `f()` run with a second core, for the tests of split work: retried
+/// while another test's map holds the budget's helper (for up to 10 s).
+/// None when the budget has one thread (`TEXROLL_THREADS=1`, one core).
+#[cfg(all(test, not(target_arch = "wasm32")))]
+pub(crate) fn with_second_core_for_test<R>(f: impl Fn() -> R) -> Option<R> {
+    if thread_budget() < 2 {
+        eprintln!("one thread in the budget: the split is not tested");
+        return None;
+    }
+    for _ in 0..1000 {
+        if let Some(r) = with_second_core(|| has_second_core().then(&f)) {
+            return Some(r);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    panic!("no second core for 10 s: the budget's helpers stay held");
+}
+
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
@@ -573,21 +597,23 @@ mod tests {
     }
 
     /// Filled in turns, every unit holds what `fill` alone gives it, to
-    /// the bit, and a thread slowed down fills fewer units: with this one
-    /// asleep 5 ms in each of its chunks, the second core fills more than
-    /// half of them.
+    /// the bit, and a thread slowed down fills fewer units. This thread
+    /// waits in its first chunk until the second core has taken one, then
+    /// sleeps 20 ms in each of its chunks: the second core fills more than
+    /// half of the units.
     #[test]
     fn units_filled_in_turns_are_the_units_filled_alone() {
         let main = std::thread::current().id();
-        let slow_here = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
         let by_helper = std::sync::Arc::new(AtomicUsize::new(0));
+        let slow = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
         let fill = {
-            let (slow_here, by_helper) = (std::sync::Arc::clone(&slow_here), std::sync::Arc::clone(&by_helper));
+            let (by_helper, slow) = (std::sync::Arc::clone(&by_helper), std::sync::Arc::clone(&slow));
             std::sync::Arc::new(move |units: std::ops::Range<usize>, out: &mut [f64]| {
                 if std::thread::current().id() != main {
-                    by_helper.fetch_add(units.len(), Ordering::Relaxed);
-                } else if slow_here.load(Ordering::Relaxed) {
-                    std::thread::sleep(std::time::Duration::from_millis(5));
+                    by_helper.fetch_add(units.len(), Ordering::SeqCst);
+                } else if slow.load(Ordering::SeqCst) {
+                    wait_for_the_helper(&by_helper);
+                    std::thread::sleep(std::time::Duration::from_millis(20));
                 }
                 for (u, pair) in units.zip(out.chunks_exact_mut(2)) {
                     pair[0] = (u as f64 * 0.37).sin() / 3.0;
@@ -601,42 +627,64 @@ mod tests {
         };
         let mut alone = vec![0.0; 2 * 37];
         call(&mut alone);
-        assert_eq!(by_helper.load(Ordering::Relaxed), 0, "no second core, no helper");
-        let (split, helped) = with_second_core(|| {
-            slow_here.store(true, Ordering::Relaxed);
+        assert_eq!(by_helper.load(Ordering::SeqCst), 0, "no second core, no helper");
+        let split = with_second_core_for_test(|| {
+            by_helper.store(0, Ordering::SeqCst);
+            slow.store(true, Ordering::SeqCst);
             let mut out = vec![f64::NAN; 2 * 37];
             call(&mut out);
-            (out, has_second_core())
+            out
         });
-        let same = split.iter().zip(&alone).all(|(a, b)| a.to_bits() == b.to_bits());
-        assert!(same, "with a second core ({helped}): {split:?} against {alone:?}");
-        // Another test's map may hold the budget's helper: then no claim.
-        if helped {
-            assert!(by_helper.load(Ordering::Relaxed) > 37 / 2, "{by_helper:?} of 37 units");
+        if let Some(split) = split {
+            let same = split.iter().zip(&alone).all(|(a, b)| a.to_bits() == b.to_bits());
+            assert!(same, "{split:?} against {alone:?}");
+            assert!(by_helper.load(Ordering::SeqCst) > 37 / 2, "{by_helper:?} of 37 units");
         }
     }
 
-    /// Items mapped in turns give the plain map's results in order, and
-    /// with this thread asleep 5 ms in each of its items, the second core
-    /// maps more than half of them.
+    /// Waits (up to 10 s) until the second core has taken a part.
+    fn wait_for_the_helper(taken: &AtomicUsize) {
+        let start = std::time::Instant::now();
+        while taken.load(Ordering::SeqCst) == 0 && start.elapsed() < std::time::Duration::from_secs(10) {
+            std::thread::yield_now();
+        }
+    }
+
+    /// Items mapped in turns give the plain map's results in order. This
+    /// thread waits in its first item until the second core has taken one,
+    /// then sleeps 20 ms in each of its items: the second core maps more
+    /// than half of them.
     #[test]
     fn items_mapped_in_turns_are_the_map_in_order() {
         let main = std::thread::current().id();
-        let items: Vec<u64> = (0..12).collect();
-        let f = move |&i: &u64| {
-            let here = std::thread::current().id() == main;
-            if here && has_second_core() {
-                std::thread::sleep(std::time::Duration::from_millis(5));
+        let by_helper = std::sync::Arc::new(AtomicUsize::new(0));
+        let slow = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let f = {
+            let (by_helper, slow) = (std::sync::Arc::clone(&by_helper), std::sync::Arc::clone(&slow));
+            move |&i: &u64| {
+                if std::thread::current().id() != main {
+                    by_helper.fetch_add(1, Ordering::SeqCst);
+                } else if slow.load(Ordering::SeqCst) {
+                    wait_for_the_helper(&by_helper);
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                }
+                i * i + 7
             }
-            (i * i + 7, here)
         };
+        let items: Vec<u64> = (0..12).collect();
         let plain: Vec<u64> = items.iter().map(|i| i * i + 7).collect();
-        let (mapped, helped) = with_second_core(|| (map_in_turns(items.clone(), f), has_second_core()));
-        assert_eq!(mapped.iter().map(|r| r.0).collect::<Vec<_>>(), plain);
-        // Another test's map may hold the budget's helper: then no claim.
-        if helped {
-            let by_helper = mapped.iter().filter(|r| !r.1).count();
-            assert!(by_helper > items.len() / 2, "{by_helper} of {}", items.len());
+        assert_eq!(map_in_turns(items.clone(), f.clone()), plain);
+        let mapped = with_second_core_for_test(|| {
+            by_helper.store(0, Ordering::SeqCst);
+            slow.store(true, Ordering::SeqCst);
+            map_in_turns(items.clone(), f.clone())
+        });
+        if let Some(mapped) = mapped {
+            assert_eq!(mapped, plain);
+            assert!(
+                by_helper.load(Ordering::SeqCst) > items.len() / 2,
+                "{by_helper:?} of 12"
+            );
         }
     }
 

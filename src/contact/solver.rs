@@ -440,25 +440,14 @@ fn factor_blocks(
     if total < SPLIT_MULTIPLY_ADDS || jobs.len() < 2 || !crate::parallel::has_second_core() {
         return jobs.iter().map(|j| j.factor(column_g1, rows)).collect();
     }
-    // Taken in turns by the two cores, the largest first; then put back
-    // in the blocks' order.
-    let mut order: Vec<usize> = (0..jobs.len()).collect();
-    order.sort_by_key(|&k| std::cmp::Reverse(cost(&jobs[k])));
-    let mut slots: Vec<Option<BlockJob>> = jobs.into_iter().map(Some).collect();
-    let largest_first: Vec<BlockJob> = order
-        .iter()
-        .map(|&k| slots[k].take().expect("each block once"))
-        .collect();
+    // The largest first, so that the last blocks taken are small and the
+    // core done first does not wait long for the other's last one.
+    let mut largest_first: Vec<(usize, BlockJob)> = jobs.into_iter().enumerate().collect();
+    largest_first.sort_by_key(|(_, j)| std::cmp::Reverse(cost(j)));
     let g = std::sync::Arc::clone(column_g1);
-    let factors = crate::parallel::map_in_turns(largest_first, move |j| j.factor(&g, rows));
-    let mut placed: Vec<Option<_>> = (0..order.len()).map(|_| None).collect();
-    for (k, lu) in order.into_iter().zip(factors) {
-        placed[k] = Some(lu);
-    }
-    placed
-        .into_iter()
-        .map(|lu| lu.expect("each block factored once"))
-        .collect()
+    let mut factors = crate::parallel::map_in_turns(largest_first, move |(k, j)| (*k, j.factor(&g, rows)));
+    factors.sort_by_key(|(k, _)| *k);
+    factors.into_iter().map(|(_, lu)| lu).collect()
 }
 
 impl ColumnBlocks {

@@ -63,6 +63,15 @@ pub fn punch_stiffness_n_per_m(shear_modulus_pa: f64, radius_m: f64, layer_m: f6
     8.0 * shear_modulus_pa * radius_m * (1.0 + 3.0 * std::f64::consts::PI / 16.0 * (radius_m / layer_m).powi(3))
 }
 
+/// The count of the ascending `depths` at most `s`, counted on from
+/// `from`, the count at an earlier s no larger: for indentations that only
+/// rise, the count `depths.partition_point(|&d| d <= s)` gives, found by
+/// moving forward (each depth passed once over a whole table) instead of
+/// by a search each time.
+fn count_within(depths: &[f64], from: usize, s: f64) -> usize {
+    from + depths[from..].iter().take_while(|&&d| d <= s).count()
+}
+
 impl ElementLaw {
     /// The law of an element whose texture heights (m, any reference) are
     /// `heights_m`, sampled uniformly over its length `length_m`, under a
@@ -85,13 +94,12 @@ impl ElementLaw {
         // first touch, so a flat element has its full area at once). As a
         // ratio of counts, k copies of the points give the same law to the
         // bit: an area scan's strip of identical lines is the line's law.
+        debug_assert!(depths.iter().all(|d| !d.is_nan()), "texture heights are numbers");
         // The indentations s below only rise, so the count of depths within
-        // s moves forward from where it was (the same count as a search).
+        // s moves forward from where it was ([`count_within`]).
         let mut touching = 0;
         let mut area = |s: f64| {
-            while touching < depths.len() && depths[touching] <= s {
-                touching += 1;
-            }
+            touching = count_within(&depths, touching, s);
             (touching.max(1) as f64 / points * length_m).min(length_m) * width_m
         };
         let d_max = TABLE_DEPTH_FRACTION * tread_height_m;
@@ -167,5 +175,32 @@ impl ElementLaw {
         let i = self.force_n.partition_point(|&f| f < force_n).clamp(1, last) - 1;
         let slope = (self.force_n[i + 1] - self.force_n[i]) / self.step_m;
         i as f64 * self.step_m + (force_n - self.force_n[i]) / slope
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Counted forward over rising indentations, the depths within each
+    /// are those a search finds: below every depth, on ties and on a depth
+    /// itself, between them and beyond the deepest.
+    #[test]
+    fn the_forward_count_is_the_search() {
+        let mut depths: Vec<f64> = (0..200)
+            .map(|i| ((i * 37 % 101) as f64 * 0.013).powi(2) * 1e-3)
+            .collect();
+        depths.extend([0.0, 0.0, 2e-5, 2e-5, 2e-5]);
+        depths.sort_by(f64::total_cmp);
+        let mut from = 0;
+        // A grid of indentations with every fifth depth itself among them.
+        let mut rising: Vec<f64> = (0..400).map(|k| k as f64 * 0.5e-6 - 1e-6).collect();
+        rising.extend(depths.iter().step_by(5).chain(&[2e-5, 1.0]));
+        rising.sort_by(f64::total_cmp);
+        for s in rising {
+            from = count_within(&depths, from, s);
+            assert_eq!(from, depths.partition_point(|&d| d <= s), "s = {s}");
+        }
+        assert_eq!(from, depths.len());
     }
 }

@@ -505,13 +505,12 @@ fn read_points(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {
 /// field that is no number, else too many samples at the row that passes
 /// [`MAX_SAMPLES`] (the rows after it are not read).
 fn matrix_heights(t: &Text) -> Result<(Vec<f64>, usize, usize), ReadError> {
-    let all: Vec<(usize, Vec<&str>)> = rows(t).collect();
-    let nx = all.first().map_or(0, |(_, fields)| fields.len());
-    let within = match nx {
-        0 => all.len(),
-        _ => all.len().min(MAX_SAMPLES / nx + 1),
-    };
-    let parsed = crate::parallel::try_map_on_all_cores(&all[..within], |(line, fields)| {
+    // The rows up to the one that passes the limit, split into fields, and
+    // no further (a file at MAX_FILE_BYTES holds some 30 M fields).
+    let nx = rows(t).next().map_or(0, |(_, fields)| fields.len());
+    let within = MAX_SAMPLES.checked_div(nx).map_or(usize::MAX, |rows| rows + 1);
+    let all: Vec<(usize, Vec<&str>)> = rows(t).take(within).collect();
+    let parsed = crate::parallel::try_map_on_all_cores(&all, |(line, fields)| {
         if fields.len() != nx {
             return Err(ReadError::Line {
                 line: *line,
@@ -528,13 +527,13 @@ fn matrix_heights(t: &Text) -> Result<(Vec<f64>, usize, usize), ReadError> {
             .collect();
         row
     })?;
-    if nx * within > MAX_SAMPLES {
+    if nx * all.len() > MAX_SAMPLES {
         return Err(ReadError::TooManySamples {
-            samples: nx * within,
+            samples: nx * all.len(),
             limit: MAX_SAMPLES,
         });
     }
-    Ok((parsed.concat(), nx, within))
+    Ok((parsed.concat(), nx, all.len()))
 }
 
 fn read_matrix(t: &Text, options: &ReadOptions) -> Result<Surface, ReadError> {

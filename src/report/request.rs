@@ -127,13 +127,14 @@ impl RrcRequest {
     }
 
     /// [`Self::road_texture`], given the profile's split at the default
-    /// cut-off when the caller has it already (`below_500_mm`: the texture
-    /// and the long waves of [`crate::texture::unevenness::split_unevenness`]
-    /// at [`DEFAULT_CUTOFF_MM`]), as an area scan's metrics and run share it.
+    /// cut-off when the caller has it already (`split_at_500_mm`: the
+    /// texture and the long waves of
+    /// [`crate::texture::unevenness::split_unevenness`] at
+    /// [`DEFAULT_CUTOFF_MM`]), as an area scan's metrics and run share it.
     pub(crate) fn road_texture_split(
         &self,
         profile: &Profile,
-        below_500_mm: Option<&LineSplit>,
+        split_at_500_mm: Option<&LineSplit>,
     ) -> Result<RoadTexture, Error> {
         // The reader's shortest profile, for profiles built in code too.
         let length_mm = profile.length_m() * 1e3;
@@ -146,19 +147,22 @@ impl RrcRequest {
         }
         self.check_unevenness_cutoff()?;
         let cutoff = self.unevenness_cutoff_mm;
-        let removed = cutoff.map(|c| match below_500_mm {
+        let removed = cutoff.map(|c| match split_at_500_mm {
             Some((kept, long)) if c == DEFAULT_CUTOFF_MM => {
                 (kept.clone(), unevenness_removed(&profile.heights_m, kept, long, c))
             }
             _ => remove_unevenness(&profile.heights_m, profile.spacing_m, c),
         });
-        // At the default cutoff what the filter keeps is the part below
-        // 500 mm the plausibility checks look at.
-        match &removed {
-            Some((kept, _)) if cutoff == Some(DEFAULT_CUTOFF_MM) => {
-                crate::texture::plausible::check_for_contact_part(profile, kept, true)?
-            }
-            _ => crate::texture::plausible::check_for_contact(profile, cutoff.is_some())?,
+        // The plausibility checks look at the part below 500 mm: the split
+        // given, or at the default cutoff what the filter kept.
+        let below = match (split_at_500_mm, &removed) {
+            (Some((kept, _)), _) => Some(kept),
+            (None, Some((kept, _))) if cutoff == Some(DEFAULT_CUTOFF_MM) => Some(kept),
+            _ => None,
+        };
+        match below {
+            Some(texture) => crate::texture::plausible::check_for_contact_part(profile, texture, cutoff.is_some())?,
+            None => crate::texture::plausible::check_for_contact(profile, cutoff.is_some())?,
         }
         Ok(match removed {
             Some((heights_m, report)) => (
@@ -280,5 +284,47 @@ impl RrcRequest {
             crate::request::set_in_json(&mut json, p, v)?;
         }
         serde_json::from_value(json).map_err(|e| Error::Analysis(format!("the request with its parameters: {e}")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::texture::unevenness::split_unevenness;
+
+    /// Given the profile's own split at 500 mm, the contact run's texture
+    /// is the one computed without it, with the filter at the default
+    /// cut-off, at another, and off; and a profile that cannot be road
+    /// texture is refused the same way.
+    #[test]
+    fn a_shared_split_gives_the_road_texture_computed_alone() {
+        let spacing_m = 0.5e-3;
+        let line = |amplitude_m: f64| {
+            let heights: Vec<f64> = (0..6000)
+                .map(|i| {
+                    let x = i as f64 * spacing_m;
+                    amplitude_m * (x / 0.011 * std::f64::consts::TAU).sin() + 2e-3 * (x / 1.7).sin()
+                })
+                .collect();
+            Profile::from_heights(spacing_m, heights, "test line")
+        };
+        // 0.6 mm: texture; 0.1 m: an RMS of 71 mm, beyond the 50 mm limit.
+        for (amplitude_m, cutoffs) in [
+            (0.6e-3, [Some(500.0), Some(300.0), None]),
+            (0.1, [Some(500.0), Some(300.0), None]),
+        ] {
+            let p = line(amplitude_m);
+            let split = split_unevenness(&p.heights_m, spacing_m, DEFAULT_CUTOFF_MM / 1e3);
+            for cutoff in cutoffs {
+                let request = RrcRequest {
+                    unevenness_cutoff_mm: cutoff,
+                    ..RrcRequest::default()
+                };
+                let alone = request.road_texture(&p).map_err(|e| e.to_string());
+                let shared = request.road_texture_split(&p, Some(&split)).map_err(|e| e.to_string());
+                assert_eq!(shared, alone, "amplitude {amplitude_m} m, cut-off {cutoff:?}");
+                assert_eq!(alone.is_ok(), amplitude_m < 0.01, "{:?}", alone.as_ref().err());
+            }
+        }
     }
 }

@@ -153,7 +153,7 @@ pub fn surface_metrics_report(
 /// Each line of a scan split at the default unevenness cut-off, on all
 /// cores: the plausibility check of the metrics and the run's unevenness
 /// removal both start from it, and it is an area run's largest filter.
-fn lines_below_500_mm(surface: &crate::profile::Surface) -> Vec<LineSplit> {
+fn lines_split_at_500_mm(surface: &crate::profile::Surface) -> Vec<LineSplit> {
     let rows: Vec<usize> = (0..surface.ny).collect();
     crate::parallel::map_on_all_cores(&rows, |&iy| {
         split_unevenness(surface.line(iy), surface.spacing_x_m, DEFAULT_CUTOFF_MM / 1e3)
@@ -161,11 +161,11 @@ fn lines_below_500_mm(surface: &crate::profile::Surface) -> Vec<LineSplit> {
 }
 
 /// [`surface_metrics_report`], given the lines' splits of
-/// [`lines_below_500_mm`] when the caller has them.
+/// [`lines_split_at_500_mm`] when the caller has them.
 fn surface_metrics_split(
     surface: &crate::profile::Surface,
     request: &AnalysisRequest,
-    below_500_mm: Option<&[LineSplit]>,
+    split_at_500_mm: Option<&[LineSplit]>,
 ) -> Result<SurfaceMetricsReport, Error> {
     // The lines are independent: on all cores, the first bad line (in
     // order) reported as a sequential pass would, the rest not started.
@@ -173,7 +173,7 @@ fn surface_metrics_split(
     let analysed = crate::parallel::try_map_on_all_cores(&rows, |&iy| {
         let p = Profile::from_heights(surface.spacing_x_m, surface.line(iy).to_vec(), "line");
         let at = |e: Error| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy)));
-        match below_500_mm {
+        match split_at_500_mm {
             Some(splits) => crate::texture::plausible::check_texture_part(&p, &splits[iy].0),
             None => crate::texture::plausible::check_texture(&p),
         }
@@ -262,12 +262,13 @@ pub fn run_surface(
     run_surface_split(surface, request, None, progress)
 }
 
-/// [`run_surface`], given the lines' splits of [`lines_below_500_mm`]
-/// when the caller has them.
+/// [`run_surface`], given the lines' splits of [`lines_split_at_500_mm`]
+/// when the caller has them (let go once the lines are filtered: they
+/// hold twice the scan's heights).
 fn run_surface_split(
     surface: &crate::profile::Surface,
     request: &RrcRequest,
-    below_500_mm: Option<&[LineSplit]>,
+    split_at_500_mm: Option<Vec<LineSplit>>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<(RunResult, crate::rolling::wheel_path::WheelPath), Error> {
     let dx = surface.spacing_x_m;
@@ -277,9 +278,10 @@ fn run_surface_split(
     let roads = crate::parallel::try_map_on_all_cores(&rows, |&iy| {
         let line = Profile::from_heights(dx, surface.line(iy).to_vec(), "line");
         request
-            .road_texture_split(&line, below_500_mm.map(|s| &s[iy]))
+            .road_texture_split(&line, split_at_500_mm.as_ref().map(|s| &s[iy]))
             .map_err(|e| Error::Analysis(format!("{} {e}", scan_line_name(surface, iy))))
     })?;
+    drop(split_at_500_mm);
     for (iy, (road_line, r)) in roads.into_iter().enumerate() {
         prepared.heights_m[iy * surface.nx..(iy + 1) * surface.nx].copy_from_slice(&road_line.heights_m);
         removed.push(r);
@@ -327,9 +329,9 @@ pub fn rolling_resistance_surface(
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<SurfaceRrcReport, Error> {
     let surface = crate::profile::read_surface(bytes, &request.analysis.read)?;
-    let below_500_mm = lines_below_500_mm(&surface);
-    let metrics = surface_metrics_split(&surface, &request.analysis, Some(&below_500_mm))?;
-    let (result, wheel_path) = run_surface_split(&surface, request, Some(&below_500_mm), progress)?;
+    let split_at_500_mm = lines_split_at_500_mm(&surface);
+    let metrics = surface_metrics_split(&surface, &request.analysis, Some(&split_at_500_mm))?;
+    let (result, wheel_path) = run_surface_split(&surface, request, Some(split_at_500_mm), progress)?;
     Ok(SurfaceRrcReport {
         metrics,
         result,

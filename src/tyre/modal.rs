@@ -500,12 +500,15 @@ impl BeltModes {
         let loaded = super::loaded_rows(forces_n, self.columns);
         let orders = self.n_max + 1;
         let mut p = vec![Complex64::new(0.0, 0.0); orders * self.q_max];
+        if p.is_empty() {
+            return p;
+        }
         if !splits(orders * loaded.len() * self.used_columns()) {
             self.project_orders(forces_n, loaded, 0..orders, &mut p);
         } else {
-            let (me, forces) = (self.clone(), forces_n.to_vec());
+            let (modes, forces) = (self.clone(), forces_n.to_vec());
             crate::parallel::fill_in_turns(&mut p, self.q_max, move |orders, out| {
-                me.project_orders(&forces, loaded.clone(), orders, out)
+                modes.project_orders(&forces, loaded.clone(), orders, out)
             });
         }
         p
@@ -561,8 +564,8 @@ impl BeltModes {
         if !splits((self.n_max + 1) * self.rows * used) {
             self.evaluate_rows(&across, 0..self.rows, out_m);
         } else {
-            let (me, across) = (self.clone(), Arc::new(across));
-            crate::parallel::fill_in_turns(out_m, cols, move |rows, out| me.evaluate_rows(&across, rows, out));
+            let (modes, across) = (self.clone(), Arc::new(across));
+            crate::parallel::fill_in_turns(out_m, cols, move |rows, out| modes.evaluate_rows(&across, rows, out));
         }
         // A mirrored model's loads are symmetric: its first half of the
         // columns, copied to their mirrors.
@@ -663,18 +666,18 @@ impl BeltModes {
     /// upper half of the modes is integrated there; the modes' energies are
     /// added in order here, so the sum is the same either way.
     pub fn damping_energy_over_step(&self, start: &BeltState, modal_force_n: &[Complex64]) -> f64 {
-        let modes = self.modes.len();
-        let energies = if !splits(modes * MULTIPLY_ADDS_PER_MODE_ENERGY) {
-            self.mode_energies(&start.modal, modal_force_n, 0..modes)
+        let count = self.modes.len();
+        let energies = if !splits(count * MULTIPLY_ADDS_PER_MODE_ENERGY) {
+            self.mode_energies(&start.modal, modal_force_n, 0..count)
         } else {
-            let middle = modes / 2;
+            let middle = count / 2;
             let upper = {
-                let (me, states, forces) = (
+                let (modes, states, forces) = (
                     self.clone(),
                     start.modal[middle..].to_vec(),
                     modal_force_n[middle..].to_vec(),
                 );
-                move || me.mode_energies(&states, &forces, middle..modes)
+                move || modes.mode_energies(&states, &forces, middle..count)
             };
             let (mut lower, rest) =
                 crate::parallel::join(|| self.mode_energies(&start.modal, modal_force_n, 0..middle), upper);
@@ -813,9 +816,6 @@ impl BeltModes {
     }
 }
 
-/// The plate (on its sidewalls or pinned) as a belt law: its own damping
-/// law, integrated in closed form, and modes symmetric or antisymmetric
-/// about the centre line by construction.
 /// Multiply-adds above which a step's projection, evaluation or damping
 /// energy splits between two cores ([`crate::parallel::join`]): about 5 µs
 /// of work, several times what handing half of it over costs (as
@@ -833,6 +833,9 @@ fn splits(multiply_adds: usize) -> bool {
     multiply_adds >= SPLIT_MULTIPLY_ADDS && crate::parallel::has_second_core()
 }
 
+/// The plate (on its sidewalls or pinned) as a belt law: its own damping
+/// law, integrated in closed form, and modes symmetric or antisymmetric
+/// about the centre line by construction.
 impl super::Belt for BeltModes {
     fn nodes(&self) -> usize {
         BeltModes::nodes(self)
@@ -926,16 +929,12 @@ mod tests {
             let mut out = vec![0.0; nodes];
             Belt::evaluate(belt, &state, &mut out);
             let energy = belt.damping_energy_over_step(&state, &p);
-            (p, out, energy.to_bits(), crate::parallel::has_second_core())
+            (p, out, energy.to_bits())
         };
         let alone = step();
-        let split = crate::parallel::with_second_core(step);
         assert!(alone.2 != 0, "a loaded belt dissipates");
-        assert_eq!(
-            (&split.0, &split.1, split.2),
-            (&alone.0, &alone.1, alone.2),
-            "with a second core: {}",
-            split.3
-        );
+        if let Some(split) = crate::parallel::with_second_core_for_test(step) {
+            assert_eq!((&split.0, &split.1, split.2), (&alone.0, &alone.1, alone.2));
+        }
     }
 }

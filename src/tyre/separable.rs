@@ -199,11 +199,12 @@ mod tests {
         }
     }
 
-    /// A product large enough to be split between two cores is the same,
-    /// to the bit, as the one computed on one core.
+    /// A product large enough to be shared with a second core is the same,
+    /// to the bit, as the one computed on one core: over the whole grid,
+    /// and from and to rows that start inside it.
     #[test]
     fn a_split_product_is_the_whole_one() {
-        let (rows, cols, terms) = (40, 6, 10);
+        let (rows, cols, terms) = (50, 6, 10);
         let shape = |q: usize, k: f64| (0..cols).map(|c| ((q * cols + c) as f64 * k).sin()).collect::<Vec<_>>();
         let left: Vec<_> = (0..terms).map(|q| shape(q, 0.7)).collect();
         let right: Vec<_> = (0..terms).map(|q| shape(q, 1.3)).collect();
@@ -211,16 +212,19 @@ mod tests {
             .map(|q| (0..2 * rows - 1).map(|o| 1.0 / (1.0 + (o + q) as f64)).collect())
             .collect();
         let g = SeparableCompliance::new(rows, cols, &left, &right, &along);
-        assert!(terms * rows * rows >= SPLIT_MULTIPLY_ADDS);
         let x: Vec<f64> = (0..g.nodes()).map(|i| (i as f64 * 0.37).cos()).collect();
-        let mut alone = vec![0.0; g.nodes()];
-        g.apply(&x, 0..rows, 0..rows, &mut alone);
-        let (split, helped) = crate::parallel::with_second_core(|| {
-            let mut out = vec![0.0; g.nodes()];
-            g.apply(&x, 0..rows, 0..rows, &mut out);
-            (out, crate::parallel::has_second_core())
-        });
-        assert_eq!(split, alone, "with a second core: {helped}");
+        for (from, to) in [(0..rows, 0..rows), (2..rows, 3..rows - 3)] {
+            assert!(terms * from.len() * to.len() >= SPLIT_MULTIPLY_ADDS);
+            let product = || {
+                let mut out = vec![0.0; g.nodes()];
+                g.apply(&x, from.clone(), to.clone(), &mut out);
+                out
+            };
+            let alone = product();
+            if let Some(split) = crate::parallel::with_second_core_for_test(product) {
+                assert_eq!(split, alone, "from rows {from:?} to rows {to:?}");
+            }
+        }
     }
 
     /// The mirrored half couples as the full operator does under a load
