@@ -294,9 +294,9 @@ mod native {
     /// keep the claims few; small ones last keep the core that ends first
     /// from waiting long for the other. This is guided self-scheduling
     /// (Polychronopoulos and Kuck 1987) with a chunk of R/(2P) for R units
-    /// left on P = 2 cores, not R/P, the size of factoring's chunks
-    /// (Hummel, Schonberg and Flynn 1992): so the first chunk a slower
-    /// core takes is a quarter of the work, not half.
+    /// left on P = 2 cores, factoring's chunk size (Hummel, Schonberg and
+    /// Flynn 1992), not guided self-scheduling's R/P: so the first chunk a
+    /// slower core takes is a quarter of the work, not half.
     fn claim(next: &AtomicUsize, units: usize) -> Option<std::ops::Range<usize>> {
         let mut start = next.load(Ordering::Relaxed);
         loop {
@@ -534,12 +534,37 @@ pub(crate) fn with_second_core_for_test<R>(f: impl Fn() -> R) -> Option<R> {
         return None;
     }
     for _ in 0..1000 {
-        if let Some(r) = with_second_core(|| has_second_core().then(&f)) {
+        if let Some(r) = with_second_core(|| has_second_core().then(|| f_after_a_handshake(&f))) {
             return Some(r);
         }
         std::thread::sleep(std::time::Duration::from_millis(10));
     }
     panic!("no second core for 10 s: the budget's helpers stay held");
+}
+
+/// `f()` once the helper has taken a part (it then waits busily for the
+/// next), so that `f`'s short parts meet a helper that is running, not
+/// one still being started.
+#[cfg(all(test, not(target_arch = "wasm32")))]
+fn f_after_a_handshake<R>(f: impl Fn() -> R) -> R {
+    let taken = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let mark = std::sync::Arc::clone(&taken);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+    join(
+        || {
+            while !taken.load(std::sync::atomic::Ordering::SeqCst) && std::time::Instant::now() < deadline {
+                std::hint::spin_loop();
+            }
+        },
+        move || mark.store(true, std::sync::atomic::Ordering::SeqCst),
+    );
+    f()
+}
+
+/// No second core in WebAssembly: the split is not tested there.
+#[cfg(all(test, target_arch = "wasm32"))]
+pub(crate) fn with_second_core_for_test<R>(_f: impl Fn() -> R) -> Option<R> {
+    None
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
@@ -604,6 +629,7 @@ mod tests {
     #[test]
     fn units_filled_in_turns_are_the_units_filled_alone() {
         let main = std::thread::current().id();
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
         let by_helper = std::sync::Arc::new(AtomicUsize::new(0));
         let slow = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
         let fill = {
@@ -612,7 +638,7 @@ mod tests {
                 if std::thread::current().id() != main {
                     by_helper.fetch_add(units.len(), Ordering::SeqCst);
                 } else if slow.load(Ordering::SeqCst) {
-                    wait_for_the_helper(&by_helper);
+                    wait_for_the_helper(&by_helper, deadline);
                     std::thread::sleep(std::time::Duration::from_millis(20));
                 }
                 for (u, pair) in units.zip(out.chunks_exact_mut(2)) {
@@ -642,10 +668,9 @@ mod tests {
         }
     }
 
-    /// Waits (up to 10 s) until the second core has taken a part.
-    fn wait_for_the_helper(taken: &AtomicUsize) {
-        let start = std::time::Instant::now();
-        while taken.load(Ordering::SeqCst) == 0 && start.elapsed() < std::time::Duration::from_secs(10) {
+    /// Waits until the second core has taken a part, or until `deadline`.
+    fn wait_for_the_helper(taken: &AtomicUsize, deadline: std::time::Instant) {
+        while taken.load(Ordering::SeqCst) == 0 && std::time::Instant::now() < deadline {
             std::thread::yield_now();
         }
     }
@@ -657,6 +682,7 @@ mod tests {
     #[test]
     fn items_mapped_in_turns_are_the_map_in_order() {
         let main = std::thread::current().id();
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
         let by_helper = std::sync::Arc::new(AtomicUsize::new(0));
         let slow = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
         let f = {
@@ -665,7 +691,7 @@ mod tests {
                 if std::thread::current().id() != main {
                     by_helper.fetch_add(1, Ordering::SeqCst);
                 } else if slow.load(Ordering::SeqCst) {
-                    wait_for_the_helper(&by_helper);
+                    wait_for_the_helper(&by_helper, deadline);
                     std::thread::sleep(std::time::Duration::from_millis(20));
                 }
                 i * i + 7
@@ -685,6 +711,21 @@ mod tests {
                 by_helper.load(Ordering::SeqCst) > items.len() / 2,
                 "{by_helper:?} of 12"
             );
+        }
+    }
+
+    /// Within a join's own part there is no second core to split for
+    /// (a join there runs its parts in turn, and says so), and after the
+    /// join there is again; a `with_second_core` inside the part leaves
+    /// the outer one as it was.
+    #[test]
+    fn a_joins_own_part_has_no_second_core() {
+        let seen = with_second_core_for_test(|| {
+            let ((inside, nested), ()) = join(|| (has_second_core(), with_second_core(|| join(|| 1, || 2))), || ());
+            (inside, nested, has_second_core())
+        });
+        if let Some((inside, nested, after)) = seen {
+            assert_eq!((inside, nested, after), (false, (1, 2), true));
         }
     }
 
