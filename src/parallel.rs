@@ -74,6 +74,18 @@ where
     fill(0..out.len() / unit_len.max(1), out)
 }
 
+/// Multiply-adds above which a step's part is worth sharing with a second
+/// core (the separable products' rows, the belt's modal stages): about
+/// 5 µs of work, several times what handing half of it over costs.
+pub const SHARE_MULTIPLY_ADDS: usize = 15_000;
+
+/// Whether work of `multiply_adds` is worth sharing: it passes
+/// [`SHARE_MULTIPLY_ADDS`], and this thread has a second core free
+/// ([`has_second_core`]).
+pub fn worth_sharing(multiply_adds: usize) -> bool {
+    multiply_adds >= SHARE_MULTIPLY_ADDS && has_second_core()
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{
     fill_in_turns, has_second_core, join, map_in_turns, map_on_all_cores, thread_budget, try_map_on_all_cores,
@@ -621,26 +633,61 @@ mod tests {
         assert!(!has_second_core(), "the helper ends with its closure");
     }
 
+    /// Who did the parts of a test of work in turns: the count of units the
+    /// second core took, and, once `slow` is set, this thread held back in
+    /// each of its parts. It waits until the second core has taken one
+    /// (or until a deadline), then sleeps 20 ms.
+    struct Tally {
+        main: std::thread::ThreadId,
+        deadline: std::time::Instant,
+        by_helper: AtomicUsize,
+        slow: std::sync::atomic::AtomicBool,
+    }
+
+    impl Tally {
+        fn new() -> std::sync::Arc<Tally> {
+            std::sync::Arc::new(Tally {
+                main: std::thread::current().id(),
+                deadline: std::time::Instant::now() + std::time::Duration::from_secs(20),
+                by_helper: AtomicUsize::new(0),
+                slow: std::sync::atomic::AtomicBool::new(false),
+            })
+        }
+
+        /// A part of `units` units, on whichever thread runs it.
+        fn part(&self, units: usize) {
+            if std::thread::current().id() != self.main {
+                self.by_helper.fetch_add(units, Ordering::SeqCst);
+            } else if self.slow.load(Ordering::SeqCst) {
+                while self.by_helper.load(Ordering::SeqCst) == 0 && std::time::Instant::now() < self.deadline {
+                    std::thread::yield_now();
+                }
+                std::thread::sleep(std::time::Duration::from_millis(20));
+            }
+        }
+
+        /// From now on, counted afresh with this thread held back.
+        fn slow_down(&self) {
+            self.by_helper.store(0, Ordering::SeqCst);
+            self.slow.store(true, Ordering::SeqCst);
+        }
+
+        fn by_helper(&self) -> usize {
+            self.by_helper.load(Ordering::SeqCst)
+        }
+    }
+
     /// Filled in turns, every unit holds what `fill` alone gives it, to
-    /// the bit, and a thread slowed down fills fewer units. This thread
-    /// waits in its first chunk until the second core has taken one, then
-    /// sleeps 20 ms in each of its chunks: the second core fills more than
-    /// half of the units.
+    /// the bit, and a thread slowed down fills fewer units: with this one
+    /// held back in each of its chunks ([`Tally`]), the second core fills
+    /// more than half of the units.
     #[test]
     fn units_filled_in_turns_are_the_units_filled_alone() {
-        let main = std::thread::current().id();
-        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
-        let by_helper = std::sync::Arc::new(AtomicUsize::new(0));
-        let slow = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let tally = Tally::new();
         let fill = {
-            let (by_helper, slow) = (std::sync::Arc::clone(&by_helper), std::sync::Arc::clone(&slow));
+            let tally = std::sync::Arc::clone(&tally);
             std::sync::Arc::new(move |units: std::ops::Range<usize>, out: &mut [f64]| {
-                if std::thread::current().id() != main {
-                    by_helper.fetch_add(units.len(), Ordering::SeqCst);
-                } else if slow.load(Ordering::SeqCst) {
-                    wait_for_the_helper(&by_helper, deadline);
-                    std::thread::sleep(std::time::Duration::from_millis(20));
-                }
+                tally.part(units.len());
                 for (u, pair) in units.zip(out.chunks_exact_mut(2)) {
                     pair[0] = (u as f64 * 0.37).sin() / 3.0;
                     pair[1] = pair[0].exp();
@@ -653,10 +700,9 @@ mod tests {
         };
         let mut alone = vec![0.0; 2 * 37];
         call(&mut alone);
-        assert_eq!(by_helper.load(Ordering::SeqCst), 0, "no second core, no helper");
+        assert_eq!(tally.by_helper(), 0, "no second core, no helper");
         let split = with_second_core_for_test(|| {
-            by_helper.store(0, Ordering::SeqCst);
-            slow.store(true, Ordering::SeqCst);
+            tally.slow_down();
             let mut out = vec![f64::NAN; 2 * 37];
             call(&mut out);
             out
@@ -664,36 +710,20 @@ mod tests {
         if let Some(split) = split {
             let same = split.iter().zip(&alone).all(|(a, b)| a.to_bits() == b.to_bits());
             assert!(same, "{split:?} against {alone:?}");
-            assert!(by_helper.load(Ordering::SeqCst) > 37 / 2, "{by_helper:?} of 37 units");
+            assert!(tally.by_helper() > 37 / 2, "{} of 37 units", tally.by_helper());
         }
     }
 
-    /// Waits until the second core has taken a part, or until `deadline`.
-    fn wait_for_the_helper(taken: &AtomicUsize, deadline: std::time::Instant) {
-        while taken.load(Ordering::SeqCst) == 0 && std::time::Instant::now() < deadline {
-            std::thread::yield_now();
-        }
-    }
-
-    /// Items mapped in turns give the plain map's results in order. This
-    /// thread waits in its first item until the second core has taken one,
-    /// then sleeps 20 ms in each of its items: the second core maps more
-    /// than half of them.
+    /// Items mapped in turns give the plain map's results in order, and
+    /// with this thread held back in each of its items ([`Tally`]), the
+    /// second core maps more than half of them.
     #[test]
     fn items_mapped_in_turns_are_the_map_in_order() {
-        let main = std::thread::current().id();
-        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
-        let by_helper = std::sync::Arc::new(AtomicUsize::new(0));
-        let slow = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let tally = Tally::new();
         let f = {
-            let (by_helper, slow) = (std::sync::Arc::clone(&by_helper), std::sync::Arc::clone(&slow));
+            let tally = std::sync::Arc::clone(&tally);
             move |&i: &u64| {
-                if std::thread::current().id() != main {
-                    by_helper.fetch_add(1, Ordering::SeqCst);
-                } else if slow.load(Ordering::SeqCst) {
-                    wait_for_the_helper(&by_helper, deadline);
-                    std::thread::sleep(std::time::Duration::from_millis(20));
-                }
+                tally.part(1);
                 i * i + 7
             }
         };
@@ -701,16 +731,12 @@ mod tests {
         let plain: Vec<u64> = items.iter().map(|i| i * i + 7).collect();
         assert_eq!(map_in_turns(items.clone(), f.clone()), plain);
         let mapped = with_second_core_for_test(|| {
-            by_helper.store(0, Ordering::SeqCst);
-            slow.store(true, Ordering::SeqCst);
+            tally.slow_down();
             map_in_turns(items.clone(), f.clone())
         });
         if let Some(mapped) = mapped {
             assert_eq!(mapped, plain);
-            assert!(
-                by_helper.load(Ordering::SeqCst) > items.len() / 2,
-                "{by_helper:?} of 12"
-            );
+            assert!(tally.by_helper() > items.len() / 2, "{} of 12", tally.by_helper());
         }
     }
 

@@ -222,15 +222,20 @@ pub(super) fn text_shape(bytes: &[u8]) -> Shape {
     let Ok(text) = decode(&bytes[..bytes.len().min(MAX_FILE_BYTES)]) else {
         return Shape::Line;
     };
+    let Ok(t) = text_of(&text) else { return Shape::Line };
+    shape_of_text(&text, &t)
+}
+
+/// [`text_shape`] of a text already decoded (`text`) and split into lines
+/// (`t`): a profile in the CAPTIF format, else its first data rows' shape.
+fn shape_of_text(text: &str, t: &Text) -> Shape {
     if text.contains("*****DATA") {
         return Shape::Line;
     }
-    let Ok(t) = text_of(&text) else { return Shape::Line };
-    shape_of_rows(&t)
+    shape_of_rows(t)
 }
 
-/// The shape of a text's first data rows (as [`text_shape`], for a text
-/// already split into lines).
+/// The shape of a text's first data rows.
 fn shape_of_rows(t: &Text) -> Shape {
     let data: Vec<Vec<Option<f64>>> = t.lines[t.first_data..]
         .iter()
@@ -301,11 +306,8 @@ pub(super) fn read_text_surface(bytes: &[u8], options: &ReadOptions) -> Result<S
     let text = text_within_limits(bytes)?;
     let t = text_of(&text)?;
     // The text decoded and split once (a scan's text is up to
-    // MAX_FILE_BYTES); a profile-format file is no area scan.
-    if text.contains("*****DATA") {
-        return Err(ReadError::NoData);
-    }
-    match shape_of_rows(&t) {
+    // MAX_FILE_BYTES).
+    match shape_of_text(&text, &t) {
         Shape::Matrix => read_matrix(&t, options),
         Shape::ParallelLines => read_parallel_lines(&t, options),
         Shape::PointList => read_points(&t, options),

@@ -290,7 +290,7 @@ impl RrcRequest {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::texture::unevenness::split_unevenness;
+    use crate::texture::unevenness::split_at_500_mm;
 
     /// Given the profile's own split at 500 mm, the contact run's texture
     /// is the one computed without it, with the filter at the default
@@ -314,7 +314,7 @@ mod tests {
             (0.1, [Some(500.0), Some(300.0), None]),
         ] {
             let p = line(amplitude_m);
-            let split = split_unevenness(&p.heights_m, spacing_m, DEFAULT_CUTOFF_MM / 1e3);
+            let split = split_at_500_mm(&p.heights_m, spacing_m);
             for cutoff in cutoffs {
                 let request = RrcRequest {
                     unevenness_cutoff_mm: cutoff,

@@ -9,7 +9,7 @@ use crate::error::Error;
 use crate::profile::Profile;
 use crate::rolling::{Progress, RunResult};
 use crate::texture::analyse_texture;
-use crate::texture::unevenness::{split_unevenness, DEFAULT_CUTOFF_MM};
+use crate::texture::unevenness::split_at_500_mm;
 use crate::tyre::{tyre_for, TyreSpec};
 
 /// The texture metrics of one line of an area scan.
@@ -155,9 +155,7 @@ pub fn surface_metrics_report(
 /// removal both start from it, and it is an area run's largest filter.
 fn lines_split_at_500_mm(surface: &crate::profile::Surface) -> Vec<LineSplit> {
     let rows: Vec<usize> = (0..surface.ny).collect();
-    crate::parallel::map_on_all_cores(&rows, |&iy| {
-        split_unevenness(surface.line(iy), surface.spacing_x_m, DEFAULT_CUTOFF_MM / 1e3)
-    })
+    crate::parallel::map_on_all_cores(&rows, |&iy| split_at_500_mm(surface.line(iy), surface.spacing_x_m))
 }
 
 /// [`surface_metrics_report`], given the lines' splits of

@@ -15,7 +15,7 @@
 use crate::error::Error;
 use crate::profile::{LengthUnit, Profile};
 
-use super::unevenness::{peak_to_valley_m, rms_m, split_unevenness, DEFAULT_CUTOFF_MM};
+use super::unevenness::{peak_to_valley_m, rms_m, split_at_500_mm, DEFAULT_CUTOFF_MM};
 
 /// Largest RMS a texture profile may have, mm.
 pub const MAX_TEXTURE_RMS_MM: f64 = 50.0;
@@ -49,7 +49,7 @@ pub fn check_texture(profile: &Profile) -> Result<(), Error> {
 /// The profile's part at wavelengths below 500 mm, m: its heights with the
 /// unevenness filter's long waves at [`DEFAULT_CUTOFF_MM`] taken out.
 fn below_500_mm(profile: &Profile) -> Vec<f64> {
-    split_unevenness(&profile.heights_m, profile.spacing_m, DEFAULT_CUTOFF_MM / 1e3).0
+    split_at_500_mm(&profile.heights_m, profile.spacing_m).0
 }
 
 /// [`check_texture`] of `profile` given its part below 500 mm, `texture`

@@ -104,6 +104,12 @@ fn peak_to_valley(z: &[f64]) -> f64 {
     (max - min).max(0.0)
 }
 
+/// [`split_unevenness`] at [`DEFAULT_CUTOFF_MM`]: the heights' part at
+/// wavelengths below 500 mm, and the long waves, m.
+pub fn split_at_500_mm(heights_m: &[f64], spacing_m: f64) -> (Vec<f64>, Vec<f64>) {
+    split_unevenness(heights_m, spacing_m, DEFAULT_CUTOFF_MM / 1e3)
+}
+
 /// Removes the unevenness of a profile's heights; returns the texture and
 /// what was removed.
 pub fn remove_unevenness(heights_m: &[f64], spacing_m: f64, cutoff_mm: f64) -> (Vec<f64>, UnevennessRemoved) {

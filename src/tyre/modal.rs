@@ -503,7 +503,7 @@ impl BeltModes {
         if p.is_empty() {
             return p;
         }
-        if !splits(orders * loaded.len() * self.used_columns()) {
+        if !crate::parallel::worth_sharing(orders * loaded.len() * self.used_columns()) {
             self.project_orders(forces_n, loaded, 0..orders, &mut p);
         } else {
             let (modes, forces) = (self.clone(), forces_n.to_vec());
@@ -561,7 +561,7 @@ impl BeltModes {
     pub fn evaluate(&self, amplitudes: &[Complex64], out_m: &mut [f64]) {
         let (cols, used) = (self.columns, self.used_columns());
         let across = self.across(amplitudes);
-        if !splits((self.n_max + 1) * self.rows * used) {
+        if !crate::parallel::worth_sharing((self.n_max + 1) * self.rows * used) {
             self.evaluate_rows(&across, 0..self.rows, out_m);
         } else {
             let (modes, across) = (self.clone(), Arc::new(across));
@@ -667,7 +667,7 @@ impl BeltModes {
     /// added in order here, so the sum is the same either way.
     pub fn damping_energy_over_step(&self, start: &BeltState, modal_force_n: &[Complex64]) -> f64 {
         let count = self.modes.len();
-        let energies = if !splits(count * MULTIPLY_ADDS_PER_MODE_ENERGY) {
+        let energies = if !crate::parallel::worth_sharing(count * MULTIPLY_ADDS_PER_MODE_ENERGY) {
             self.mode_energies(&start.modal, modal_force_n, 0..count)
         } else {
             let middle = count / 2;
@@ -816,22 +816,10 @@ impl BeltModes {
     }
 }
 
-/// Multiply-adds above which a step's projection, evaluation or damping
-/// energy splits between two cores ([`crate::parallel::join`]): about 5 µs
-/// of work, several times what handing half of it over costs (as
-/// [`super::SeparableCompliance::apply`]'s).
-const SPLIT_MULTIPLY_ADDS: usize = 15_000;
-
 /// About the complex multiply-adds of one mode's closed-form damping
 /// energy, as real ones: eight products of the pair and single sums and
 /// the constants.
 const MULTIPLY_ADDS_PER_MODE_ENERGY: usize = 40;
-
-/// Whether work of `multiply_adds` is worth splitting: it is large, and
-/// this thread has a second core ([`crate::parallel::has_second_core`]).
-fn splits(multiply_adds: usize) -> bool {
-    multiply_adds >= SPLIT_MULTIPLY_ADDS && crate::parallel::has_second_core()
-}
 
 /// The plate (on its sidewalls or pinned) as a belt law: its own damping
 /// law, integrated in closed form, and modes symmetric or antisymmetric
@@ -918,9 +906,9 @@ mod tests {
         let nodes = belt.nodes();
         let forces: Vec<f64> = (0..nodes).map(|i| 40.0 * (i as f64 * 0.37).cos()).collect();
         let loaded = super::super::loaded_rows(&forces, belt.columns);
-        assert!((belt.n_max + 1) * loaded.len() * belt.used_columns() >= SPLIT_MULTIPLY_ADDS);
-        assert!((belt.n_max + 1) * belt.rows * belt.used_columns() >= SPLIT_MULTIPLY_ADDS);
-        assert!(belt.modes.len() * MULTIPLY_ADDS_PER_MODE_ENERGY >= SPLIT_MULTIPLY_ADDS);
+        assert!((belt.n_max + 1) * loaded.len() * belt.used_columns() >= crate::parallel::SHARE_MULTIPLY_ADDS);
+        assert!((belt.n_max + 1) * belt.rows * belt.used_columns() >= crate::parallel::SHARE_MULTIPLY_ADDS);
+        assert!(belt.modes.len() * MULTIPLY_ADDS_PER_MODE_ENERGY >= crate::parallel::SHARE_MULTIPLY_ADDS);
         let step = || {
             let p = Belt::project(belt, &forces);
             let mut state = belt.zero_state();

@@ -125,8 +125,7 @@ impl SeparableCompliance {
             }
         }
         let targets = &mut out[to.start * cols..to.end * cols];
-        let large = self.terms * from.len() * to.len() >= SPLIT_MULTIPLY_ADDS;
-        if !large || !crate::parallel::has_second_core() {
+        if !crate::parallel::worth_sharing(self.terms * from.len() * to.len()) {
             return self.carry(&along, from, to, targets);
         }
         let (g, along, first) = (self.clone(), Arc::new(along), to.start);
@@ -154,11 +153,6 @@ impl SeparableCompliance {
         }
     }
 }
-
-/// Multiply-adds of the kernel products above which [`SeparableCompliance::apply`]
-/// shares its rows with a second core ([`crate::parallel::fill_in_turns`]): about
-/// 5 µs of work, several times what handing half of it over costs.
-const SPLIT_MULTIPLY_ADDS: usize = 15_000;
 
 #[cfg(test)]
 mod tests {
@@ -214,7 +208,7 @@ mod tests {
         let g = SeparableCompliance::new(rows, cols, &left, &right, &along);
         let x: Vec<f64> = (0..g.nodes()).map(|i| (i as f64 * 0.37).cos()).collect();
         for (from, to) in [(0..rows, 0..rows), (2..rows, 3..rows - 3)] {
-            assert!(terms * from.len() * to.len() >= SPLIT_MULTIPLY_ADDS);
+            assert!(terms * from.len() * to.len() >= crate::parallel::SHARE_MULTIPLY_ADDS);
             let product = || {
                 let mut out = vec![0.0; g.nodes()];
                 g.apply(&x, from.clone(), to.clone(), &mut out);
